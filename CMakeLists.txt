@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.18)
+
+# The version lives in the file VERSION, and only there.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" TAUT_VERSION_TEXT)
+string(STRIP "${TAUT_VERSION_TEXT}" TAUT_VERSION_TEXT)
+project(taut VERSION ${TAUT_VERSION_TEXT} LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAUT_BUILD_TESTS "Build the GoogleTest suite" OFF)
+option(TAUT_BUILD_EXAMPLES "Build the C++ examples" OFF)
+if(SKBUILD)
+  set(_taut_python_default ON)
+else()
+  set(_taut_python_default OFF)
+endif()
+option(TAUT_BUILD_PYTHON "Build the Python extension (pip install turns it on)" ${_taut_python_default})
+
+# Eigen from the cmeel-eigen wheel lives under <site-packages>/cmeel.prefix, which find_package does
+# not search by itself: add it for every prefix already given (scikit-build-core passes site-packages).
+set(_taut_prefixes ${CMAKE_PREFIX_PATH})
+foreach(_prefix IN LISTS _taut_prefixes)
+  list(APPEND CMAKE_PREFIX_PATH "${_prefix}/cmeel.prefix")
+endforeach()
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+configure_file(cmake/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/taut/version.hpp" @ONLY)
+
+# The header-only core.
+add_library(taut INTERFACE)
+add_library(taut::taut ALIAS taut)
+target_include_directories(taut INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(taut INTERFACE Eigen3::Eigen)
+target_compile_features(taut INTERFACE cxx_std_17)
+
+if(TAUT_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(nanobind CONFIG REQUIRED)
+  nanobind_add_module(_core NB_STATIC src/bindings/core.cpp)
+  target_link_libraries(_core PRIVATE taut)
+  target_compile_definitions(_core PRIVATE TAUT_VERSION_STRING="${PROJECT_VERSION}")
+  install(TARGETS _core LIBRARY DESTINATION taut)
+  install(DIRECTORY models/ DESTINATION taut/models FILES_MATCHING PATTERN "*.yaml" PATTERN "*.json")
+else()
+  # A C++ install: headers plus an exported taut::taut target for find_package(taut).
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/taut DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/generated/taut/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/taut)
+  install(TARGETS taut EXPORT tautTargets)
+  install(EXPORT tautTargets NAMESPACE taut:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/taut)
+  configure_package_config_file(cmake/tautConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/tautConfig.cmake"
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/taut)
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/tautConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tautConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/tautConfigVersion.cmake"
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/taut)
+endif()
+
+if(TAUT_BUILD_EXAMPLES)
+  add_executable(solve_one_pose examples/solve_one_pose.cpp)
+  target_link_libraries(solve_one_pose PRIVATE taut::taut)
+endif()
+
+if(TAUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

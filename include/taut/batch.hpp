@@ -1,0 +1,64 @@
+// solve_batch(): many problems that share their size, limits and cost, on several threads.
+//
+// A holds k row-major n × m matrices back to back (numpy's C order for shape (k, n, m)); w holds
+// k wrenches of length n, or one wrench used for every item (w_stride = 0). Outputs: status (k),
+// tensions (k × m, row-major), objective (k), residual (k). Each item is solved by solve_untimed(),
+// allocation-free; only the worker threads are created on the heap.
+#pragma once
+
+#include "taut/solve.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace taut {
+
+struct BatchOutput {
+    int* status;
+    double* tensions;
+    double* objective;
+    double* residual;
+};
+
+inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A,
+                              const double* w, std::ptrdiff_t w_stride, const double* t_min,
+                              const double* t_max, const double* cost, Method method, BatchOutput out) noexcept {
+    Problem p;
+    p.A.resize(n, m);
+    p.w.resize(n);
+    p.t_min = Eigen::Map<const Eigen::VectorXd>(t_min, m);
+    p.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
+    p.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
+    Result r;
+    for (std::ptrdiff_t k = begin; k < end; ++k) {
+        const double* Ak = A + k * n * m;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j) p.A(i, j) = Ak[i * m + j];
+        for (int i = 0; i < n; ++i) p.w[i] = w[k * w_stride + i];
+        solve_untimed(p, method, r);
+        out.status[k] = static_cast<int>(r.status);
+        for (int j = 0; j < m; ++j) out.tensions[k * m + j] = r.tensions[j];
+        out.objective[k] = r.objective;
+        out.residual[k] = r.residual;
+    }
+}
+
+// threads ≤ 0 means one per hardware thread.
+inline void solve_batch(std::ptrdiff_t k, int n, int m, const double* A, const double* w, std::ptrdiff_t w_stride,
+                        const double* t_min, const double* t_max, const double* cost, Method method, int threads,
+                        BatchOutput out) {
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::ptrdiff_t workers = std::min<std::ptrdiff_t>(threads, std::max<std::ptrdiff_t>(1, k / 64));
+    if (workers <= 1) return solve_batch_range(0, k, n, m, A, w, w_stride, t_min, t_max, cost, method, out);
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(workers));
+    for (std::ptrdiff_t t = 0; t < workers; ++t) {
+        const std::ptrdiff_t begin = k * t / workers, end = k * (t + 1) / workers;
+        pool.emplace_back(solve_batch_range, begin, end, n, m, A, w, w_stride, t_min, t_max, cost, method, out);
+    }
+    for (auto& th : pool) th.join();
+}
+
+}  // namespace taut

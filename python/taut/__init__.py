@@ -1,0 +1,22 @@
+"""taut: exact, real-time cable tensions for cable-driven parallel robots.
+
+    >>> import taut
+    >>> robot = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    >>> A = robot.structure_matrix([0.5, 0.5, 0.5], taut.rotation_zyx(0.0349, 0.0524, 0.0175))
+    >>> result = taut.solve(A, [5.0, 5.5, 5.0, 0.5, 0.4, 0.5], robot.t_min, robot.t_max)
+    >>> result.status, result.tensions
+"""
+
+from ._core import __version__
+from .solver import BatchResult, Result, Status, methods, solve, solve_batch, status_message
+
+__all__ = [
+    "__version__",
+    "BatchResult",
+    "Result",
+    "Status",
+    "methods",
+    "solve",
+    "solve_batch",
+    "status_message",
+]

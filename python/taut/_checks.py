@@ -1,0 +1,61 @@
+"""Input checks shared by every public function: one place for the wording of errors.
+
+Every check names the argument, and where it helps the index and the value, so that a wrong call
+fails with a message that says what to fix. Integers and float32 are converted to float64 (exactly,
+for the values a robot has); anything else that is not a real number is a TypeError.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None = None) -> np.ndarray:
+    """``value`` as a C-contiguous float64 array, checked for dtype, shape and finiteness."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be an array of real numbers, got a string: {value!r}")
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and the like
+        raise TypeError(f"{name} must be an array of real numbers: {exc}") from None
+    if arr.dtype == object:
+        raise TypeError(f"{name} must be an array of real numbers, got {value!r}")
+    if arr.dtype.kind == "b" or arr.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
+    arr = np.ascontiguousarray(arr, dtype=np.float64)
+    if ndim is not None and arr.ndim != ndim:
+        raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
+    if shape is not None and (
+        arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
+    ):
+        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+    finite = np.isfinite(arr)
+    if not finite.all():
+        index = tuple(int(i) for i in np.argwhere(~finite)[0])
+        where = "[" + ", ".join(map(str, index)) + "]" if index else ""
+        raise ValueError(f"{name}{where} is {arr[index]}: values must be finite")
+    return arr
+
+
+def real_scalar(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {value!r}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} is {value}: it must be finite")
+    return value
+
+
+def limits(t_min, t_max, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """Tension limits as two arrays of length m (a scalar applies to every cable)."""
+    lo = np.broadcast_to(real_array("t_min", t_min), (m,)) if np.ndim(t_min) == 0 else real_array("t_min", t_min, shape=(m,))
+    hi = np.broadcast_to(real_array("t_max", t_max), (m,)) if np.ndim(t_max) == 0 else real_array("t_max", t_max, shape=(m,))
+    lo, hi = np.ascontiguousarray(lo), np.ascontiguousarray(hi)
+    bad = np.flatnonzero(lo > hi)
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"t_min[{i}] = {lo[i]} is greater than t_max[{i}] = {hi[i]}")
+    return lo, hi

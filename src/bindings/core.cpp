@@ -1,0 +1,120 @@
+// taut._core: a thin nanobind layer over the C++ core. Arrays arrive already checked (shape, dtype,
+// contiguity, finiteness) by the Python package, which also owns every error message; outputs are
+// numpy arrays allocated in Python and filled here.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+
+#include "taut/taut.hpp"
+
+namespace nb = nanobind;
+using namespace taut;
+
+template <typename... Shape>
+using In = nb::ndarray<const double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
+template <typename... Shape>
+using Out = nb::ndarray<double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
+using Vec = Eigen::Map<const Eigen::VectorXd>;
+
+static Problem make_problem(In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
+                            In<nb::ndim<1>> cost) {
+    const int n = static_cast<int>(A.shape(0)), m = static_cast<int>(A.shape(1));
+    Problem p;
+    p.A = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(A.data(), n, m);
+    p.w = Vec(w.data(), static_cast<Eigen::Index>(w.shape(0)));
+    p.t_min = Vec(t_min.data(), static_cast<Eigen::Index>(t_min.shape(0)));
+    p.t_max = Vec(t_max.data(), static_cast<Eigen::Index>(t_max.shape(0)));
+    p.cost = Vec(cost.data(), static_cast<Eigen::Index>(cost.shape(0)));
+    return p;
+}
+
+static Geometry make_geometry(PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments) {
+    const Eigen::Index m = static_cast<Eigen::Index>(anchors.shape(0));
+    using Rows3 = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>;
+    Geometry g;
+    g.kind = kind;
+    g.anchors = Rows3(anchors.data(), m, 3).transpose();
+    g.attachments = Rows3(attachments.data(), m, 3).transpose();
+    return g;
+}
+
+NB_MODULE(_core, mod) {
+    mod.attr("__version__") = kVersion;
+    mod.attr("MAX_DOF") = kMaxDof;
+    mod.attr("MAX_CABLES") = kMaxCables;
+
+    nb::enum_<Status>(mod, "Status", nb::is_arithmetic(), "Outcome of a solve; values are stable (append-only). >= 0 is success.")
+        .value("OPTIMAL", Status::OPTIMAL)
+        .value("FEASIBLE", Status::FEASIBLE)
+        .value("NOT_RUN", Status::NOT_RUN)
+        .value("INFEASIBLE", Status::INFEASIBLE)
+        .value("RANK_DEFICIENT", Status::RANK_DEFICIENT)
+        .value("NUMERICAL_ERROR", Status::NUMERICAL_ERROR)
+        .value("INVALID_INPUT", Status::INVALID_INPUT);
+    nb::enum_<Method>(mod, "Method")
+        .value("AUTO", Method::AUTO)
+        .value("OUYANG_SHANG", Method::OUYANG_SHANG)
+        .value("FEASIBLE_CENTER", Method::FEASIBLE_CENTER);
+    nb::enum_<PlatformKind>(mod, "PlatformKind")
+        .value("POINT_2D", PlatformKind::POINT_2D)
+        .value("POINT_3D", PlatformKind::POINT_3D)
+        .value("PLANAR", PlatformKind::PLANAR)
+        .value("SPATIAL", PlatformKind::SPATIAL);
+
+    mod.def("status_message", [](Status s) { return status_message(s); });
+    mod.def("method_name", [](Method m) { return method_name(m); });
+    mod.def("resolve_method", [](Method m, int n, int cables) { return resolve_method(m, n, cables); });
+
+    mod.def("rotation_zyx", [](double alpha, double beta, double gamma, Out<nb::shape<3, 3>> out) {
+        const Eigen::Matrix3d R = rotation_zyx(alpha, beta, gamma);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) out(i, j) = R(i, j);
+    });
+
+    // Fills out (k, n, m) for k poses; returns -1, or k·m_index of the first zero-length cable as
+    // (pose, cable).
+    mod.def("structure_matrices",
+            [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<2>> positions,
+               In<nb::ndim<3>> rotations, Out<nb::ndim<3>> out) -> nb::object {
+                const Geometry g = make_geometry(kind, anchors, attachments);
+                const int n = g.n_dof(), m = g.n_cables();
+                const std::size_t k = positions.shape(0);
+                StructureMatrix A;
+                for (std::size_t s = 0; s < k; ++s) {
+                    const Eigen::Vector3d p(positions(s, 0), positions(s, 1), positions(s, 2));
+                    const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+                        rotations.data() + 9 * s);
+                    const int bad = structure_matrix(g, p, R, A);
+                    if (bad >= 0) return nb::make_tuple(s, bad);
+                    for (int i = 0; i < n; ++i)
+                        for (int j = 0; j < m; ++j) out(s, i, j) = A(i, j);
+                }
+                return nb::none();
+            });
+
+    mod.def(
+        "solve",
+        [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
+           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions) {
+            const Problem p = make_problem(A, w, t_min, t_max, cost);
+            Result r;
+            solve(p, method, r);
+            for (int j = 0; j < p.n_cables(); ++j) tensions(j) = r.tensions[j];
+            return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
+                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]));
+        });
+
+    mod.def(
+        "solve_batch",
+        [](In<nb::ndim<3>> A, In<nb::ndim<2>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
+           In<nb::ndim<1>> cost, Method method, int threads,
+           nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status, Out<nb::ndim<2>> tensions,
+           Out<nb::ndim<1>> objective, Out<nb::ndim<1>> residual) {
+            const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(A.shape(0));
+            const int n = static_cast<int>(A.shape(1)), m = static_cast<int>(A.shape(2));
+            const std::ptrdiff_t w_stride = w.shape(0) == 1 ? 0 : n;
+            const BatchOutput out{status.data(), tensions.data(), objective.data(), residual.data()};
+            nb::gil_scoped_release release;
+            solve_batch(k, n, m, A.data(), w.data(), w_stride, t_min.data(), t_max.data(), cost.data(), method,
+                        threads, out);
+        });
+}
