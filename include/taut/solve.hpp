@@ -82,7 +82,7 @@ inline void solve_untimed(const Problem& p, Method method, Result& out) noexcept
                 chosen == Method::OUYANG_SHANG ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
             return detail::finish(p, red, pt, out);
         }
-        case Method::AUTO: break;
+        default: break;  // AUTO with no method for this size
     }
     detail::fail(Status::INVALID_INPUT, m, out);
 }

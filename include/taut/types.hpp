@@ -47,6 +47,8 @@ enum class Status : int {
     RANK_DEFICIENT = -101,   // rank(A) < n: the cables cannot produce every wrench at this pose
     // the method could not answer
     NUMERICAL_ERROR = -200,  // the answer failed its own check (A·T = w, limits); nothing is claimed
+    METHOD_FAILED = -201,    // a heuristic method found no answer; the problem may still be feasible
+    ITERATION_LIMIT = -202,  // an iterative method stopped at its iteration cap
     // the input is malformed (C++ only; Python raises instead)
     INVALID_INPUT = -300,
 };
@@ -59,6 +61,8 @@ inline const char* status_message(Status s) noexcept {
         case Status::INFEASIBLE: return "infeasible: no tensions within the limits balance the wrench";
         case Status::RANK_DEFICIENT: return "rank deficient: the structure matrix has rank < n at this pose";
         case Status::NUMERICAL_ERROR: return "numerical error: the computed tensions failed their own check";
+        case Status::METHOD_FAILED: return "method failed: this method found no tensions within the limits (the problem may be feasible)";
+        case Status::ITERATION_LIMIT: return "iteration limit: the method stopped before reaching an answer";
         case Status::INVALID_INPUT: return "invalid input: wrong size, non-finite value or t_min > t_max";
     }
     return "unknown status";
@@ -71,6 +75,10 @@ enum class Method : int {
     AUTO = 0,             // the best exact method for the problem's size
     OUYANG_SHANG = 1,     // the paper's method, r = 2: exact LP optimum on the feasible polygon
     FEASIBLE_CENTER = 2,  // the paper's Theorem 1 point (centre of the polygon's bounding box), r = 2
+    SIMPLEX = 3,          // dense bounded-variable simplex, any r ≥ 1: exact LP optimum
+    INTERVAL = 4,         // r = 1: the feasible set is an interval of the null-space line (Fang et al. 2004)
+    CLOSED_FORM = 5,      // Pott's closed form T = T_m + A⁺(w − A·T_m); not optimising
+    IMPROVED_CLOSED_FORM = 6,  // Pott 2013: clamp the worst cable and repeat; not optimising
 };
 
 inline const char* method_name(Method m) noexcept {
@@ -78,6 +86,10 @@ inline const char* method_name(Method m) noexcept {
         case Method::AUTO: return "auto";
         case Method::OUYANG_SHANG: return "ouyang-shang";
         case Method::FEASIBLE_CENTER: return "feasible-center";
+        case Method::SIMPLEX: return "simplex";
+        case Method::INTERVAL: return "interval";
+        case Method::CLOSED_FORM: return "closed-form";
+        case Method::IMPROVED_CLOSED_FORM: return "improved-closed-form";
     }
     return "unknown";
 }

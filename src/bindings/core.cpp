@@ -49,11 +49,17 @@ NB_MODULE(_core, mod) {
         .value("INFEASIBLE", Status::INFEASIBLE)
         .value("RANK_DEFICIENT", Status::RANK_DEFICIENT)
         .value("NUMERICAL_ERROR", Status::NUMERICAL_ERROR)
+        .value("METHOD_FAILED", Status::METHOD_FAILED)
+        .value("ITERATION_LIMIT", Status::ITERATION_LIMIT)
         .value("INVALID_INPUT", Status::INVALID_INPUT);
     nb::enum_<Method>(mod, "Method")
         .value("AUTO", Method::AUTO)
         .value("OUYANG_SHANG", Method::OUYANG_SHANG)
-        .value("FEASIBLE_CENTER", Method::FEASIBLE_CENTER);
+        .value("FEASIBLE_CENTER", Method::FEASIBLE_CENTER)
+        .value("SIMPLEX", Method::SIMPLEX)
+        .value("INTERVAL", Method::INTERVAL)
+        .value("CLOSED_FORM", Method::CLOSED_FORM)
+        .value("IMPROVED_CLOSED_FORM", Method::IMPROVED_CLOSED_FORM);
     nb::enum_<PlatformKind>(mod, "PlatformKind")
         .value("POINT_2D", PlatformKind::POINT_2D)
         .value("POINT_3D", PlatformKind::POINT_3D)

@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+
+# Every test_*.cpp here is one GoogleTest program.
+file(GLOB TAUT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+foreach(source IN LISTS TAUT_TEST_SOURCES)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE taut::taut GTest::gtest_main)
+  gtest_discover_tests(${name})
+endforeach()
+
+# The no-heap test needs Eigen's runtime malloc guard, an eigen_assert that NDEBUG would remove.
+if(TARGET test_no_heap)
+  target_compile_definitions(test_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(test_no_heap PRIVATE -UNDEBUG)
+endif()

@@ -1,0 +1,97 @@
+// The Ouyang–Shang solver on hand-made problems whose answers are known exactly.
+#include <gtest/gtest.h>
+
+#include "taut/taut.hpp"
+
+using namespace taut;
+
+namespace {
+
+// A 2-DOF point mass with 4 cables to the corners of the unit square, at the centre.
+Problem square_point_mass(double wx, double wy) {
+    Problem p;
+    const double s = std::sqrt(0.5);
+    p.A.resize(2, 4);
+    p.A << -s, s, s, -s,
+           -s, -s, s, s;
+    p.w.resize(2);
+    p.w << wx, wy;
+    p.t_min.setConstant(4, 1.0);
+    p.t_max.setConstant(4, 100.0);
+    p.cost.setOnes(4);
+    return p;
+}
+
+}  // namespace
+
+TEST(OuyangShang, SymmetricPointMassAtRest) {
+    // w = 0: opposite cables balance, so T1 = T3, T2 = T4 and the optimum is all at t_min.
+    const Result r = solve(square_point_mass(0.0, 0.0), Method::OUYANG_SHANG);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(r.tensions[j], 1.0, 1e-12);
+    EXPECT_NEAR(r.objective, 4.0, 1e-12);
+    EXPECT_LE(r.residual, 1e-12);
+}
+
+TEST(OuyangShang, PointMassUnderLoad) {
+    // Hold 10 N upwards: cables 3 and 4 (top) carry it; the bottom ones stay at t_min.
+    // (T3 − T4)s = 0 + (T1 − T2)s… solve by hand: T1 = T2 = 1, T3 = T4 = 1 + 10/(2s).
+    const Result r = solve(square_point_mass(0.0, 10.0), Method::OUYANG_SHANG);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    const double s = std::sqrt(0.5);
+    EXPECT_NEAR(r.tensions[0], 1.0, 1e-12);
+    EXPECT_NEAR(r.tensions[1], 1.0, 1e-12);
+    EXPECT_NEAR(r.tensions[2], 1.0 + 10.0 / (2 * s), 1e-12);
+    EXPECT_NEAR(r.tensions[3], 1.0 + 10.0 / (2 * s), 1e-12);
+}
+
+TEST(OuyangShang, InfeasibleWhenTheLoadExceedsTheLimits) {
+    const Result r = solve(square_point_mass(0.0, 1000.0), Method::OUYANG_SHANG);
+    EXPECT_EQ(r.status, Status::INFEASIBLE);
+    EXPECT_FALSE(succeeded(r.status));
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isnan(r.tensions[j]));
+}
+
+TEST(OuyangShang, RankDeficientStructureMatrix) {
+    Problem p = square_point_mass(0.0, 0.0);
+    p.A.row(1) = p.A.row(0);  // every cable pulls along one line
+    EXPECT_EQ(solve(p, Method::OUYANG_SHANG).status, Status::RANK_DEFICIENT);
+}
+
+TEST(OuyangShang, FlatObjectiveGivesTheTheorem1Point) {
+    // cost = 0: every feasible point is optimal; taut answers the centre of the bounding box.
+    Problem p = square_point_mass(0.0, 0.0);
+    p.cost.setZero(4);
+    const Result flat = solve(p, Method::OUYANG_SHANG);
+    const Result centre = solve(p, Method::FEASIBLE_CENTER);
+    ASSERT_EQ(flat.status, Status::OPTIMAL);
+    ASSERT_EQ(centre.status, Status::FEASIBLE);
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(flat.tensions[j], centre.tensions[j], 1e-12);
+}
+
+TEST(OuyangShang, TightLimitsMakeASegment) {
+    Problem p = square_point_mass(0.0, 0.0);
+    p.t_min[0] = p.t_max[0] = 30.0;  // cable 1 fixed: the polygon is a segment
+    const Result r = solve(p, Method::OUYANG_SHANG);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    EXPECT_DOUBLE_EQ(r.tensions[0], 30.0);
+    EXPECT_NEAR(r.tensions[2], 30.0, 1e-12);  // its opposite cable must match it
+}
+
+TEST(OuyangShang, InvalidInputIsAStatusInCpp) {
+    Problem p = square_point_mass(0.0, 0.0);
+    p.t_min[2] = 200.0;
+    const InputCheck check = check_problem(p);
+    EXPECT_EQ(check.error, InputError::LIMITS_ORDER);
+    EXPECT_EQ(check.index, 2);
+    EXPECT_EQ(solve(p, Method::OUYANG_SHANG).status, Status::INVALID_INPUT);
+    Problem q = square_point_mass(NAN, 0.0);
+    EXPECT_EQ(check_problem(q).error, InputError::NOT_FINITE);
+    EXPECT_STREQ(check_problem(q).argument, "w");
+}
+
+TEST(OuyangShang, StatusesHaveMessages) {
+    for (Status s : {Status::OPTIMAL, Status::FEASIBLE, Status::NOT_RUN, Status::INFEASIBLE, Status::RANK_DEFICIENT,
+                     Status::NUMERICAL_ERROR, Status::METHOD_FAILED, Status::ITERATION_LIMIT, Status::INVALID_INPUT})
+        EXPECT_STRNE(status_message(s), "unknown status");
+}
