@@ -66,8 +66,7 @@ else()
 endif()
 
 if(TAUT_BUILD_EXAMPLES)
-  add_executable(solve_one_pose examples/solve_one_pose.cpp)
-  target_link_libraries(solve_one_pose PRIVATE taut::taut)
+  add_subdirectory(examples)
 endif()
 
 if(TAUT_BUILD_TESTS)

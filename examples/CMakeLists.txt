@@ -1,0 +1,11 @@
+# The examples as a C++ user builds them: against an installed taut, found with find_package.
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH="<taut prefix>;<Eigen prefix>"
+cmake_minimum_required(VERSION 3.18)
+project(taut_examples LANGUAGES CXX)
+
+if(NOT TARGET taut::taut)
+  find_package(taut REQUIRED)
+endif()
+
+add_executable(solve_one_pose solve_one_pose.cpp)
+target_link_libraries(solve_one_pose PRIVATE taut::taut)

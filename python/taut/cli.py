@@ -1,0 +1,209 @@
+"""The ``taut`` command.
+
+    taut solve      tensions for one pose of a robot (default: the paper's robot)
+    taut robots     the shipped robot models
+    taut methods    the solver methods
+    taut --version
+
+Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
+the command or its input (one line on stderr, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .solver import methods, solve
+
+DEFAULT_ROBOT = "ouyang-shang-2016"
+
+
+class CommandError(Exception):
+    """A mistake in the command line, reported as one line."""
+
+
+def _load_robot(spec: str):
+    from .robot import Robot, model_path, shipped_models
+
+    if spec in shipped_models():
+        return Robot.load(model_path(spec))
+    path = Path(spec)
+    if not path.exists():
+        raise CommandError(f"--robot {spec!r}: no such file, and not a shipped model ({', '.join(shipped_models())})")
+    return Robot.load(path)
+
+
+def _orientation(robot, values, degrees: bool):
+    """The orientation argument of Robot.structure_matrix from the command line's angles."""
+    from .kinematics import rotation_zyx
+
+    kind = robot.kind
+    if values is None:
+        return None
+    angles = [math.radians(v) if degrees else v for v in values]
+    if kind == "spatial":
+        if len(angles) != 3:
+            raise CommandError(f"--orientation takes 3 Z-Y-X Euler angles (alpha beta gamma) for a spatial robot, got {len(angles)}")
+        return rotation_zyx(*angles)
+    if kind == "planar":
+        if len(angles) != 1:
+            raise CommandError(f"--orientation takes 1 angle for a planar robot, got {len(angles)}")
+        return angles[0]
+    raise CommandError(f"--orientation does not apply to a point-mass robot ({robot.name})")
+
+
+def _wrench(robot, args, orientation):
+    if args.wrench is not None:
+        if args.force is not None or args.moment is not None:
+            raise CommandError("give either --wrench or --force/--moment, not both")
+        if len(args.wrench) != robot.n_dof:
+            raise CommandError(f"--wrench needs {robot.n_dof} values for {robot.name}, got {len(args.wrench)}")
+        return np.array(args.wrench, dtype=float)
+    moment = args.moment
+    if moment is not None and len(moment) == 1:
+        moment = moment[0]
+    return robot.wrench(force=args.force, moment=moment, gravity=args.gravity, orientation=orientation)
+
+
+def _format_time(seconds: float) -> str:
+    if seconds < 1e-6:
+        return f"{seconds * 1e9:.0f} ns"
+    if seconds < 1e-3:
+        return f"{seconds * 1e6:.2f} µs"
+    return f"{seconds * 1e3:.2f} ms"
+
+
+def _cmd_solve(args) -> int:
+    robot = _load_robot(args.robot)
+    position = args.position
+    if position is None:
+        position = list(np.mean(robot.anchors, axis=0))
+    orientation = _orientation(robot, args.orientation, args.degrees)
+    A = robot.structure_matrix(position, orientation)
+    w = _wrench(robot, args, orientation)
+    cost = args.cost
+    if cost is not None and len(cost) != robot.n_cables:
+        raise CommandError(f"--cost needs {robot.n_cables} values for {robot.name}, got {len(cost)}")
+    result = solve(A, w, robot.t_min, robot.t_max, cost=cost, method=args.method)
+    if args.json:
+        out = {
+            "robot": robot.name,
+            "position": [float(v) for v in position],
+            "orientation": None if args.orientation is None else list(args.orientation),
+            "orientation_unit": "deg" if args.degrees else "rad",
+            "wrench": [float(v) for v in w],
+            "method": result.method,
+            "status": result.status.name,
+            "message": result.message,
+            "ok": result.ok,
+            "tensions": [float(t) for t in result.tensions] if result.ok else None,
+            "objective": float(result.objective) if result.ok else None,
+            "residual": float(result.residual) if result.ok else None,
+            "solve_time": result.solve_time,
+            "free_cables": list(result.free_cables),
+        }
+        print(json.dumps(out, indent=2))
+    else:
+        unit = "°" if args.degrees else " rad"
+        print(f"taut {__version__} · {robot.name} ({robot.kind}, {robot.n_dof} DOF, {robot.n_cables} cables)")
+        print(f"position     {', '.join(f'{v:g}' for v in position)} m")
+        if args.orientation is not None:
+            print(f"orientation  {', '.join(f'{v:g}' for v in args.orientation)}{unit}")
+        print(f"wrench w     {', '.join(f'{v:g}' for v in w)}   (the wrench the cables supply, w = −(F; M))")
+        print(f"method       {result.method}")
+        print(f"status       {result.status.name}: {result.message}")
+        if result.ok:
+            print()
+            print(" cable   tension [N]   limits [N]")
+            for i, t in enumerate(result.tensions):
+                lo, hi = robot.t_min[i], robot.t_max[i]
+                mark = "  at limit" if t in (lo, hi) else ""
+                print(f"  {i + 1:>4}  {t:12.6f}   {lo:g} – {hi:g}{mark}")
+            print()
+            label = "sum of tensions" if cost is None else "objective cᵀT"
+            print(f"{label:<22}{result.objective:.9g} N")
+            print(f"{'residual ‖A·T − w‖∞':<22}{result.residual:.2e}")
+            print(f"{'solve time':<22}{_format_time(result.solve_time)}")
+    return 0 if result.ok else 1
+
+
+def _cmd_robots(args) -> int:
+    from .robot import Robot, model_path, shipped_models
+
+    rows = []
+    for name in shipped_models():
+        robot = Robot.load(model_path(name))
+        rows.append({"name": name, "kind": robot.kind, "dof": robot.n_dof, "cables": robot.n_cables,
+                     "description": robot.description.strip().splitlines()[0] if robot.description else ""})
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        width = max(len(r["name"]) for r in rows)
+        for r in rows:
+            print(f"{r['name']:<{width}}  {r['kind']:<8} {r['dof']} DOF {r['cables']:>2} cables  {r['description']}")
+    return 0
+
+
+def _cmd_methods(args) -> int:
+    rows = methods()
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        for r in rows:
+            exact = "exact" if r["exact"] else "not optimising"
+            print(f"{r['name']:<22} {r['redundancy']:<8} {exact:<15} {r['description']}")
+    return 0
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
+    parser.add_argument("--version", action="version", version=f"taut {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("solve", help="tensions for one pose", description="Tensions for one pose of a robot.")
+    p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
+    p.add_argument("--position", type=float, nargs="+", metavar="X", help="platform position in m (default: centre of the frame anchors)")
+    p.add_argument("--orientation", type=float, nargs="+", metavar="ANGLE",
+                   help="Z-Y-X Euler angles alpha beta gamma (spatial) or one angle (planar), radians unless --degrees")
+    p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
+    p.add_argument("--wrench", type=float, nargs="+", metavar="W", help="the wrench w the cables supply (n values), used as given")
+    p.add_argument("--force", type=float, nargs="+", metavar="F", help="external force on the platform in N (w = −(F; M) − gravity)")
+    p.add_argument("--moment", type=float, nargs="+", metavar="M", help="external moment in N·m")
+    p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out of w")
+    p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+    p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=_cmd_solve)
+
+    p = sub.add_parser("robots", help="list the shipped robot models")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_robots)
+
+    p = sub.add_parser("methods", help="list the solver methods")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_methods)
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except (CommandError, ValueError, TypeError, OSError) as exc:
+        print(f"taut {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
