@@ -11,10 +11,10 @@
 // λ = (c_f0, c_f1) + Σ_basic c_j (a_j, b_j), h = Σ_basic c_j g_j.
 //
 // Choice of free cables. The paper takes the last two cables and assumes the first n columns
-// invertible. taut runs Gauss–Jordan elimination on [A | w] with complete pivoting: each step takes
-// the largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
-// columns never chosen are the free cables (ties go to the lowest row, then column, index). A pivot
-// below kRankTolerance · max|A| means rank(A) < n.
+// invertible. taut runs LU elimination on [A | w] with complete pivoting: each step takes the
+// largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
+// columns never chosen are the free cables (ties go to the first entry found, scanning rows, then
+// columns, in the current order). A pivot below kRankTolerance · max|A| means rank(A) < n.
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -42,6 +42,7 @@
 #include "taut/types.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace taut {
 namespace ouyang_shang {
@@ -71,61 +72,85 @@ struct Reduced {
         double worst = -INFINITY;
         for (int j = 0; j < m; ++j) {
             const double v = a[j] * x + b[j] * y;
-            worst = std::fmax(worst, std::fmax(lo[j] - v, v - hi[j]));
+            worst = max_of(worst, max_of(lo[j] - v, v - hi[j]));
         }
         return worst;
     }
-    bool contains(double x, double y) const noexcept { return violation(x, y) <= tolerance; }
+    bool contains(double x, double y) const noexcept {
+        return std::isfinite(x) && std::isfinite(y) && violation(x, y) <= tolerance;
+    }
 };
 
 // Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
 inline Status reduce(const Problem& p, Reduced& red) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxCables + 1> M(n, m + 1);
-    M.leftCols(m) = p.A;
-    M.col(m) = p.w;
-    const double a_max = p.A.cwiseAbs().maxCoeff();
-    if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
-    bool basic[kMaxCables] = {};
-    int basic_of_row[kMaxDof];
-    for (int k = 0; k < n; ++k) {
-        int best_row = -1, best_col = -1;
-        double best = 0.0;
+    // LU with complete pivoting of [A | w], row-major; columns are swapped physically and
+    // cable[c] remembers which cable sits in column c.
+    double M[kMaxDof][kMaxCables + 1];
+    int cable[kMaxCables];
+    double a_max = 0.0;
+    for (int i = 0; i < n; ++i) {
         for (int j = 0; j < m; ++j) {
-            if (basic[j]) continue;
-            for (int i = k; i < n; ++i) {
-                const double v = std::fabs(M(i, j));
-                if (v > best) { best = v; best_row = i; best_col = j; }
-            }
+            M[i][j] = p.A(i, j);
+            a_max = max_of(a_max, std::fabs(M[i][j]));
         }
-        if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
-        if (best_row != k) M.row(k).swap(M.row(best_row));
-        basic[best_col] = true;
-        basic_of_row[k] = best_col;
-        M.row(k) /= M(k, best_col);
-        for (int i = 0; i < n; ++i)
-            if (i != k) M.row(i) -= M(i, best_col) * M.row(k);
+        M[i][m] = p.w[i];
     }
-    int f = 0;
-    for (int j = 0; j < m && f < 2; ++j)
-        if (!basic[j]) red.free_cables[f++] = j;
-    const int fx = red.free_cables[0], fy = red.free_cables[1];
-
+    for (int j = 0; j < m; ++j) cable[j] = j;
+    if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
+    for (int k = 0; k < n; ++k) {
+        int best_row = k, best_col = k;
+        double best = -1.0;
+        for (int i = k; i < n; ++i)
+            for (int c = k; c < m; ++c) {
+                const double v = std::fabs(M[i][c]);
+                if (v > best) { best = v; best_row = i; best_col = c; }
+            }
+        if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
+        if (best_row != k)
+            for (int c = 0; c <= m; ++c) std::swap(M[k][c], M[best_row][c]);
+        if (best_col != k) {
+            for (int i = 0; i < n; ++i) std::swap(M[i][k], M[i][best_col]);
+            std::swap(cable[k], cable[best_col]);
+        }
+        const double inv_pivot = 1.0 / M[k][k];
+        for (int i = k + 1; i < n; ++i) {
+            const double f = M[i][k] * inv_pivot;
+            if (f == 0.0) continue;
+            for (int c = k + 1; c <= m; ++c) M[i][c] -= f * M[k][c];
+        }
+    }
+    // Back substitution for the free columns n, n + 1 and for w (column m): A₁⁻¹B and A₁⁻¹w.
+    double X[kMaxDof][3];
+    const int rhs[3] = {n, n + 1, m};
+    for (int i = n - 1; i >= 0; --i) {
+        const double inv_pivot = 1.0 / M[i][i];
+        for (int r = 0; r < 3; ++r) {
+            double v = M[i][rhs[r]];
+            for (int c = i + 1; c < n; ++c) v -= M[i][c] * X[c][r];
+            X[i][r] = v * inv_pivot;
+        }
+    }
+    // x is the lower-numbered free cable, y the other.
+    const bool swap_xy = cable[n] > cable[n + 1];
+    const int fx = swap_xy ? cable[n + 1] : cable[n], fy = swap_xy ? cable[n] : cable[n + 1];
     red.m = m;
+    red.free_cables[0] = fx;
+    red.free_cables[1] = fy;
     red.g[fx] = 0.0; red.a[fx] = 1.0; red.b[fx] = 0.0;
     red.g[fy] = 0.0; red.a[fy] = 0.0; red.b[fy] = 1.0;
-    for (int k = 0; k < n; ++k) {
-        const int j = basic_of_row[k];
-        red.g[j] = M(k, m);
-        red.a[j] = -M(k, fx);
-        red.b[j] = -M(k, fy);
+    for (int i = 0; i < n; ++i) {
+        const int j = cable[i];
+        red.g[j] = X[i][2];
+        red.a[j] = -X[i][swap_xy ? 1 : 0];
+        red.b[j] = -X[i][swap_xy ? 0 : 1];
     }
     double scale = 1.0, lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
     for (int j = 0; j < m; ++j) {
         red.lo[j] = p.t_min[j] - red.g[j];
         red.hi[j] = p.t_max[j] - red.g[j];
-        scale = std::fmax(scale, std::fmax(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-        scale = std::fmax(scale, std::fabs(red.g[j]));
+        scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+        scale = max_of(scale, std::fabs(red.g[j]));
         if (j != fx && j != fy) {
             lx += p.cost[j] * red.a[j];
             ly += p.cost[j] * red.b[j];
@@ -147,8 +172,8 @@ struct Extreme {
     double weight[2] = {0.0, 0.0};   // |α|, |β|: the dual weights of the two lines
     double x = NAN, y = NAN;         // the lines' intersection
     bool tie() const noexcept {
-        const double big = std::fmax(weight[0], weight[1]);
-        return std::fmin(weight[0], weight[1]) <= kTieTolerance * big;
+        const double big = max_of(weight[0], weight[1]);
+        return min_of(weight[0], weight[1]) <= kTieTolerance * big;
     }
 };
 
@@ -163,8 +188,9 @@ inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
             const double aj = red.a[j], bj = red.b[j];
             const double D = ai * bj - bi * aj;
             if (!(std::fabs(D) > kParallelTolerance * ni * (std::fabs(aj) + std::fabs(bj)))) continue;
-            const double alpha = (dy * aj - dx * bj) / D;
-            const double beta = (dx * bi - dy * ai) / D;
+            const double inv_D = 1.0 / D;
+            const double alpha = (dy * aj - dx * bj) * inv_D;
+            const double beta = (dx * bi - dy * ai) * inv_D;
             const double si = alpha >= 0.0 ? red.hi[i] : red.lo[i];
             const double sj = beta >= 0.0 ? red.hi[j] : red.lo[j];
             const double bound = -(alpha * si + beta * sj);
@@ -173,8 +199,8 @@ inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
                 e.strip[0] = i; e.strip[1] = j;
                 e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
                 e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
-                e.x = (si * bj - bi * sj) / D;
-                e.y = (ai * sj - si * aj) / D;
+                e.x = (si * bj - bi * sj) * inv_D;
+                e.y = (ai * sj - si * aj) * inv_D;
             }
         }
     }
@@ -227,7 +253,7 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
                 const double y = (ai * sj - si * aj) / D;
                 if (!red.contains(x, y)) continue;
                 vx[count] = x; vy[count] = y; vobj[count] = l0 * x + l1 * y;
-                best = std::fmin(best, vobj[count]);
+                best = min_of(best, vobj[count]);
                 ++count;
             }
         }
@@ -238,8 +264,8 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
     if (theorem1 || !(lambda_size > 0.0)) {
         double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
         for (int k = 0; k < count; ++k) {
-            x0 = std::fmin(x0, vx[k]); x1 = std::fmax(x1, vx[k]);
-            y0 = std::fmin(y0, vy[k]); y1 = std::fmax(y1, vy[k]);
+            x0 = min_of(x0, vx[k]); x1 = max_of(x1, vx[k]);
+            y0 = min_of(y0, vy[k]); y1 = max_of(y1, vy[k]);
         }
         out.x = 0.5 * (x0 + x1);
         out.y = 0.5 * (y0 + y1);

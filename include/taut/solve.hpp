@@ -51,8 +51,8 @@ inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouy
             sum += p.A(i, j) * out.tensions[j];
             magnitude += std::fabs(p.A(i, j) * out.tensions[j]);
         }
-        residual = std::fmax(residual, std::fabs(sum));
-        size = std::fmax(size, magnitude);
+        residual = max_of(residual, std::fabs(sum));
+        size = max_of(size, magnitude);
     }
     if (!(residual <= kResidualTolerance * size)) return fail(Status::NUMERICAL_ERROR, m, out);
     out.status = pt.status;

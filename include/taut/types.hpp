@@ -68,6 +68,10 @@ inline const char* status_message(Status s) noexcept {
     return "unknown status";
 }
 
+// max/min for finite values: unlike std::fmax these inline to one instruction.
+inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
+inline double min_of(double a, double b) noexcept { return a < b ? a : b; }
+
 inline bool succeeded(Status s) noexcept { return static_cast<int>(s) >= 0; }
 
 // Methods; values are append-only.
@@ -137,17 +141,27 @@ inline InputCheck check_problem(const Problem& p) noexcept {
     if (p.t_min.size() != m) return {InputError::BAD_SIZE, "t_min", -1};
     if (p.t_max.size() != m) return {InputError::BAD_SIZE, "t_max", -1};
     if (p.cost.size() != m) return {InputError::BAD_SIZE, "cost", -1};
-    for (int j = 0; j < m; ++j)
-        for (int i = 0; i < n; ++i)
-            if (!std::isfinite(p.A(i, j))) return {InputError::NOT_FINITE, "A", i * m + j};
-    for (int i = 0; i < n; ++i)
-        if (!std::isfinite(p.w[i])) return {InputError::NOT_FINITE, "w", i};
+    // x·0 is 0 for a finite x and NaN otherwise: one pass decides, the scan below names the culprit.
+    double probe = 0.0;
     for (int j = 0; j < m; ++j) {
-        if (!std::isfinite(p.cost[j])) return {InputError::NOT_FINITE, "cost", j};
-        if (!std::isfinite(p.t_min[j])) return {InputError::NOT_FINITE, "t_min", j};
-        if (!std::isfinite(p.t_max[j])) return {InputError::NOT_FINITE, "t_max", j};
-        if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
+        for (int i = 0; i < n; ++i) probe += p.A(i, j) * 0.0;
+        probe += (p.cost[j] + p.t_min[j] + p.t_max[j]) * 0.0;
     }
+    for (int i = 0; i < n; ++i) probe += p.w[i] * 0.0;
+    if (probe != 0.0) {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j)
+                if (!std::isfinite(p.A(i, j))) return {InputError::NOT_FINITE, "A", i * m + j};
+        for (int i = 0; i < n; ++i)
+            if (!std::isfinite(p.w[i])) return {InputError::NOT_FINITE, "w", i};
+        for (int j = 0; j < m; ++j) {
+            if (!std::isfinite(p.cost[j])) return {InputError::NOT_FINITE, "cost", j};
+            if (!std::isfinite(p.t_min[j])) return {InputError::NOT_FINITE, "t_min", j};
+            if (!std::isfinite(p.t_max[j])) return {InputError::NOT_FINITE, "t_max", j};
+        }
+    }
+    for (int j = 0; j < m; ++j)
+        if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
     return {};
 }
 
