@@ -6,12 +6,10 @@
 // allocation-free; only the worker threads are created on the heap.
 #pragma once
 
+#include "taut/parallel.hpp"
 #include "taut/solve.hpp"
 
-#include <algorithm>
 #include <cstddef>
-#include <thread>
-#include <vector>
 
 namespace taut {
 
@@ -49,16 +47,9 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
 inline void solve_batch(std::ptrdiff_t k, int n, int m, const double* A, const double* w, std::ptrdiff_t w_stride,
                         const double* t_min, const double* t_max, const double* cost, Method method, int threads,
                         BatchOutput out) {
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const std::ptrdiff_t workers = std::min<std::ptrdiff_t>(threads, std::max<std::ptrdiff_t>(1, k / 64));
-    if (workers <= 1) return solve_batch_range(0, k, n, m, A, w, w_stride, t_min, t_max, cost, method, out);
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers));
-    for (std::ptrdiff_t t = 0; t < workers; ++t) {
-        const std::ptrdiff_t begin = k * t / workers, end = k * (t + 1) / workers;
-        pool.emplace_back(solve_batch_range, begin, end, n, m, A, w, w_stride, t_min, t_max, cost, method, out);
-    }
-    for (auto& th : pool) th.join();
+    parallel_for(k, threads, 64, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+        solve_batch_range(begin, end, n, m, A, w, w_stride, t_min, t_max, cost, method, out);
+    });
 }
 
 }  // namespace taut

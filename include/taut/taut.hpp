@@ -7,3 +7,4 @@
 #include "taut/solve.hpp"
 #include "taut/types.hpp"
 #include "taut/version.hpp"
+#include "taut/workspace.hpp"

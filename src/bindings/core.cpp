@@ -109,6 +109,30 @@ NB_MODULE(_core, mod) {
                                   nb::make_tuple(r.free_cables[0], r.free_cables[1]));
         });
 
+    // Workspace sweep (workspace.hpp) over k positions; rotations (q, 3, 3), wrenches (q, s, n).
+    // closure_ratio has k entries, or none when closure is not asked.
+    mod.def("workspace",
+            [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<1>> t_min,
+               In<nb::ndim<1>> t_max, In<nb::ndim<2>> positions, In<nb::ndim<3>> rotations, In<nb::ndim<3>> wrenches,
+               Method method, bool closure, int threads,
+               nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status,
+               Out<nb::ndim<1>> closure_ratio) {
+                WorkspaceQuery query;
+                query.geometry = make_geometry(kind, anchors, attachments);
+                const Eigen::Index m = query.geometry.n_cables();
+                query.t_min = Vec(t_min.data(), m);
+                query.t_max = Vec(t_max.data(), m);
+                query.n_orientations = static_cast<int>(rotations.shape(0));
+                query.rotations = rotations.data();
+                query.n_wrenches = static_cast<int>(wrenches.shape(1));
+                query.wrenches = wrenches.data();
+                query.method = method;
+                query.closure = closure;
+                const WorkspaceOutput out{status.data(), closure_ratio.shape(0) ? closure_ratio.data() : nullptr};
+                nb::gil_scoped_release release;
+                workspace(query, static_cast<std::ptrdiff_t>(positions.shape(0)), positions.data(), threads, out);
+            });
+
     mod.def(
         "solve_batch",
         [](In<nb::ndim<3>> A, In<nb::ndim<2>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,

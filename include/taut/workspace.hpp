@@ -1,0 +1,178 @@
+// Workspace sweeps: where, over a set of platform positions, can the robot hold its loads?
+//
+// The query. A robot (geometry, limits t_min ≤ T ≤ t_max), q orientations R_o and, for each
+// orientation, s wrenches w_o1 … w_os (the wrenches may depend on the orientation: the moment of the
+// platform's weight does). Positions p_1 … p_k.
+//
+// Wrench-feasible. p is wrench-feasible when for every orientation o and every wrench w_oj
+//     ∃ T:  A(p, R_o)·T = w_oj,   t_min ≤ T ≤ t_max.
+// Each (o, j) is one solve() by an exact method (Method::AUTO resolves to the best exact method for
+// r = m − n), so the flag is the solver's verdict and inherits its checks; the first failure ends the
+// position, and its status is the position's status. A box of wrenches is checked through its 2ⁿ
+// vertices, which is exact: the wrenches the cables can supply at one pose, {A·T : t_min ≤ T ≤ t_max},
+// form a convex set (a zonotope), which holds the box iff it holds every vertex.
+//
+// Wrench-closure. p is wrench-closure for the orientations when, for every R_o, the cables can
+// balance every wrench with positive tensions and no upper limit. For A of rank n that holds iff
+// some T > 0 has A·T = 0: then a particular solution T₀ of A·T = w plus λ·T is positive for λ large
+// enough; conversely, if every wrench is a positive combination of the columns a_j, so is −Σ a_j,
+// and T + 1 > 0 lies in the null space. The test is homogeneous and exact, with no stand-in for an
+// infinite upper limit: with the closure ratio
+//     ρ(A) = max { s : A·T = 0,  s ≤ T_j ≤ 1 for every j }      (T = 0 gives ρ ≥ 0; ρ ≤ 1)
+// closure ⇔ rank A = n and ρ > kClosureTolerance. ρ > 0 iff some T > 0 has A·T = 0, and then ρ is
+// the best ratio min_j T_j / max_j T_j over such T (scale the best T to max_j T_j = 1).
+// For r = 2 the Ouyang–Shang reduction of A·T = 0 gives T_j = a_j·x + b_j·y in the free tensions
+// (x, y) (ouyang_shang.hpp, with g = 0). T > 0 needs x, y > 0, and the ratio is scale-free, so
+// x + y = 1: with x = t ∈ [0, 1], T_j(t) = b_j + (a_j − b_j)·t, and max_j T_j(t) ≥ max(t, 1 − t) ≥ ½.
+// min_j T_j(t) and max_j T_j(t) are piecewise linear with breakpoints where two lines T_i, T_j
+// cross; between breakpoints their ratio is linear-fractional, hence monotone, so the best ratio is
+// attained at t = 0, t = 1 or a crossing in (0, 1): O(m²) candidates, each evaluated exactly, and
+// ρ = max(0, best ratio). The tests check ρ against HiGHS on the LP above. Closure is implemented
+// for r = 2 (every shipped robot).
+//
+// Every position is evaluated by evaluate_pose() without touching the heap; workspace() runs the
+// positions on several threads (parallel_for) with one scratch per thread.
+#pragma once
+
+#include "taut/kinematics.hpp"
+#include "taut/ouyang_shang.hpp"
+#include "taut/parallel.hpp"
+#include "taut/solve.hpp"
+#include "taut/types.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+
+namespace taut {
+
+// ρ must exceed this for closure: ρ is a ratio of tensions, so rounding errors are about 1e-15.
+constexpr double kClosureTolerance = 1e-9;
+
+// What every position is asked. Sizes: n = geometry.n_dof(), m = geometry.n_cables(), q orientations,
+// s wrenches per orientation. The pointers are borrowed and must outlive the sweep.
+struct WorkspaceQuery {
+    Geometry geometry;
+    Tensions t_min;                     // m
+    Tensions t_max;                     // m
+    int n_orientations = 1;             // q ≥ 1
+    const double* rotations = nullptr;  // q row-major 3 × 3 matrices
+    int n_wrenches = 0;                 // s ≥ 0 per orientation; 0 skips the feasibility check
+    const double* wrenches = nullptr;   // q × s × n: wrench j of orientation o starts at (o·s + j)·n
+    Method method = Method::AUTO;       // the feasibility method; keep it exact for an exact workspace
+    bool closure = false;               // compute ρ as well
+};
+
+// The verdict on one position.
+struct PoseVerdict {
+    Status status = Status::NOT_RUN;  // the first failing solve over the set, else the last success;
+                                      // INVALID_INPUT when a cable has zero length at this position
+    double closure_ratio = NAN;       // min over orientations of ρ ∈ [0, 1]; NaN if rank A < n for one
+                                      // of them (or a cable has zero length), or closure was not asked
+    bool feasible() const noexcept { return succeeded(status); }
+    bool closure() const noexcept { return closure_ratio > kClosureTolerance; }
+};
+
+// Per-thread working memory, so that evaluate_pose() never allocates.
+struct WorkspaceScratch {
+    Problem problem;
+    Result result;
+};
+
+// ρ of the header comment from the reduction of A·T = 0 (red.g = 0), r = 2.
+inline double closure_ratio(const ouyang_shang::Reduced& red) noexcept {
+    const int m = red.m;
+    const auto ratio_at = [&red, m](double t) noexcept {
+        double lowest = INFINITY, highest = -INFINITY;
+        for (int j = 0; j < m; ++j) {
+            const double tension = red.b[j] + (red.a[j] - red.b[j]) * t;
+            lowest = min_of(lowest, tension);
+            highest = max_of(highest, tension);
+        }
+        return lowest / highest;
+    };
+    double best = max_of(ratio_at(0.0), ratio_at(1.0));
+    for (int i = 0; i < m; ++i) {
+        const double slope_i = red.a[i] - red.b[i];
+        for (int j = i + 1; j < m; ++j) {
+            const double slope_gap = slope_i - (red.a[j] - red.b[j]);
+            if (slope_gap == 0.0) continue;  // parallel lines never cross
+            const double t = (red.b[j] - red.b[i]) / slope_gap;
+            if (t > 0.0 && t < 1.0) best = max_of(best, ratio_at(t));
+        }
+    }
+    return max_of(best, 0.0);
+}
+
+// Sets up the scratch for a query (sizes and limits); call once per thread before evaluate_pose().
+inline void prepare_scratch(const WorkspaceQuery& query, WorkspaceScratch& scratch) noexcept {
+    const int n = query.geometry.n_dof(), m = query.geometry.n_cables();
+    Problem& p = scratch.problem;
+    p.A.resize(n, m);
+    p.w.resize(n);
+    p.t_min = query.t_min;
+    p.t_max = query.t_max;
+    p.cost.setOnes(m);
+}
+
+// The verdict on position (x, y, z); the scratch must have been prepared for this query.
+inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vector3d& position,
+                                 WorkspaceScratch& scratch) noexcept {
+    using RowMajor3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+    const int n = query.geometry.n_dof(), m = query.geometry.n_cables();
+    Problem& p = scratch.problem;
+    PoseVerdict verdict;
+    bool closure_lost = false;  // some orientation had rank A < n: ρ stays NaN
+    double ratio = INFINITY;
+    for (int o = 0; o < query.n_orientations; ++o) {
+        const bool still_feasible = verdict.status == Status::NOT_RUN || succeeded(verdict.status);
+        if (!still_feasible && !query.closure) break;  // decided, and nothing else is asked
+        const Eigen::Matrix3d R = RowMajor3(query.rotations + 9 * o);
+        if (structure_matrix(query.geometry, position, R, p.A) >= 0) {
+            verdict.status = Status::INVALID_INPUT;
+            return verdict;
+        }
+        if (query.closure && !closure_lost) {
+            p.w.setZero();
+            ouyang_shang::Reduced red;
+            if (m == n + 2 && succeeded(ouyang_shang::reduce(p, red)))
+                ratio = min_of(ratio, closure_ratio(red));
+            else
+                closure_lost = true;
+        }
+        if (!still_feasible) continue;
+        const double* w = query.wrenches + static_cast<std::ptrdiff_t>(o) * query.n_wrenches * n;
+        for (int j = 0; j < query.n_wrenches; ++j, w += n) {
+            for (int i = 0; i < n; ++i) p.w[i] = w[i];
+            solve_untimed(p, query.method, scratch.result);
+            verdict.status = scratch.result.status;
+            if (!succeeded(verdict.status)) break;
+        }
+    }
+    if (query.closure && !closure_lost) verdict.closure_ratio = ratio;
+    return verdict;
+}
+
+// Where workspace() writes: k entries each; closure_ratio may be null when the query has no closure.
+struct WorkspaceOutput {
+    int* status;
+    double* closure_ratio;
+};
+
+// Evaluates positions[3·i … 3·i + 2] for i < k. threads ≤ 0 means one per hardware thread.
+inline void workspace(const WorkspaceQuery& query, std::ptrdiff_t k, const double* positions, int threads,
+                      WorkspaceOutput out) {
+    parallel_for(k, threads, 256, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+        WorkspaceScratch scratch;
+        prepare_scratch(query, scratch);
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            const Eigen::Vector3d position(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+            const PoseVerdict v = evaluate_pose(query, position, scratch);
+            out.status[i] = static_cast<int>(v.status);
+            if (out.closure_ratio) out.closure_ratio[i] = v.closure_ratio;
+        }
+    });
+}
+
+}  // namespace taut

@@ -1,0 +1,182 @@
+// Workspace sweeps on robots whose workspaces are known by hand.
+//
+// Eigen's malloc guard is an eigen_assert, which NDEBUG removes: it is switched on here, before any
+// Eigen header, so that evaluate_pose() is checked to run without the heap.
+#define EIGEN_RUNTIME_NO_MALLOC
+#undef NDEBUG
+
+#include <gtest/gtest.h>
+
+#include "taut/taut.hpp"
+
+#include <vector>
+
+using namespace taut;
+
+namespace {
+
+// A point mass in the x-y plane, 4 cables to the corners of the unit square, limits 1–100 N.
+// Its wrench-closure workspace is the open square: a point mass has closure exactly where it lies
+// strictly inside the convex hull of the anchors.
+struct SquareRobot {
+    WorkspaceQuery query;
+    std::vector<double> rotations;
+    std::vector<double> wrenches;
+
+    // wrenches: q × s × 2 values, for q orientations (a point mass ignores them)
+    SquareRobot(int q, std::vector<double> w) : rotations(9 * q, 0.0), wrenches(std::move(w)) {
+        query.geometry.kind = PlatformKind::POINT_2D;
+        query.geometry.anchors.resize(3, 4);
+        query.geometry.anchors << 0, 1, 1, 0,
+                                  0, 0, 1, 1,
+                                  0, 0, 0, 0;
+        query.geometry.attachments.setZero(3, 4);
+        query.t_min.setConstant(4, 1.0);
+        query.t_max.setConstant(4, 100.0);
+        for (int o = 0; o < q; ++o) rotations[9 * o] = rotations[9 * o + 4] = rotations[9 * o + 8] = 1.0;
+        query.n_orientations = q;
+        query.rotations = rotations.data();
+        query.n_wrenches = q ? static_cast<int>(wrenches.size()) / (2 * q) : 0;
+        query.wrenches = wrenches.data();
+    }
+
+    PoseVerdict at(double x, double y) const {
+        WorkspaceScratch scratch;
+        prepare_scratch(query, scratch);
+        return evaluate_pose(query, Eigen::Vector3d(x, y, 0.0), scratch);
+    }
+};
+
+}  // namespace
+
+TEST(Workspace, ClosureIsTheOpenSquareForAPointMass) {
+    SquareRobot robot(1, {});
+    robot.query.closure = true;
+    for (double x : {0.01, 0.3, 0.5, 0.99})
+        for (double y : {0.02, 0.5, 0.97}) {
+            const PoseVerdict v = robot.at(x, y);
+            EXPECT_TRUE(v.closure()) << x << ", " << y << ": rho = " << v.closure_ratio;
+        }
+    for (double x : {-0.5, 1.2, 3.0})
+        for (double y : {-0.1, 0.5, 1.5}) {
+            const PoseVerdict v = robot.at(x, y);
+            EXPECT_FALSE(v.closure()) << x << ", " << y << ": rho = " << v.closure_ratio;
+            EXPECT_EQ(v.closure_ratio, 0.0) << x << ", " << y;  // only T = 0 is in the LP's reach
+        }
+    // On an edge the two cables of that edge are collinear and nothing pulls outwards: rho = 0.
+    EXPECT_FALSE(robot.at(0.5, 0.0).closure());
+    EXPECT_LE(robot.at(0.5, 0.0).closure_ratio, 1e-12);
+    EXPECT_FALSE(robot.at(1.0, 0.4).closure());
+    // At the centre equal tensions balance: the best ratio min T / max T is 1.
+    EXPECT_NEAR(robot.at(0.5, 0.5).closure_ratio, 1.0, 1e-12);
+    EXPECT_EQ(robot.at(0.5, 0.5).status, Status::NOT_RUN);  // no wrenches: feasibility not asked
+}
+
+TEST(Workspace, ClosureRatioIsTheBestTensionRatio) {
+    // Against the definition: scan the null space, normalised by T_3 + T_4 = 1, finely.
+    SquareRobot robot(1, {});
+    robot.query.closure = true;
+    const double x = 0.25, y = 0.4;
+    StructureMatrix A;
+    ASSERT_LT(structure_matrix(robot.query.geometry, Eigen::Vector3d(x, y, 0), Eigen::Matrix3d::Identity(), A), 0);
+    // Null space of the 2 × 4 matrix: T = N·(s, 1 − s) with N from the last two columns free.
+    Eigen::Matrix2d A1 = A.leftCols(2);
+    Eigen::Matrix2d B = A.rightCols(2);
+    Eigen::Matrix2d K = -A1.inverse() * B;  // T_basic = K·(T_3, T_4)
+    double best = -INFINITY;
+    for (int i = 0; i <= 200000; ++i) {
+        const double s = i / 200000.0;
+        Eigen::Vector4d T;
+        T << K * Eigen::Vector2d(s, 1 - s), s, 1 - s;
+        best = std::max(best, T.minCoeff() / T.maxCoeff());
+    }
+    // The scan's step is 5e-6 and the ratio's slope is O(1): the exact value is at least the scan's.
+    EXPECT_GE(robot.at(x, y).closure_ratio, best - 1e-12);
+    EXPECT_NEAR(robot.at(x, y).closure_ratio, best, 1e-4);
+    EXPECT_GT(best, 0.1);
+}
+
+TEST(Workspace, FeasibilityOfAWrenchSet) {
+    // Holding 10 N upwards is easy at the centre; 150 N upwards needs more than two top cables give.
+    SquareRobot easy(1, {0.0, 10.0, 0.0, -10.0, 5.0, 5.0});
+    EXPECT_EQ(easy.at(0.5, 0.5).status, Status::OPTIMAL);
+    EXPECT_TRUE(easy.at(0.5, 0.5).feasible());
+    SquareRobot hard(1, {0.0, 10.0, 0.0, 150.0, 5.0, 5.0});
+    EXPECT_EQ(hard.at(0.5, 0.5).status, Status::INFEASIBLE);
+    EXPECT_FALSE(hard.at(0.5, 0.5).feasible());
+    // Outside the square the cables cannot push back at all.
+    EXPECT_EQ(easy.at(1.5, 0.5).status, Status::INFEASIBLE);
+}
+
+TEST(Workspace, EachOrientationHasItsOwnWrenches) {
+    // Orientation 0 asks for 10 N, orientation 1 for 150 N: the position fails on orientation 1 only.
+    SquareRobot robot(2, {0.0, 10.0, 0.0, 150.0});
+    EXPECT_EQ(robot.at(0.5, 0.5).status, Status::INFEASIBLE);
+    SquareRobot both_held(2, {0.0, 10.0, 0.0, 12.0});
+    EXPECT_EQ(both_held.at(0.5, 0.5).status, Status::OPTIMAL);
+}
+
+TEST(Workspace, ACableOfZeroLengthIsAnInvalidPosition) {
+    SquareRobot robot(1, {0.0, 10.0});
+    robot.query.closure = true;
+    const PoseVerdict v = robot.at(1.0, 1.0);  // on an anchor
+    EXPECT_EQ(v.status, Status::INVALID_INPUT);
+    EXPECT_TRUE(std::isnan(v.closure_ratio));
+    EXPECT_FALSE(v.closure());
+}
+
+TEST(Workspace, ThreadsDoNotChangeTheAnswer) {
+    SquareRobot robot(1, {0.0, 60.0});
+    robot.query.closure = true;
+    std::vector<double> positions;
+    for (int i = 0; i < 60; ++i)
+        for (int j = 0; j < 60; ++j) {
+            positions.push_back(-0.2 + 1.4 * i / 59.0);
+            positions.push_back(-0.2 + 1.4 * j / 59.0);
+            positions.push_back(0.0);
+        }
+    const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(positions.size() / 3);
+    std::vector<int> status1(k), status3(k);
+    std::vector<double> ratio1(k), ratio3(k);
+    workspace(robot.query, k, positions.data(), 1, {status1.data(), ratio1.data()});
+    workspace(robot.query, k, positions.data(), 3, {status3.data(), ratio3.data()});
+    int feasible = 0, closure = 0;
+    for (std::ptrdiff_t i = 0; i < k; ++i) {
+        EXPECT_EQ(status1[i], status3[i]) << i;
+        EXPECT_EQ(ratio1[i], ratio3[i]) << i;  // NaN never occurs here: no position is on an anchor
+        feasible += status1[i] >= 0;
+        closure += ratio1[i] > kClosureTolerance;
+    }
+    EXPECT_GT(feasible, 0);
+    EXPECT_LT(feasible, k);
+    EXPECT_GT(closure, 0);
+    EXPECT_LT(closure, k);
+    WorkspaceOutput no_ratio{status3.data(), nullptr};
+    workspace(robot.query, k, positions.data(), 2, no_ratio);
+    for (std::ptrdiff_t i = 0; i < k; ++i) EXPECT_EQ(status1[i], status3[i]) << i;
+}
+
+TEST(Workspace, EvaluatePoseDoesNotAllocate) {
+    SquareRobot robot(2, {0.0, 10.0, 3.0, 4.0, 0.0, 150.0, 1.0, 1.0});
+    robot.query.closure = true;
+    WorkspaceScratch scratch;
+    prepare_scratch(robot.query, scratch);
+    Eigen::internal::set_is_malloc_allowed(false);
+    const PoseVerdict inside = evaluate_pose(robot.query, Eigen::Vector3d(0.4, 0.6, 0.0), scratch);
+    const PoseVerdict outside = evaluate_pose(robot.query, Eigen::Vector3d(1.4, 0.6, 0.0), scratch);
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_EQ(inside.status, Status::INFEASIBLE);  // orientation 1 asks for 150 N
+    EXPECT_TRUE(inside.closure());
+    EXPECT_FALSE(outside.closure());
+}
+
+TEST(Workspace, TheMallocGuardIsArmed) {
+    // Without this the test above could pass with the guard compiled out.
+    EXPECT_DEATH(
+        {
+            Eigen::internal::set_is_malloc_allowed(false);
+            Eigen::VectorXd v(50);
+            v.setZero();
+        },
+        "");
+}
