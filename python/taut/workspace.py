@@ -1,0 +1,542 @@
+"""Workspace sweeps: where can the robot hold its loads?
+
+``workspace(robot, where, orientations, wrenches)`` asks, for every position of ``where`` (an array
+of positions or a ``Grid``), whether the robot is
+
+* **wrench-feasible**: for every orientation and every wrench of the set, some tensions within the
+  robot's limits balance it (``A(p, R)·T = w``, ``t_min ≤ T ≤ t_max``), decided by an exact solver;
+* **wrench-closure** (``closure=True``): for every orientation, the cables can balance every wrench
+  with positive tensions and no upper limit: rank A = n and some T > 0 has A·T = 0. The test is the
+  closure ratio ρ = max{s : A·T = 0, s ≤ T ≤ 1}, computed exactly, and closure is ρ > 1e-9
+  (the derivation is in ``include/taut/workspace.hpp``).
+
+The whole sweep runs in C++ on every core, one call per chunk of positions, with nothing done per
+position in Python.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import _core
+from ._checks import real_array
+from .solver import Status, _method
+
+#: ρ must exceed this for closure (workspace.hpp: kClosureTolerance).
+CLOSURE_TOLERANCE = 1e-9
+
+_KINDS = {
+    "point2": _core.PlatformKind.POINT_2D,
+    "point3": _core.PlatformKind.POINT_3D,
+    "planar": _core.PlatformKind.PLANAR,
+    "spatial": _core.PlatformKind.SPATIAL,
+}
+_PLANE_KINDS = ("point2", "planar")  # motion in the x-y plane, z = 0
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A regular grid of positions: ``count[i]`` points from ``lower[i]`` to ``upper[i]`` on each axis.
+
+    Build it with ``Grid.from_step(lower, upper, step)`` or ``Grid.from_count(lower, upper, count)``;
+    2 axes (x, y) for a robot that moves in a plane, 3 for one in space. Positions run with the last
+    axis fastest (numpy's C order for an array of shape ``count``).
+    """
+
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    count: tuple[int, ...]
+
+    def __post_init__(self):
+        d = len(self.lower)
+        if d not in (2, 3) or len(self.upper) != d or len(self.count) != d:
+            raise ValueError(
+                f"a grid has 2 or 3 axes with one lower bound, upper bound and count each; got "
+                f"lower={self.lower}, upper={self.upper}, count={self.count}"
+            )
+        for i, (lo, hi, c) in enumerate(zip(self.lower, self.upper, self.count)):
+            if not (math.isfinite(lo) and math.isfinite(hi)):
+                raise ValueError(f"grid axis {i}: bounds must be finite, got {lo}, {hi}")
+            if hi < lo:
+                raise ValueError(f"grid axis {i}: upper bound {hi} is below lower bound {lo}")
+            if c < 1 or (c == 1 and hi != lo):
+                raise ValueError(f"grid axis {i}: {c} point(s) cannot span {lo} … {hi}; give at least 2")
+
+    @classmethod
+    def from_count(cls, lower, upper, count) -> "Grid":
+        """``count`` points per axis (an int for every axis, or one per axis), ends included."""
+        lower, upper = _bounds(lower, upper)
+        counts = np.broadcast_to(np.asarray(count), (len(lower),))
+        if counts.dtype.kind not in "iu":
+            raise TypeError(f"count must be integer(s), got {count!r}")
+        counts = tuple(int(c) for c in counts)
+        counts = tuple(1 if lo == hi else c for lo, hi, c in zip(lower, upper, counts))
+        return cls(lower, upper, counts)
+
+    @classmethod
+    def from_step(cls, lower, upper, step) -> "Grid":
+        """Points ``lower + i·step`` up to ``upper`` on each axis; the span must be a whole number of
+        steps (to 1e-9 relative), so that ``upper`` is on the grid."""
+        lower, upper = _bounds(lower, upper)
+        steps = real_array("step", np.broadcast_to(np.asarray(step, dtype=float), (len(lower),)))
+        counts = []
+        for i, (lo, hi, s) in enumerate(zip(lower, upper, steps)):
+            if lo == hi:
+                counts.append(1)
+                continue
+            if not s > 0:
+                raise ValueError(f"step[{i}] is {s}: steps must be positive")
+            intervals = (hi - lo) / s
+            whole = round(intervals)
+            if whole < 1 or abs(intervals - whole) > 1e-9 * max(1.0, intervals):
+                raise ValueError(
+                    f"grid axis {i}: the span {lo} … {hi} is {intervals:.6g} steps of {s}, not a whole "
+                    f"number; adjust the bounds or give a count instead"
+                )
+            counts.append(whole + 1)
+        return cls(lower, upper, tuple(counts))
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return self.count
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.count))
+
+    @property
+    def axes(self) -> list[np.ndarray]:
+        return [np.linspace(lo, hi, c) for lo, hi, c in zip(self.lower, self.upper, self.count)]
+
+    @property
+    def step(self) -> tuple[float, ...]:
+        """The spacing per axis (0 for an axis of one point)."""
+        return tuple((hi - lo) / (c - 1) if c > 1 else 0.0 for lo, hi, c in zip(self.lower, self.upper, self.count))
+
+    @property
+    def dimension(self) -> int:
+        """The number of axes with more than one point: 3 for a volume, 2 for an area."""
+        return sum(c > 1 for c in self.count)
+
+    @property
+    def cell_volume(self) -> float:
+        """The volume (area, length) each point stands for: the product of the steps of the axes
+        with more than one point."""
+        return float(np.prod([s for s, c in zip(self.step, self.count) if c > 1]))
+
+    def positions(self) -> np.ndarray:
+        """All points, shape (size, 3); z = 0 on a 2-axis grid."""
+        mesh = np.meshgrid(*self.axes, indexing="ij")
+        out = np.zeros((self.size, 3))
+        for i, axis in enumerate(mesh):
+            out[:, i] = axis.ravel()
+        return out
+
+
+def _bounds(lower, upper) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    lower = real_array("lower", lower, ndim=1)
+    upper = real_array("upper", upper, shape=lower.shape)
+    return tuple(float(v) for v in lower), tuple(float(v) for v in upper)
+
+
+def wrench_box(lower, upper) -> np.ndarray:
+    """The vertices of the box ``lower ≤ w ≤ upper`` of wrenches, shape (2^d, n) with d the number
+    of components whose bounds differ. Checking them is checking the whole box: the wrenches the
+    cables can supply at one pose form a convex set."""
+    lower = real_array("lower", lower, ndim=1)
+    upper = real_array("upper", upper, shape=lower.shape)
+    bad = np.flatnonzero(lower > upper)
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"wrench box: lower[{i}] = {lower[i]} is greater than upper[{i}] = {upper[i]}")
+    choices = [(lo,) if lo == hi else (lo, hi) for lo, hi in zip(lower, upper)]
+    return np.array(list(itertools.product(*choices)), dtype=float)
+
+
+@dataclass(frozen=True)
+class WorkspaceResult:
+    """The verdict on every position. Arrays have one entry per position, in the order given (for a
+    grid: C order of ``grid.shape``; ``grid_view`` reshapes)."""
+
+    positions: np.ndarray  # (k, 3)
+    status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status
+    closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
+    rotations: np.ndarray  # (q, 3, 3)
+    wrenches: np.ndarray  # (q, s, n): the wrenches checked, gravity included
+    method: str
+    elapsed: float  # seconds, the whole sweep
+    threads: int
+    grid: Grid | None = None
+    robot_name: str = ""
+    margin: np.ndarray | None = field(default=None)  # not computed yet: no max-margin method
+
+    def __len__(self) -> int:
+        return len(self.status)
+
+    @property
+    def feasible(self) -> np.ndarray:
+        """(k,) bool: wrench-feasible for every orientation and wrench of the set."""
+        return self.status >= 0
+
+    @property
+    def closure(self) -> np.ndarray | None:
+        """(k,) bool: wrench-closure for every orientation (None unless asked)."""
+        if self.closure_ratio is None:
+            return None
+        with np.errstate(invalid="ignore"):
+            return self.closure_ratio > CLOSURE_TOLERANCE
+
+    @property
+    def fraction(self) -> float:
+        """The share of positions that are wrench-feasible."""
+        return float(self.feasible.mean()) if len(self) else float("nan")
+
+    @property
+    def closure_fraction(self) -> float | None:
+        c = self.closure
+        return None if c is None else float(c.mean()) if len(c) else float("nan")
+
+    @property
+    def volume(self) -> float | None:
+        """Feasible grid points × the grid's cell volume (m³, or m² for a plane); None without a grid."""
+        return None if self.grid is None else float(self.feasible.sum()) * self.grid.cell_volume
+
+    @property
+    def closure_volume(self) -> float | None:
+        c = self.closure
+        return None if self.grid is None or c is None else float(c.sum()) * self.grid.cell_volume
+
+    @property
+    def poses(self) -> int:
+        """Positions × orientations: the poses asked about."""
+        return len(self) * len(self.rotations)
+
+    @property
+    def poses_per_second(self) -> float:
+        return self.poses / self.elapsed if self.elapsed > 0 else float("inf")
+
+    def status_counts(self) -> dict[str, int]:
+        """How many positions ended with each status, by name."""
+        values, counts = np.unique(self.status, return_counts=True)
+        return {Status(int(v)).name: int(c) for v, c in zip(values, counts)}
+
+    def grid_view(self, values: np.ndarray) -> np.ndarray:
+        """A per-position array reshaped to the grid's shape."""
+        if self.grid is None:
+            raise ValueError("the positions were not given as a Grid")
+        return np.asarray(values).reshape(self.grid.shape)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """The per-position columns written by ``save``."""
+        out = {
+            "x": self.positions[:, 0],
+            "y": self.positions[:, 1],
+            "z": self.positions[:, 2],
+            "status": self.status,
+            "feasible": self.feasible,
+        }
+        if self.margin is not None:
+            out["margin"] = self.margin
+        if self.closure_ratio is not None:
+            out["closure"] = self.closure
+            out["closure_ratio"] = self.closure_ratio
+        return out
+
+    def save(self, path) -> Path:
+        """Writes the result: ``.npz`` (the columns plus the sets checked and the grid) or ``.csv``
+        (one row per position, a header line)."""
+        path = Path(path)
+        cols = self.columns()
+        if path.suffix == ".npz":
+            extra = {"rotations": self.rotations, "wrenches": self.wrenches, "method": np.array(self.method),
+                     "robot": np.array(self.robot_name)}
+            if self.grid is not None:
+                extra.update(grid_lower=np.array(self.grid.lower), grid_upper=np.array(self.grid.upper),
+                             grid_count=np.array(self.grid.count))
+            np.savez_compressed(path, **cols, **extra)
+        elif path.suffix == ".csv":
+            names = list(cols)
+            fmt = ["%.10g" if cols[c].dtype.kind == "f" else "%d" for c in names]
+            table = np.column_stack([cols[c].astype(float) for c in names]) if len(self) else np.empty((0, len(names)))
+            np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(names), comments="")
+        else:
+            raise ValueError(f"output {str(path)!r}: the file name must end in .npz or .csv")
+        return path
+
+
+def _kind(robot) -> str:
+    kind = robot.kind
+    if kind not in _KINDS:
+        raise ValueError(f"robot kind {kind!r} is not one of {sorted(_KINDS)}")
+    return kind
+
+
+def _positions(robot, where) -> tuple[np.ndarray, Grid | None]:
+    kind = _kind(robot)
+    plane = kind in _PLANE_KINDS
+    if isinstance(where, Grid):
+        if plane and len(where.count) == 3 and not (where.lower[2] == where.upper[2] == 0.0):
+            raise ValueError(f"{robot.name} moves in the x-y plane: the grid's z range must be 0 … 0")
+        if not plane and len(where.count) == 2:
+            raise ValueError(f"{robot.name} moves in space: the grid needs 3 axes (x, y, z)")
+        return where.positions(), where
+    positions = real_array("positions", where)
+    if positions.ndim == 1:
+        positions = positions.reshape(1, -1)
+    width = 2 if plane else 3
+    if positions.ndim != 2 or positions.shape[1] not in ((2, 3) if plane else (3,)):
+        raise ValueError(f"positions must have shape (k, {width}) for {robot.name} ({kind}), got {positions.shape}")
+    if positions.shape[1] == 2:
+        positions = np.column_stack([positions, np.zeros(len(positions))])
+    elif plane and np.any(positions[:, 2] != 0.0):
+        i = int(np.flatnonzero(positions[:, 2] != 0.0)[0])
+        raise ValueError(f"positions[{i}, 2] is {positions[i, 2]}: {robot.name} moves in the x-y plane (z = 0)")
+    return np.ascontiguousarray(positions), None
+
+
+def _rotations(robot, orientations) -> np.ndarray:
+    """(q, 3, 3) rotation matrices from the orientation set: rotation matrices for a spatial robot,
+    angles about z (rad) for a planar one, None (the identity) for every kind."""
+    kind = _kind(robot)
+    if orientations is None:
+        return np.eye(3).reshape(1, 3, 3)
+    if kind.startswith("point"):
+        raise ValueError(f"orientations do not apply to a point-mass robot ({robot.name}); leave them None")
+    if kind == "planar":
+        angles = real_array("orientations", orientations).reshape(-1)
+        if angles.size == 0:
+            raise ValueError("orientations is empty")
+        c, s = np.cos(angles), np.sin(angles)
+        out = np.zeros((angles.size, 3, 3))
+        out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1], out[:, 2, 2] = c, -s, s, c, 1.0
+        return out
+    rotations = real_array("orientations", orientations)
+    if rotations.shape == (3, 3):
+        rotations = rotations.reshape(1, 3, 3)
+    if rotations.ndim != 3 or rotations.shape[1:] != (3, 3) or len(rotations) == 0:
+        raise ValueError(f"orientations must be a rotation matrix (3, 3) or q of them (q, 3, 3), got {rotations.shape}")
+    error = np.abs(np.einsum("qij,qkj->qik", rotations, rotations) - np.eye(3)).max(axis=(1, 2))
+    bad = np.flatnonzero((error > 1e-9) | (np.linalg.det(rotations) < 0))
+    if bad.size:
+        raise ValueError(f"orientations[{int(bad[0])}] is not a rotation matrix (Rᵀ·R = I, det R = +1)")
+    return np.ascontiguousarray(rotations)
+
+
+def _wrench_sets(robot, rotations: np.ndarray, wrenches, gravity: bool) -> np.ndarray:
+    """(q, s, n): each wrench of the set plus, with gravity, the weight's share for each orientation."""
+    n = robot.n_dof
+    if wrenches is None:
+        w = np.zeros((1, n))
+    else:
+        w = real_array("wrenches", wrenches)
+        if w.shape == (n,):
+            w = w.reshape(1, n)
+        if w.ndim != 2 or w.shape[1] != n:
+            raise ValueError(f"wrenches must have shape ({n},) or (s, {n}) for {robot.name}, got {w.shape}")
+    sets = np.broadcast_to(w, (len(rotations),) + w.shape).copy()
+    if gravity:
+        kind = _kind(robot)
+        for o, R in enumerate(rotations):
+            orientation = None if kind.startswith("point") else (math.atan2(R[1, 0], R[0, 0]) if kind == "planar" else R)
+            sets[o] += robot.wrench(force=None, moment=None, gravity=True, orientation=orientation)
+    return np.ascontiguousarray(sets)
+
+
+def _threads(threads) -> int:
+    if threads is None:
+        return os.cpu_count() or 1
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
+#: Positions per C++ call: large enough that starting threads costs nothing, small enough for a
+#: progress bar that moves.
+CHUNK = 1 << 16
+
+
+def workspace(
+    robot,
+    where,
+    orientations=None,
+    wrenches=None,
+    *,
+    gravity: bool = True,
+    closure: bool = False,
+    feasibility: bool = True,
+    method: str = "auto",
+    threads: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> WorkspaceResult:
+    """Wrench-feasibility (and optionally wrench-closure) of ``robot`` at every position of ``where``.
+
+    robot: a ``taut.Robot``. where: a ``Grid`` or positions, shape (k, 3) — (k, 2) or z = 0 for a
+    robot that moves in the x-y plane. orientations: None (the identity), a rotation matrix (3, 3)
+    or q of them (q, 3, 3) for a spatial robot; an angle or q angles (rad) for a planar one.
+    wrenches: the set the cables must supply at every orientation, shape (n,) or (s, n), in the
+    convention of ``solve`` (w = −(F; M), the external wrench with its sign turned); ``wrench_box``
+    gives a box's vertices; None is the zero wrench. gravity: add the weight of ``robot.mass`` at
+    each orientation. closure: compute the closure ratio too. feasibility: False skips the wrench
+    set (closure only; ``status`` is then NOT_RUN). method: the feasibility solver ("auto": the exact
+    method for the robot's redundancy). progress: called as progress(done, total) after each chunk.
+    """
+    kind = _kind(robot)
+    positions, grid = _positions(robot, where)
+    rotations = _rotations(robot, orientations)
+    w = _wrench_sets(robot, rotations, wrenches, gravity)
+    if not feasibility:
+        w = w[:, :0, :]
+    n, m = robot.n_dof, robot.n_cables
+    chosen = _method(method, n, m)
+    if closure and m != n + 2:
+        raise ValueError(
+            f"wrench-closure is implemented for two redundant cables (m = n + 2); {robot.name} has "
+            f"n = {n}, m = {m}"
+        )
+    threads = _threads(threads)
+    anchors = real_array("robot.anchors", robot.anchors, shape=(m, 3))
+    attachments = real_array("robot.attachments", robot.attachments, shape=(m, 3))
+    t_min = real_array("robot.t_min", np.broadcast_to(robot.t_min, (m,)))
+    t_max = real_array("robot.t_max", np.broadcast_to(robot.t_max, (m,)))
+    k = len(positions)
+    status = np.empty(k, dtype=np.int32)
+    ratio = np.empty(k) if closure else None
+    no_ratio = np.empty(0)
+    start = time.perf_counter()
+    for begin in range(0, k, CHUNK):
+        end = min(k, begin + CHUNK)
+        _core.workspace(_KINDS[kind], anchors, attachments, t_min, t_max, positions[begin:end], rotations, w,
+                        chosen, closure, threads, status[begin:end], ratio[begin:end] if closure else no_ratio)
+        if progress is not None:
+            progress(end, k)
+    elapsed = time.perf_counter() - start
+    return WorkspaceResult(positions, status, ratio, rotations, w, _core.method_name(chosen), elapsed, threads,
+                           grid, getattr(robot, "name", ""))
+
+
+def _boundary(inside: np.ndarray) -> np.ndarray:
+    """Grid points of ``inside`` with a grid neighbour outside it (or on the grid's edge)."""
+    padded = np.pad(inside, 1, constant_values=False)
+    core = tuple(slice(1, -1) for _ in inside.shape)
+    interior = inside.copy()
+    for axis in range(inside.ndim):
+        for shift in (-1, 1):
+            interior &= np.roll(padded, shift, axis=axis)[core]
+    return inside & ~interior
+
+
+def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -> Path:
+    """A PNG of the result: slices of a grid at evenly spaced z (or the plane of a 2-D grid),
+    coloured by margin where one was computed and by feasibility otherwise, beside a 3-D scatter of
+    the feasible set's boundary. ``robot`` adds its frame anchors to the scatter."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.colors import ListedColormap
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'taut[plot]'") from exc
+
+    grid = result.grid
+    feasible = result.feasible
+    closure = result.closure
+    quantity = result.margin
+    title = f"{result.robot_name or 'robot'}: wrench-feasible {100 * result.fraction:.1f} % of {len(result):,} positions"
+    if closure is not None:
+        title += f", wrench-closure {100 * result.closure_fraction:.1f} %"
+    # Categories when there is no margin: 0 neither, 1 closure only, 2 feasible.
+    categories = feasible.astype(int) * 2
+    if closure is not None:
+        categories = np.maximum(categories, closure.astype(int))
+    category_colours = ListedColormap(["#d9d9d9", "#9ecae1", "#08519c"])
+    category_names = ["infeasible", "closure only", "wrench-feasible"] if closure is not None else ["infeasible", "", "wrench-feasible"]
+
+    planar = grid is not None and grid.dimension <= 2
+    fig = plt.figure(figsize=(9.5, 7.5) if planar else (17, 8.5), layout="constrained")
+    fig.suptitle(title, fontsize=13)
+    image = None
+    if grid is not None:
+        shape = grid.shape + (1,) * (3 - len(grid.shape))
+        cats = categories.reshape(shape)
+        values = None if quantity is None else np.where(feasible, quantity, np.nan).reshape(shape)
+        nz = shape[2]
+        levels = [0] if nz == 1 else sorted(set(np.linspace(0, nz - 1, min(slices, nz)).round().astype(int)))
+        cols = 1 if planar else 3
+        rows = math.ceil(len(levels) / cols)
+        sub = fig.subfigures(1, 1 if planar else 2, width_ratios=None if planar else [1.35, 1])
+        slice_fig = sub if planar else sub[0]
+        axes = np.atleast_1d(slice_fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False)).ravel()
+        xs, ys = grid.axes[0], grid.axes[1]
+        extent = [xs[0] - grid.step[0] / 2, xs[-1] + grid.step[0] / 2, ys[0] - grid.step[1] / 2, ys[-1] + grid.step[1] / 2]
+        zs = grid.axes[2] if len(grid.axes) == 3 else np.zeros(1)
+        for ax, level in zip(axes, levels):
+            if values is None:
+                image = ax.imshow(cats[:, :, level].T, origin="lower", extent=extent, cmap=category_colours,
+                                  vmin=-0.5, vmax=2.5, interpolation="nearest")
+            else:
+                ax.imshow(np.ones_like(cats[:, :, level].T), origin="lower", extent=extent,
+                          cmap=ListedColormap(["#d9d9d9"]), interpolation="nearest")
+                image = ax.imshow(values[:, :, level].T, origin="lower", extent=extent, cmap="viridis",
+                                  vmin=np.nanmin(values) if np.isfinite(values).any() else 0,
+                                  vmax=np.nanmax(values) if np.isfinite(values).any() else 1, interpolation="nearest")
+            share = feasible.reshape(shape)[:, :, level].mean()
+            ax.set_title(("" if planar else f"z = {zs[level]:.3g} m · ") + f"{100 * share:.0f} % feasible", fontsize=11)
+            ax.set_aspect("equal")
+        for ax in axes[len(levels):]:
+            ax.set_visible(False)
+        for ax in axes[(rows - 1) * cols:]:
+            ax.set_xlabel("x [m]")
+        for ax in axes[::cols]:
+            ax.set_ylabel("y [m]")
+        if values is None:
+            bar = slice_fig.colorbar(image, ax=axes.tolist(), ticks=[0, 1, 2], shrink=0.8)
+            bar.ax.set_yticklabels(category_names)
+        else:
+            slice_fig.colorbar(image, ax=axes.tolist(), shrink=0.8, label="margin [N] (grey: infeasible)")
+        scatter_fig = None if planar else sub[1]
+    else:
+        scatter_fig = fig
+    if scatter_fig is not None:
+        ax = scatter_fig.add_subplot(projection="3d")
+        if grid is not None:
+            shown = _boundary(feasible.reshape(grid.shape)).ravel()
+            label = "boundary of the wrench-feasible set"
+        else:
+            shown = feasible
+            label = "wrench-feasible positions"
+        points = result.positions[shown]
+        colours = None if quantity is None else quantity[shown]
+        limit = 40_000
+        if len(points) > limit:
+            pick = np.random.default_rng(0).choice(len(points), limit, replace=False)
+            points = points[pick]
+            colours = None if colours is None else colours[pick]
+        if colours is None:
+            ax.scatter(points[:, 0], points[:, 1], points[:, 2], s=2, c=points[:, 2], cmap="viridis",
+                       depthshade=True, label=label)
+        else:
+            dots = ax.scatter(points[:, 0], points[:, 1], points[:, 2], s=2, c=colours, cmap="viridis", label=label)
+            scatter_fig.colorbar(dots, ax=ax, shrink=0.6, label="margin [N]")
+        if robot is not None:
+            anchors = np.asarray(robot.anchors)
+            ax.scatter(anchors[:, 0], anchors[:, 1], anchors[:, 2], s=40, c="k", marker="s", label="frame anchors")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_zlabel("z [m]")
+        ax.set_title(label + ("" if colours is not None else " (colour: z)"), fontsize=11)
+        ax.legend(loc="upper left", fontsize=9)
+        ax.set_box_aspect(np.ptp(np.vstack([result.positions] + ([np.asarray(robot.anchors)] if robot is not None else [])),
+                                 axis=0) + 1e-9)
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
