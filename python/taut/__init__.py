@@ -8,14 +8,22 @@
 """
 
 from ._core import __version__
+from .kinematics import euler_zyx, rotation_zyx
+from .robot import Robot, RobotFileError, model_path, shipped_models
 from .solver import BatchResult, Result, Status, methods, solve, solve_batch, status_message
 
 __all__ = [
     "__version__",
     "BatchResult",
     "Result",
+    "Robot",
+    "RobotFileError",
     "Status",
+    "euler_zyx",
     "methods",
+    "model_path",
+    "rotation_zyx",
+    "shipped_models",
     "solve",
     "solve_batch",
     "status_message",

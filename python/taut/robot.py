@@ -1,0 +1,754 @@
+"""Robot models: geometry, tension limits and mass of a cable-driven parallel robot.
+
+A ``Robot`` is read from a robot file (``Robot.load``) or a dict (``Robot.from_dict``), checked once,
+and never changes afterwards. It gives the structure matrix A(pose) and the wrench w the cables
+must supply, the two inputs of ``taut.solve(A, w, robot.t_min, robot.t_max)``.
+
+Kinds of robot
+--------------
+===========  =====  ======  =========================================================================
+kind         n DOF  coords  platform
+===========  =====  ======  =========================================================================
+``spatial``  6      3       rigid body in space: position (x, y, z), orientation a rotation matrix
+``planar``   3      2       rigid body moving in the x-y plane: position (x, y), a rotation angle
+                            θ about z (radians, counter-clockwise)
+``point2``   2      2       point mass in the x-y plane: position (x, y), no orientation
+``point3``   3      3       point mass in space: position (x, y, z), no orientation
+===========  =====  ======  =========================================================================
+
+"coords" is the number of coordinates of every point in the file (frame anchors, platform
+attachments, centre of mass, gravity) and of the platform position.
+
+Conventions (as in the rest of taut; the maths is written in ``include/taut/types.hpp``)
+-----------------------------------------------------------------------------------------
+- SI units: m, rad, N, N·m, kg.
+- ``frame_anchors[i]`` (b_i) is in the base frame; ``platform_attachments[i]`` (r_i^p) in the
+  platform frame, whose origin is the platform reference point p.
+- Column i of A is [u_i ; r_i × u_i] (spatial), [u_i ; (r_i × u_i)_z] (planar) or [u_i] (point),
+  with u_i the unit vector from the attachment to the anchor and r_i = R·r_i^p.
+- Orientation R = Rz(α)·Ry(β)·Rx(γ) (``taut.rotation_zyx``); a planar angle θ is Rz(θ).
+- w = −(F ; M), F and M the external force and moment on the platform about p, gravity included.
+- Gravity defaults to (0, 0, −9.81) m/s² for ``spatial`` and ``point3`` (z up) and to
+  (0, −9.81) m/s² for ``planar`` and ``point2``: the plane of motion is vertical, y up. A planar
+  robot lying on a table sets ``gravity: [0, 0]``.
+
+Robot file format
+-----------------
+YAML (``.yaml``, ``.yml``) or JSON (``.json``) holding one mapping with these keys::
+
+    name: my-robot                 # required, a non-empty string
+    description: what it is        # optional text; state the cable pairing and poses used
+    source: citation               # optional text: where the geometry comes from
+    kind: spatial                  # required: spatial, planar, point2 or point3
+    frame_anchors:                 # required: m points, one per cable, in cable order
+      - [0.0, 0.0, 1.0]
+      - ...
+    platform_attachments:          # m points in the platform frame, same order; required for
+      - [-0.15, -0.10, 0.05]       # spatial and planar; for point2 / point3 omit it or give
+      - ...                        # all zeros
+    tension_limits:                # required; N
+      min: 1.0                     # a scalar for every cable, or a list of m values
+      max: [540, 540, 540, 540, 540, 540, 540, 540]
+    mass: 2.5                      # optional, kg, > 0; without it gravity contributes nothing
+    center_of_mass: [0, 0, 0.01]   # optional, platform frame, m; default the reference point
+    gravity: [0, 0, -9.81]         # optional, m/s²; default see above
+
+Rules checked on load (a ``RobotFileError`` names the field and the value; loaded from a file, the
+message starts with the file name, e.g.
+``ouyang-shang-2016.yaml: tension_limits.min[3] = -1.0: limits must be non-negative``):
+
+- every required key is present and no other key appears (typo protection); a key given twice is
+  an error too;
+- numbers are real numbers (not text, not booleans) and finite; points have the kind's number of
+  coordinates; ``platform_attachments`` has as many points as ``frame_anchors``;
+- 1 ≤ m ≤ 16, and m ≥ n: fewer cables than DOF can never balance every wrench. m = n is accepted
+  (a suspended robot kept taut by gravity can work with it), but taut's solvers need m > n and
+  today exactly m = n + 2;
+- a point mass's attachments are all zero and its centre of mass is zero; a spatial robot's
+  attachments do not all lie on one line and a planar robot's are not all one point (the robot
+  could then never resist a moment about that line or point: at every pose rank A < n; such a
+  robot is a point mass);
+- no two cables are the same cable: the same frame anchor *and* the same platform attachment
+  (within 1e-12 m). Two cables may share a frame anchor (two cables leaving one pulley) or a
+  platform attachment (IPAnema 1 joins two cables at each of its four platform points): their
+  columns of A still differ;
+- tension limits are non-negative and t_min[i] ≤ t_max[i] for every cable;
+- ``mass`` > 0.
+
+YAML note: plain YAML 1.1 (PyYAML) reads ``1e3`` or ``2.5e-2`` as text; robot files accept these
+as numbers, as YAML 1.2 and JSON do.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import numbers
+import os
+import pathlib
+import re
+from collections.abc import Mapping
+from importlib import resources
+
+import numpy as np
+import yaml
+
+from . import _core
+from ._checks import limits, real_array, real_scalar
+from .kinematics import check_rotation
+
+__all__ = ["Robot", "RobotFileError", "KINDS", "model_path", "shipped_models"]
+
+#: kind → (n DOF, coordinates per point)
+KINDS = {"spatial": (6, 3), "planar": (3, 2), "point2": (2, 2), "point3": (3, 3)}
+
+_CORE_KIND = {
+    "spatial": _core.PlatformKind.SPATIAL,
+    "planar": _core.PlatformKind.PLANAR,
+    "point2": _core.PlatformKind.POINT_2D,
+    "point3": _core.PlatformKind.POINT_3D,
+}
+
+_GRAVITY = {"spatial": (0.0, 0.0, -9.81), "point3": (0.0, 0.0, -9.81), "planar": (0.0, -9.81), "point2": (0.0, -9.81)}
+
+_REQUIRED = ("name", "kind", "frame_anchors", "tension_limits")
+# every key of a robot file, in the order to_dict writes them
+_KEYS = (
+    "name", "description", "source", "kind", "frame_anchors", "platform_attachments", "tension_limits",
+    "mass", "center_of_mass", "gravity",
+)
+_LIMIT_KEYS = ("min", "max")
+
+# Two points closer than this (m) are the same point.
+_SAME_POINT = 1e-12
+
+
+class RobotFileError(ValueError):
+    """A robot file or dict that is not a valid robot. The message names the field and the value,
+    and starts with the file name when the robot was loaded from a file."""
+
+
+def _fail(message: str):
+    raise RobotFileError(message)
+
+
+def _show(value) -> str:
+    """A short rendering of a value for an error message."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _suggest(word, choices) -> str:
+    if not isinstance(word, str):
+        return ""
+    close = difflib.get_close_matches(word, choices, n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _is_real(x) -> bool:
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+
+
+def _number(label: str, x) -> None:
+    """Fails unless x is a real number (finiteness is checked later, by real_array / real_scalar)."""
+    if _is_real(x):
+        return
+    if isinstance(x, str):
+        try:
+            float(x)
+        except ValueError:
+            _fail(f"{label} = {x!r}: not a number")
+        _fail(f"{label} = {x!r}: a number written as text; write it without quotes")
+    if x is None:
+        _fail(f"{label} is empty (null): a number is needed")
+    _fail(f"{label} = {_show(x)}: not a number")
+
+
+def _as_list(value):
+    return value.tolist() if isinstance(value, np.ndarray) else value
+
+
+def _points(field: str, value, kind: str) -> np.ndarray:
+    """A list of points with the kind's number of coordinates, as an (m, dim) float64 array."""
+    dim = KINDS[kind][1]
+    value = _as_list(value)
+    if not isinstance(value, (list, tuple)):
+        _fail(f"{field} = {_show(value)}: must be a list of points, each a list of {dim} numbers")
+    if len(value) == 0:
+        _fail(f"{field} is an empty list: a robot needs at least one cable")
+    for i, point in enumerate(value):
+        if not isinstance(point, (list, tuple)) or len(point) != dim:
+            _fail(
+                f"{field}[{i}] = {_show(point)}: a point of a {kind!r} robot is a list of {dim} coordinates "
+                f"({', '.join('xyz'[:dim])})"
+            )
+        for j, x in enumerate(point):
+            _number(f"{field}[{i}, {j}]", x)
+    try:
+        return real_array(field, value, shape=(None, dim))
+    except (TypeError, ValueError) as exc:
+        _fail(str(exc))
+
+
+def _vector(field: str, value, kind: str) -> np.ndarray:
+    dim = KINDS[kind][1]
+    value = _as_list(value)
+    if not isinstance(value, (list, tuple)) or len(value) != dim:
+        _fail(f"{field} = {_show(value)}: must be a list of {dim} numbers ({', '.join('xyz'[:dim])}) for a {kind!r} robot")
+    for j, x in enumerate(value):
+        _number(f"{field}[{j}]", x)
+    try:
+        return real_array(field, value, shape=(dim,))
+    except (TypeError, ValueError) as exc:
+        _fail(str(exc))
+
+
+def _scalar(field: str, value) -> float:
+    _number(field, value)
+    try:
+        return real_scalar(field, value)
+    except (TypeError, ValueError) as exc:
+        _fail(str(exc))
+
+
+def _limit(field: str, value, m: int):
+    """One tension limit: a scalar, or a list of m values; finite and non-negative."""
+    value = _as_list(value)
+    if isinstance(value, (list, tuple)):
+        if len(value) != m:
+            _fail(f"{field} = {_show(value)}: has {len(value)} values for {m} cables (give one per cable, or one scalar)")
+        for i, x in enumerate(value):
+            _number(f"{field}[{i}]", x)
+        try:
+            arr = real_array(field, value, shape=(m,))
+        except (TypeError, ValueError) as exc:
+            _fail(str(exc))
+        negative = np.flatnonzero(arr < 0)
+        if negative.size:
+            i = int(negative[0])
+            _fail(f"{field}[{i}] = {float(arr[i])!r}: limits must be non-negative")
+        return arr
+    x = _scalar(field, value)
+    if x < 0:
+        _fail(f"{field} = {x!r}: limits must be non-negative")
+    return x
+
+
+def _validate(d) -> dict:
+    """Checks a robot dict; returns its fields as Python / numpy values. Raises RobotFileError."""
+    if not isinstance(d, Mapping):
+        _fail(f"a robot is a mapping of keys ({', '.join(_REQUIRED)}, ...), got {type(d).__name__}: {_show(d)}")
+    for key in d:
+        if key not in _KEYS:
+            _fail(f"unknown key {key!r}{_suggest(key, _KEYS)}; the keys of a robot are: {', '.join(_KEYS)}")
+    for key in _REQUIRED:
+        if key not in d:
+            _fail(f"missing key {key!r}: a robot needs {', '.join(_REQUIRED)}")
+
+    out = {}
+    for key in ("name", "description", "source"):
+        value = d.get(key, "")
+        if not isinstance(value, str):
+            _fail(f"{key} = {_show(value)}: must be a string")
+        out[key] = value
+    if not out["name"].strip():
+        _fail("name is empty: give the robot a name")
+
+    kind = d["kind"]
+    if not isinstance(kind, str) or kind not in KINDS:
+        _fail(f"kind = {_show(kind)}: unknown kind{_suggest(kind, KINDS)}; the kinds are: {', '.join(KINDS)}")
+    out["kind"] = kind
+    n, dim = KINDS[kind]
+
+    anchors = _points("frame_anchors", d["frame_anchors"], kind)
+    m = anchors.shape[0]
+    if m > _core.MAX_CABLES:
+        _fail(f"frame_anchors has {m} cables: taut handles at most {_core.MAX_CABLES}")
+    if m < n:
+        _fail(
+            f"frame_anchors has {m} cables: a {kind!r} robot has {n} DOF and needs at least {n} cables "
+            f"(taut's solvers need more than {n}; today exactly {n + 2})"
+        )
+
+    point_mass = kind in ("point2", "point3")
+    if d.get("platform_attachments") is None and "platform_attachments" in d and not point_mass:
+        _fail(f"platform_attachments is empty (null): a {kind!r} robot needs one attachment point per cable")
+    if "platform_attachments" in d and d["platform_attachments"] is not None:
+        attachments = _points("platform_attachments", d["platform_attachments"], kind)
+        if attachments.shape[0] != m:
+            _fail(
+                f"platform_attachments has {attachments.shape[0]} points but frame_anchors has {m}: "
+                f"give one attachment per cable, in the same order"
+            )
+    elif point_mass:
+        attachments = np.zeros((m, dim))
+    else:
+        _fail(f"missing key 'platform_attachments': a {kind!r} robot needs one attachment point per cable")
+
+    if point_mass:
+        nonzero = np.flatnonzero(np.any(attachments != 0.0, axis=1))
+        if nonzero.size:
+            i = int(nonzero[0])
+            _fail(
+                f"platform_attachments[{i}] = {_show(attachments[i])}: a point mass ({kind!r}) has every cable "
+                f"at its one point, so attachments must be zero (or omit platform_attachments)"
+            )
+    else:
+        spread = np.linalg.svd(attachments - attachments[0], compute_uv=False) if m > 1 else np.zeros(1)
+        rank = int(np.sum(spread > _SAME_POINT))
+        if kind == "spatial" and rank <= 1:
+            _fail(
+                "platform_attachments are all on one line: the cables can never resist a moment about it "
+                "(rank A < 6 at every pose); a platform reduced to a point is kind 'point3'"
+            )
+        if kind == "planar" and rank == 0:
+            _fail(
+                "platform_attachments are all one point: the cables can never resist a moment about it "
+                "(rank A < 3 at every pose); a platform reduced to a point is kind 'point2'"
+            )
+
+    for i in range(m):
+        for j in range(i + 1, m):
+            if (np.abs(anchors[i] - anchors[j]).max() <= _SAME_POINT
+                    and np.abs(attachments[i] - attachments[j]).max() <= _SAME_POINT):
+                _fail(
+                    f"cables {i} and {j} are the same cable: frame_anchors[{i}] = frame_anchors[{j}] = "
+                    f"{_show(anchors[i])} and platform_attachments[{i}] = platform_attachments[{j}] = "
+                    f"{_show(attachments[i])}"
+                )
+    out["frame_anchors"] = anchors
+    out["platform_attachments"] = attachments
+
+    tl = d["tension_limits"]
+    if not isinstance(tl, Mapping):
+        _fail(f"tension_limits = {_show(tl)}: must be a mapping with keys 'min' and 'max'")
+    for key in tl:
+        if key not in _LIMIT_KEYS:
+            _fail(f"unknown key 'tension_limits.{key}'{_suggest(key, _LIMIT_KEYS)}: tension_limits has keys min and max")
+    for key in _LIMIT_KEYS:
+        if key not in tl:
+            _fail(f"missing key 'tension_limits.{key}': tension_limits needs min and max")
+    lo = _limit("tension_limits.min", tl["min"], m)
+    hi = _limit("tension_limits.max", tl["max"], m)
+    try:
+        out["t_min"], out["t_max"] = limits(lo, hi, m)
+    except ValueError as exc:
+        _fail(f"tension_limits: {exc} (min must not exceed max)")
+
+    mass = d.get("mass")
+    if mass is not None:
+        mass = _scalar("mass", mass)
+        if not mass > 0:
+            _fail(f"mass = {mass!r}: must be positive (omit mass for a robot without one)")
+    out["mass"] = mass
+
+    com = d.get("center_of_mass")
+    com = np.zeros(dim) if com is None else _vector("center_of_mass", com, kind)
+    if point_mass and np.any(com != 0.0):
+        _fail(f"center_of_mass = {_show(com)}: a point mass ({kind!r}) has its mass at its one point; it must be zero")
+    out["center_of_mass"] = com
+
+    gravity = d.get("gravity")
+    out["gravity"] = np.array(_GRAVITY[kind]) if gravity is None else _vector("gravity", gravity, kind)
+    return out
+
+
+# --- file reading ----------------------------------------------------------------------------------
+
+class _RobotYamlLoader(yaml.SafeLoader):
+    """SafeLoader that rejects a key given twice and reads 1e3 / 2.5e-2 as numbers (YAML 1.2)."""
+
+
+def _construct_mapping(loader, node, deep=False):
+    loader.flatten_mapping(node)
+    seen = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        try:
+            duplicate = key in seen
+            seen.add(key)
+        except TypeError:  # unhashable key: SafeLoader reports it
+            break
+        if duplicate:
+            raise yaml.constructor.ConstructorError(
+                "while reading a mapping", node.start_mark, f"key {key!r} is given twice", key_node.start_mark
+            )
+    return loader.construct_mapping(node, deep)
+
+
+_RobotYamlLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_RobotYamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _json_object(pairs):
+    out = {}
+    for key, value in pairs:
+        if key in out:
+            raise ValueError(f"key {key!r} is given twice")
+        out[key] = value
+    return out
+
+
+def _read(path: pathlib.Path):
+    suffix = path.suffix.lower()
+    if suffix not in (".yaml", ".yml", ".json"):
+        raise RobotFileError(f"{path.name}: unknown file type {path.suffix!r}: a robot file ends in .yaml, .yml or .json")
+    text = path.read_text(encoding="utf-8")
+    try:
+        if suffix == ".json":
+            return json.loads(text, object_pairs_hook=_json_object)
+        return yaml.load(text, Loader=_RobotYamlLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = " ".join(str(exc.problem or exc.context or "").split())
+        raise RobotFileError(f"{path.name}: not valid YAML{where}: {problem}") from None
+    except (yaml.YAMLError, ValueError) as exc:
+        kind = "JSON" if suffix == ".json" else "YAML"
+        raise RobotFileError(f"{path.name}: not valid {kind}: {' '.join(str(exc).split())}") from None
+
+
+# --- the robot -------------------------------------------------------------------------------------
+
+class Robot:
+    """A cable-driven parallel robot; immutable. Make one with ``Robot.load`` or ``Robot.from_dict``.
+
+    Sizes: n = ``n_dof``, m = ``n_cables``, dim = ``dim`` (3 for spatial / point3, 2 for planar /
+    point2). Arrays returned by the properties are fresh copies.
+    """
+
+    __slots__ = ("_f", "_m", "_anchors3", "_attachments3")
+
+    def __init__(self, d: Mapping):
+        """The robot described by ``d`` (the file format as a dict; see the module docstring)."""
+        fields = _validate(d)
+        for key in ("frame_anchors", "platform_attachments", "t_min", "t_max", "center_of_mass", "gravity"):
+            fields[key] = np.array(fields[key], dtype=np.float64)
+            fields[key].flags.writeable = False
+        m, dim = fields["frame_anchors"].shape
+        pad = np.zeros((m, 3))
+        anchors3, attachments3 = pad.copy(), pad.copy()
+        anchors3[:, :dim] = fields["frame_anchors"]
+        attachments3[:, :dim] = fields["platform_attachments"]
+        anchors3.flags.writeable = attachments3.flags.writeable = False
+        object.__setattr__(self, "_f", fields)
+        object.__setattr__(self, "_m", m)
+        object.__setattr__(self, "_anchors3", anchors3)
+        object.__setattr__(self, "_attachments3", attachments3)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a Robot is immutable: cannot set {name!r}; make a new one with Robot.from_dict")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"a Robot is immutable: cannot delete {name!r}")
+
+    def __reduce__(self):
+        return (Robot.from_dict, (self.to_dict(),))
+
+    def __eq__(self, other):
+        return isinstance(other, Robot) and self.to_dict() == other.to_dict()
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        return f"Robot(name={self.name!r}, kind={self.kind!r}, n_dof={self.n_dof}, n_cables={self.n_cables})"
+
+    # --- construction ------------------------------------------------------------------------------
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> "Robot":
+        """The robot described by ``d``, a dict in the robot-file format. Raises RobotFileError."""
+        return cls(d)
+
+    @classmethod
+    def load(cls, path) -> "Robot":
+        """The robot in a YAML (``.yaml``, ``.yml``) or JSON (``.json``) robot file.
+
+        Raises RobotFileError (a ValueError) whose message starts with the file name for a file
+        that is not a valid robot, ``OSError`` (e.g. FileNotFoundError) when it cannot be read.
+        """
+        path = pathlib.Path(os.fspath(path))
+        d = _read(path)
+        try:
+            return cls(d)
+        except RobotFileError as exc:
+            raise RobotFileError(f"{path.name}: {exc}") from None
+
+    def to_dict(self) -> dict:
+        """The robot in the robot-file format, as plain Python values (lists and floats);
+        ``Robot.from_dict(robot.to_dict()) == robot``, and the dict can be written as JSON or YAML."""
+        f = self._f
+
+        def limit(arr):
+            return float(arr[0]) if np.all(arr == arr[0]) else arr.tolist()
+
+        d = {
+            "name": f["name"],
+            "description": f["description"],
+            "source": f["source"],
+            "kind": f["kind"],
+            "frame_anchors": f["frame_anchors"].tolist(),
+            "platform_attachments": f["platform_attachments"].tolist(),
+            "tension_limits": {"min": limit(f["t_min"]), "max": limit(f["t_max"])},
+        }
+        if f["mass"] is not None:
+            d["mass"] = f["mass"]
+        d["center_of_mass"] = f["center_of_mass"].tolist()
+        d["gravity"] = f["gravity"].tolist()
+        return d
+
+    # --- properties --------------------------------------------------------------------------------
+
+    @property
+    def name(self) -> str:
+        return self._f["name"]
+
+    @property
+    def description(self) -> str:
+        return self._f["description"]
+
+    @property
+    def source(self) -> str:
+        """Where the geometry comes from (a citation)."""
+        return self._f["source"]
+
+    @property
+    def kind(self) -> str:
+        """'spatial' (n = 6), 'planar' (n = 3), 'point2' (n = 2) or 'point3' (n = 3)."""
+        return self._f["kind"]
+
+    @property
+    def n_dof(self) -> int:
+        """n, the platform's degrees of freedom: the rows of A and the length of w."""
+        return KINDS[self.kind][0]
+
+    @property
+    def n_cables(self) -> int:
+        """m, the number of cables: the columns of A and the length of the tensions."""
+        return self._m
+
+    @property
+    def dim(self) -> int:
+        """Coordinates per point: 3 for spatial / point3, 2 for planar / point2."""
+        return KINDS[self.kind][1]
+
+    @property
+    def anchors(self) -> np.ndarray:
+        """(m, dim) frame anchors b_i in the base frame [m]."""
+        return self._f["frame_anchors"].copy()
+
+    @property
+    def attachments(self) -> np.ndarray:
+        """(m, dim) platform attachments r_i^p in the platform frame [m]; zeros for a point mass."""
+        return self._f["platform_attachments"].copy()
+
+    @property
+    def t_min(self) -> np.ndarray:
+        """(m,) lower tension limits [N]."""
+        return self._f["t_min"].copy()
+
+    @property
+    def t_max(self) -> np.ndarray:
+        """(m,) upper tension limits [N]."""
+        return self._f["t_max"].copy()
+
+    @property
+    def mass(self) -> float | None:
+        """Platform mass [kg], or None when the file gives none (gravity then contributes nothing)."""
+        return self._f["mass"]
+
+    @property
+    def center_of_mass(self) -> np.ndarray:
+        """(dim,) centre of mass in the platform frame [m]; zeros unless the file gives one."""
+        return self._f["center_of_mass"].copy()
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """(dim,) gravitational acceleration in the base frame [m/s²]; default (0, 0, −9.81) for
+        spatial / point3 and (0, −9.81) for planar / point2 (a vertical plane, y up)."""
+        return self._f["gravity"].copy()
+
+    # --- poses -------------------------------------------------------------------------------------
+
+    def _rotation(self, orientation, name: str = "orientation") -> np.ndarray:
+        """One orientation as a (3, 3) rotation matrix (identity for None)."""
+        kind = self.kind
+        if kind == "spatial":
+            if orientation is None:
+                return np.eye(3)
+            R = check_rotation(orientation, name)
+            if R.ndim != 2:
+                raise ValueError(f"{name} must be one (3, 3) rotation matrix, got shape {R.shape}")
+            return R
+        if kind == "planar":
+            return np.eye(3) if orientation is None else _rz(np.array([real_scalar(name, orientation)]))[0]
+        if orientation is not None:
+            raise ValueError(f"{name} must be None for a point mass ({kind!r}): it has no orientation, got {_show(orientation)}")
+        return np.eye(3)
+
+    def _rotations(self, orientations, k: int) -> np.ndarray:
+        """k orientations as a (k, 3, 3) C-contiguous array."""
+        kind = self.kind
+        if orientations is None:
+            return np.ascontiguousarray(np.broadcast_to(np.eye(3), (k, 3, 3)))
+        if kind == "spatial":
+            R = check_rotation(orientations, "orientations")
+            if R.ndim == 2:
+                return np.ascontiguousarray(np.broadcast_to(R, (k, 3, 3)))
+            if R.shape[0] != k:
+                raise ValueError(f"orientations has {R.shape[0]} rotation matrices for {k} positions")
+            return R
+        if kind == "planar":
+            if np.ndim(orientations) == 0:
+                return np.ascontiguousarray(np.broadcast_to(self._rotation(orientations, "orientations"), (k, 3, 3)))
+            angles = real_array("orientations", orientations, ndim=1)
+            if angles.shape[0] != k:
+                raise ValueError(f"orientations has {angles.shape[0]} angles for {k} positions")
+            return _rz(angles)
+        raise ValueError(f"orientations must be None for a point mass ({kind!r}): it has no orientation")
+
+    def _positions(self, positions, name: str) -> np.ndarray:
+        dim = self.dim
+        p = real_array(name, positions)
+        if p.ndim != 2 or p.shape[1] != dim:
+            raise ValueError(
+                f"{name} must have shape (k, {dim}): k positions of a {self.kind!r} robot, got shape {p.shape}"
+            )
+        if dim == 3:
+            return p
+        out = np.zeros((p.shape[0], 3))
+        out[:, :dim] = p
+        return out
+
+    def _fill(self, positions3: np.ndarray, rotations: np.ndarray, single: bool) -> np.ndarray:
+        k = positions3.shape[0]
+        out = np.empty((k, self.n_dof, self.n_cables))
+        if k == 0:
+            return out
+        bad = _core.structure_matrices(
+            _CORE_KIND[self.kind], self._anchors3, self._attachments3, positions3, rotations, out
+        )
+        if bad is not None:
+            s, i = int(bad[0]), int(bad[1])
+            where = f"position {_show(positions3[s, : self.dim])}"
+            if not single:
+                where = f"pose {s} ({where})"
+            raise ValueError(
+                f"cable {i} has zero length at {where}: the platform attachment coincides with the frame anchor"
+            )
+        return out
+
+    def structure_matrix(self, position, orientation=None) -> np.ndarray:
+        """A (n, m), the structure matrix at one pose (paper eq. 2); A·T = w.
+
+        position: (dim,) platform reference point in the base frame [m].
+        orientation: spatial — a (3, 3) rotation matrix (see ``taut.rotation_zyx``), None for the
+        identity; planar — the angle θ about z [rad], None for 0; point masses — must be None.
+        Raises ValueError when a cable has zero length at this pose.
+        """
+        p = real_array("position", position)
+        if p.shape != (self.dim,):
+            raise ValueError(f"position must have shape ({self.dim},) for a {self.kind!r} robot, got shape {p.shape}")
+        R = self._rotation(orientation)
+        return self._fill(self._positions(p.reshape(1, -1), "position"), np.ascontiguousarray(R[np.newaxis]), True)[0]
+
+    def structure_matrices(self, positions, orientations=None) -> np.ndarray:
+        """A for k poses at once, (k, n, m), computed in one C++ call.
+
+        positions: (k, dim). orientations: spatial — (k, 3, 3), one (3, 3) for every pose, or None
+        (identity); planar — (k,) angles [rad], one scalar angle, or None (0); point masses — None.
+        Raises ValueError naming the pose and cable when a cable has zero length.
+        """
+        p3 = self._positions(positions, "positions")
+        return self._fill(p3, self._rotations(orientations, p3.shape[0]), False)
+
+    def wrench(self, force=None, moment=None, gravity: bool = True, orientation=None) -> np.ndarray:
+        """w = −(F_total ; M_total), (n,): the wrench the cables must supply (paper eq. 1).
+
+        F_total = F + mass·g and M_total = M + (R·c) × (mass·g), with c the centre of mass in the
+        platform frame and g the robot's ``gravity``; the gravity terms are there when ``gravity``
+        is True and the robot has a mass (without a mass, gravity contributes nothing). M is about
+        the platform reference point.
+
+        force: (dim,) external force on the platform [N], None for zero.
+        moment: spatial — (3,) [N·m]; planar — the scalar moment about z; point masses — must be
+        None. None is zero.
+        orientation: as in ``structure_matrix``; needed only for the moment of gravity when the
+        centre of mass is off the reference point (an error if it is needed and missing).
+        Returns (n,): [−F] (point masses), [−F; −M_z] (planar) or [−F; −M] (spatial).
+        """
+        kind, dim = self.kind, self.dim
+        F = np.zeros(dim) if force is None else real_array("force", force, shape=(dim,))
+        if kind == "spatial":
+            M = np.zeros(3) if moment is None else real_array("moment", moment, shape=(3,))
+        elif kind == "planar":
+            if moment is not None and np.ndim(moment) != 0:
+                raise ValueError(f"moment must be a scalar (the moment about z) for a planar robot, got {_show(moment)}")
+            M = np.zeros(1) if moment is None else np.array([real_scalar("moment", moment)])
+        else:
+            if moment is not None:
+                raise ValueError(f"moment must be None for a point mass ({kind!r}): it takes no moment, got {_show(moment)}")
+            M = np.zeros(0)
+        if not isinstance(gravity, (bool, np.bool_)):
+            raise TypeError(f"gravity must be True or False, got {gravity!r}")
+        R = self._rotation(orientation)
+        f = self._f
+        if gravity and f["mass"] is not None:
+            weight = f["mass"] * f["gravity"]
+            F = F + weight
+            com = f["center_of_mass"]
+            if M.size and np.any(com != 0.0):
+                if orientation is None:
+                    raise ValueError(
+                        f"orientation is needed: the centre of mass {_show(com)} is off the platform reference point, "
+                        f"so the moment of gravity depends on the orientation (pass orientation, or gravity=False)"
+                    )
+                c3 = R @ np.pad(com, (0, 3 - dim))
+                tau = np.cross(c3, np.pad(weight, (0, 3 - dim)))
+                M = M + (tau if kind == "spatial" else tau[2:])
+        w = -np.concatenate([F, M])
+        w += 0.0  # −0.0 → 0.0
+        return w
+
+
+def _rz(angles: np.ndarray) -> np.ndarray:
+    """(k, 3, 3) rotations about z by the given angles: Rz(θ) = rotation_zyx(θ, 0, 0)."""
+    c, s = np.cos(angles), np.sin(angles)
+    out = np.zeros((angles.shape[0], 3, 3))
+    out[:, 0, 0] = c
+    out[:, 0, 1] = -s
+    out[:, 1, 0] = s
+    out[:, 1, 1] = c
+    out[:, 2, 2] = 1.0
+    return out
+
+
+# --- shipped models --------------------------------------------------------------------------------
+
+def _models_dir():
+    return resources.files("taut").joinpath("models")
+
+
+def shipped_models() -> list[str]:
+    """Names of the robot models shipped with taut (use with ``model_path``), sorted."""
+    folder = _models_dir()
+    if not folder.is_dir():
+        return []
+    return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def model_path(name: str) -> pathlib.Path:
+    """The path of a shipped robot model, e.g. ``model_path("ouyang-shang-2016")``; load it with
+    ``Robot.load``. Raises ValueError listing the shipped models for an unknown name."""
+    available = shipped_models()
+    if not isinstance(name, str) or name not in available:
+        raise ValueError(
+            f"unknown model {name!r}{_suggest(name, available)}; shipped models: {', '.join(available) or '(none)'}"
+        )
+    return pathlib.Path(os.fspath(_models_dir().joinpath(name + ".yaml")))
