@@ -28,6 +28,8 @@ __all__ = ["rotation_zyx", "euler_zyx", "check_rotation", "ROTATION_TOLERANCE"]
 #: Largest accepted deviation of a user's rotation matrix from a rotation: max |RᵀR − I| and |det R − 1|.
 ROTATION_TOLERANCE = 1e-9
 
+_EYE = np.eye(3)
+
 # Below this, cos β is taken as zero (gimbal lock) by ``euler_zyx``.
 _GIMBAL_LOCK = 1e-12
 
@@ -63,27 +65,46 @@ def check_rotation(R, name: str = "orientation") -> np.ndarray:
         stack, single = arr, False
     else:
         raise ValueError(f"{name} must be a (3, 3) rotation matrix or a (k, 3, 3) stack of them, got shape {arr.shape}")
-    if stack.shape[0] == 0:
+    if single:
+        # plain floats: for one 3×3 matrix this is several times faster than numpy's small-array calls
+        (a, b, c), (d, e, f), (g, h, i) = arr.tolist()
+        off = max(
+            abs(a * a + d * d + g * g - 1.0), abs(b * b + e * e + h * h - 1.0), abs(c * c + f * f + i * i - 1.0),
+            abs(a * b + d * e + g * h), abs(a * c + d * f + g * i), abs(b * c + e * f + h * i),
+        )
+        det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+        if off <= ROTATION_TOLERANCE and abs(det - 1.0) <= ROTATION_TOLERANCE:
+            return arr
+        off, det = np.array([off]), np.array([det])
+    elif stack.shape[0] == 0:
         return arr
-    gram = np.einsum("kji,kjl->kil", stack, stack) - np.eye(3)
-    off = np.abs(gram).max(axis=(1, 2))
-    det = np.linalg.det(stack)
+    else:
+        gram = np.matmul(stack.transpose(0, 2, 1), stack)
+        gram -= _EYE
+        off = np.abs(gram).max(axis=(1, 2))
+        # det R = R[:, 0] · (R[:, 1] × R[:, 2]), written out (np.linalg.det costs more than the rest)
+        c0, c1, c2 = stack[:, :, 0], stack[:, :, 1], stack[:, :, 2]
+        det = (
+            c0[:, 0] * (c1[:, 1] * c2[:, 2] - c1[:, 2] * c2[:, 1])
+            + c0[:, 1] * (c1[:, 2] * c2[:, 0] - c1[:, 0] * c2[:, 2])
+            + c0[:, 2] * (c1[:, 0] * c2[:, 1] - c1[:, 1] * c2[:, 0])
+        )
     bad_ortho = off > ROTATION_TOLERANCE
     bad_det = np.abs(det - 1.0) > ROTATION_TOLERANCE
-    bad = np.flatnonzero(bad_ortho | bad_det)
-    if bad.size:
-        i = int(bad[0])
-        label = name if single else f"{name}[{i}]"
-        if bad_ortho[i]:
-            raise ValueError(
-                f"{label} is not a rotation matrix: it is not orthonormal, max |RᵀR − I| = {off[i]:.3g} "
-                f"(tolerance {ROTATION_TOLERANCE:g}); matrix {np.array2string(stack[i], separator=', ')}"
-            )
+    if not (bad_ortho.any() or bad_det.any()):
+        return arr
+    i = int(np.flatnonzero(bad_ortho | bad_det)[0])
+    label = name if single else f"{name}[{i}]"
+    matrix = np.array2string(stack[i], separator=", ")
+    if bad_ortho[i]:
         raise ValueError(
-            f"{label} is not a rotation matrix: its determinant is {det[i]:.12g}, not +1 "
-            f"(an orthonormal matrix with det −1 is a reflection); matrix {np.array2string(stack[i], separator=', ')}"
+            f"{label} is not a rotation matrix: it is not orthonormal, max |RᵀR − I| = {off[i]:.3g} "
+            f"(tolerance {ROTATION_TOLERANCE:g}); matrix {matrix}"
         )
-    return arr
+    raise ValueError(
+        f"{label} is not a rotation matrix: its determinant is {det[i]:.12g}, not +1 "
+        f"(an orthonormal matrix with det −1 is a reflection); matrix {matrix}"
+    )
 
 
 def euler_zyx(R) -> tuple[float, float, float]:

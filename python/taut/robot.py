@@ -179,6 +179,7 @@ def _points(field: str, value, kind: str) -> np.ndarray:
     if len(value) == 0:
         _fail(f"{field} is an empty list: a robot needs at least one cable")
     for i, point in enumerate(value):
+        point = _as_list(point)
         if not isinstance(point, (list, tuple)) or len(point) != dim:
             _fail(
                 f"{field}[{i}] = {_show(point)}: a point of a {kind!r} robot is a list of {dim} coordinates "
@@ -264,11 +265,12 @@ def _validate(d) -> dict:
 
     anchors = _points("frame_anchors", d["frame_anchors"], kind)
     m = anchors.shape[0]
+    cables = f"{m} cable" + ("" if m == 1 else "s")
     if m > _core.MAX_CABLES:
-        _fail(f"frame_anchors has {m} cables: taut handles at most {_core.MAX_CABLES}")
+        _fail(f"frame_anchors has {cables}: taut handles at most {_core.MAX_CABLES}")
     if m < n:
         _fail(
-            f"frame_anchors has {m} cables: a {kind!r} robot has {n} DOF and needs at least {n} cables "
+            f"frame_anchors has {cables}: a {kind!r} robot has {n} DOF and needs at least {n} cables "
             f"(taut's solvers need more than {n}; today exactly {n + 2})"
         )
 
@@ -335,7 +337,7 @@ def _validate(d) -> dict:
     try:
         out["t_min"], out["t_max"] = limits(lo, hi, m)
     except ValueError as exc:
-        _fail(f"tension_limits: {exc} (min must not exceed max)")
+        _fail(f"tension_limits: {exc} (tension_limits.min must not exceed tension_limits.max)")
 
     mass = d.get("mass")
     if mass is not None:
@@ -587,6 +589,8 @@ class Robot:
                 raise ValueError(f"{name} must be one (3, 3) rotation matrix, got shape {R.shape}")
             return R
         if kind == "planar":
+            if isinstance(orientation, np.ndarray) and orientation.ndim == 0:
+                orientation = orientation.item()
             return np.eye(3) if orientation is None else _rz(np.array([real_scalar(name, orientation)]))[0]
         if orientation is not None:
             raise ValueError(f"{name} must be None for a point mass ({kind!r}): it has no orientation, got {_show(orientation)}")
@@ -688,6 +692,8 @@ class Robot:
         if kind == "spatial":
             M = np.zeros(3) if moment is None else real_array("moment", moment, shape=(3,))
         elif kind == "planar":
+            if isinstance(moment, np.ndarray) and moment.ndim == 0:
+                moment = moment.item()
             if moment is not None and np.ndim(moment) != 0:
                 raise ValueError(f"moment must be a scalar (the moment about z) for a planar robot, got {_show(moment)}")
             M = np.zeros(1) if moment is None else np.array([real_scalar("moment", moment)])

@@ -58,6 +58,7 @@ def test_shipped_model_loads(name):
     path = taut.model_path(name)
     assert path.name == name + ".yaml" and path.is_file()
     robot = Robot.load(path)
+    assert Robot.load(str(path)) == robot
     assert robot.name == name
     assert robot.description.strip() and robot.source.strip()
     assert robot.kind in taut.robot.KINDS
@@ -385,7 +386,7 @@ ERRORS = [
     ("mass-inf", valid_spatial, _set(("mass",), math.inf), ["mass is inf"]),
     ("too-few-cables", valid_spatial, _cables(5), ["frame_anchors has 5 cables", "6 DOF", "at least 6"]),
     ("too-few-cables-point2", valid_point2, lambda d: d["frame_anchors"].pop() and d["frame_anchors"].pop() and d["frame_anchors"].pop(),
-     ["frame_anchors has 1 cables", "'point2' robot has 2 DOF"]),
+     ["frame_anchors has 1 cable:", "'point2' robot has 2 DOF"]),
     ("too-many-cables", valid_spatial, _cables(17), ["frame_anchors has 17 cables", "at most 16"]),
     ("point-mass-attachment", valid_point2, _set(("platform_attachments",), [[0, 0], [0.1, 0], [0, 0], [0, 0]]),
      ["platform_attachments[1] = [0.1, 0.0]", "point mass", "must be zero"]),
