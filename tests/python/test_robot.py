@@ -376,7 +376,7 @@ ERRORS = [
     ("limit-nan", valid_spatial, _set(("tension_limits", "min"), math.nan), ["tension_limits.min is nan"]),
     ("limit-list-length", valid_spatial, _set(("tension_limits", "max"), [540.0] * 7), ["tension_limits.max", "7 values for 8 cables"]),
     ("limit-negative", valid_spatial, _limit_list("min", 3, -1.0), ["tension_limits.min[3] = -1.0", "non-negative"]),
-    ("limit-negative-scalar", valid_spatial, _set(("tension_limits", "max"), -5), ["tension_limits.max = -5.0", "non-negative"]),
+    ("limit-negative-scalar", valid_spatial, _set(("tension_limits", "max"), -0.5), ["tension_limits.max = -0.5", "non-negative"]),
     ("min-above-max", valid_spatial, _limit_list("min", 5, 600.0), ["tension_limits", "t_min[5] = 600.0 is greater than t_max[5] = 540.0"]),
     ("min-above-max-scalar", valid_spatial, _set(("tension_limits", "min"), 541), ["t_min[0] = 541.0 is greater than t_max[0] = 540.0"]),
     ("duplicate-cable", valid_spatial, _duplicate(2, 5), ["cables 2 and 5 are the same cable", "frame_anchors[2] = frame_anchors[5] = [0.0, 1.0, 0.0]"]),
