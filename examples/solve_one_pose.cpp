@@ -10,18 +10,18 @@
 
 int main() {
     const double deg = 3.14159265358979323846 / 180.0;
-    // Octant signs in the order of models/ouyang-shang-2016.yaml: bottom ring, then top ring.
-    const int sx[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-    const int sy[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-    const int sz[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+    // Cable i sits in the octant with bits i = 4X + 2Y + Z (1 = high side), as in
+    // models/ouyang-shang-2016.yaml: frame vertex and platform vertex in the same octant.
+    auto side = [](int i, int bit) { return (i >> bit) & 1 ? 1.0 : -1.0; };
 
     taut::Geometry robot;
     robot.kind = taut::PlatformKind::SPATIAL;
     robot.anchors.resize(3, 8);
     robot.attachments.resize(3, 8);
     for (int i = 0; i < 8; ++i) {
-        robot.anchors.col(i) << 0.5 + 0.5 * sx[i], 0.5 + 0.5 * sy[i], 0.5 + 0.5 * sz[i];
-        robot.attachments.col(i) << 0.15 * sx[i], 0.10 * sy[i], 0.05 * sz[i];
+        const double sx = side(i, 2), sy = side(i, 1), sz = side(i, 0);
+        robot.anchors.col(i) << 0.5 + 0.5 * sx, 0.5 + 0.5 * sy, 0.5 + 0.5 * sz;
+        robot.attachments.col(i) << 0.15 * sx, 0.10 * sy, 0.05 * sz;
     }
 
     taut::Problem problem;

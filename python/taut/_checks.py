@@ -30,7 +30,7 @@ def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None
     if shape is not None and (
         arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
     ):
-        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
         raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
     finite = np.isfinite(arr)
     if not finite.all():

@@ -124,7 +124,8 @@ def _cmd_solve(args) -> int:
             print(" cable   tension [N]   limits [N]")
             for i, t in enumerate(result.tensions):
                 lo, hi = robot.t_min[i], robot.t_max[i]
-                mark = "  at limit" if t in (lo, hi) else ""
+                near = 1e-9 * (1.0 + abs(t))
+                mark = "  at limit" if min(abs(t - lo), abs(t - hi)) <= near else ""
                 print(f"  {i + 1:>4}  {t:12.6f}   {lo:g} – {hi:g}{mark}")
             print()
             label = "sum of tensions" if cost is None else "objective cᵀT"
@@ -141,13 +142,17 @@ def _cmd_robots(args) -> int:
     for name in shipped_models():
         robot = Robot.load(model_path(name))
         rows.append({"name": name, "kind": robot.kind, "dof": robot.n_dof, "cables": robot.n_cables,
-                     "description": robot.description.strip().splitlines()[0] if robot.description else ""})
+                     "description": " ".join(robot.description.split()), "source": " ".join(robot.source.split())})
     if args.json:
         print(json.dumps(rows, indent=2))
     else:
         width = max(len(r["name"]) for r in rows)
         for r in rows:
-            print(f"{r['name']:<{width}}  {r['kind']:<8} {r['dof']} DOF {r['cables']:>2} cables  {r['description']}")
+            summary = r["description"].split(":")[0]
+            if len(summary) > 60:
+                summary = summary[:59] + "…"
+            print(f"{r['name']:<{width}}  {r['kind']:<8} {r['dof']} DOF {r['cables']:>2} cables  {summary}")
+        print("\n`taut robots --json` gives each model's full description and source.")
     return 0
 
 
@@ -200,6 +205,9 @@ def main(argv=None) -> int:
         return 2
     try:
         return args.func(args)
+    except BrokenPipeError:  # the reader went away (e.g. `| head`): not an error of ours
+        sys.stderr.close()
+        return 0
     except (CommandError, ValueError, TypeError, OSError) as exc:
         print(f"taut {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -17,9 +17,13 @@ using Vec = Eigen::Map<const Eigen::VectorXd>;
 
 static Problem make_problem(In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
                             In<nb::ndim<1>> cost) {
-    const int n = static_cast<int>(A.shape(0)), m = static_cast<int>(A.shape(1));
+    const std::size_t n = A.shape(0), m = A.shape(1);
+    if (n < 1 || n > static_cast<std::size_t>(kMaxDof) || m < 1 || m > static_cast<std::size_t>(kMaxCables) ||
+        w.shape(0) != n || t_min.shape(0) != m || t_max.shape(0) != m || cost.shape(0) != m)
+        throw nb::value_error("solve: inconsistent array shapes");
     Problem p;
-    p.A = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(A.data(), n, m);
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    p.A = Eigen::Map<const RowMajor>(A.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
     p.w = Vec(w.data(), static_cast<Eigen::Index>(w.shape(0)));
     p.t_min = Vec(t_min.data(), static_cast<Eigen::Index>(t_min.shape(0)));
     p.t_max = Vec(t_max.data(), static_cast<Eigen::Index>(t_max.shape(0)));
@@ -76,24 +80,35 @@ NB_MODULE(_core, mod) {
             for (int j = 0; j < 3; ++j) out(i, j) = R(i, j);
     });
 
-    // Fills out (k, n, m) for k poses; returns -1, or k·m_index of the first zero-length cable as
-    // (pose, cable).
+    // Fills out (k, n, m) for k poses. Returns None, or (pose, cable) of the first zero-length
+    // cable. Shapes are checked here too, since a wrong one would write past the buffers.
     mod.def("structure_matrices",
             [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<2>> positions,
                In<nb::ndim<3>> rotations, Out<nb::ndim<3>> out) -> nb::object {
+                const std::size_t m = anchors.shape(0), k = positions.shape(0);
+                const std::size_t n = static_cast<std::size_t>(dof_of(kind));
+                if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 ||
+                    attachments.shape(0) != m || attachments.shape(1) != 3 || positions.shape(1) != 3 ||
+                    rotations.shape(0) != k || rotations.shape(1) != 3 || rotations.shape(2) != 3 ||
+                    out.shape(0) != k || out.shape(1) != n || out.shape(2) != m)
+                    throw nb::value_error("structure_matrices: inconsistent array shapes");
                 const Geometry g = make_geometry(kind, anchors, attachments);
-                const int n = g.n_dof(), m = g.n_cables();
-                const std::size_t k = positions.shape(0);
-                StructureMatrix A;
-                for (std::size_t s = 0; s < k; ++s) {
-                    const Eigen::Vector3d p(positions(s, 0), positions(s, 1), positions(s, 2));
-                    const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-                        rotations.data() + 9 * s);
-                    const int bad = structure_matrix(g, p, R, A);
-                    if (bad >= 0) return nb::make_tuple(s, bad);
-                    for (int i = 0; i < n; ++i)
-                        for (int j = 0; j < m; ++j) out(s, i, j) = A(i, j);
+                std::ptrdiff_t bad_pose = -1;
+                int bad_cable = -1;
+                {
+                    nb::gil_scoped_release release;
+                    StructureMatrix A;
+                    for (std::size_t s = 0; s < k && bad_pose < 0; ++s) {
+                        const Eigen::Vector3d p(positions(s, 0), positions(s, 1), positions(s, 2));
+                        const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+                            rotations.data() + 9 * s);
+                        bad_cable = structure_matrix(g, p, R, A);
+                        if (bad_cable >= 0) { bad_pose = static_cast<std::ptrdiff_t>(s); break; }
+                        for (std::size_t i = 0; i < n; ++i)
+                            for (std::size_t j = 0; j < m; ++j) out(s, i, j) = A(i, j);
+                    }
                 }
+                if (bad_pose >= 0) return nb::make_tuple(bad_pose, bad_cable);
                 return nb::none();
             });
 
@@ -102,6 +117,8 @@ NB_MODULE(_core, mod) {
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
            In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions) {
             const Problem p = make_problem(A, w, t_min, t_max, cost);
+            if (tensions.shape(0) != static_cast<std::size_t>(p.n_cables()))
+                throw nb::value_error("solve: inconsistent array shapes");
             Result r;
             solve(p, method, r);
             for (int j = 0; j < p.n_cables(); ++j) tensions(j) = r.tensions[j];
@@ -117,6 +134,13 @@ NB_MODULE(_core, mod) {
            Out<nb::ndim<1>> objective, Out<nb::ndim<1>> residual) {
             const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(A.shape(0));
             const int n = static_cast<int>(A.shape(1)), m = static_cast<int>(A.shape(2));
+            if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables || w.shape(1) != static_cast<std::size_t>(n) ||
+                (w.shape(0) != 1 && w.shape(0) != A.shape(0)) || t_min.shape(0) != static_cast<std::size_t>(m) ||
+                t_max.shape(0) != static_cast<std::size_t>(m) || cost.shape(0) != static_cast<std::size_t>(m) ||
+                status.shape(0) != A.shape(0) || tensions.shape(0) != A.shape(0) ||
+                tensions.shape(1) != static_cast<std::size_t>(m) || objective.shape(0) != A.shape(0) ||
+                residual.shape(0) != A.shape(0))
+                throw nb::value_error("solve_batch: inconsistent array shapes");
             const std::ptrdiff_t w_stride = w.shape(0) == 1 ? 0 : n;
             const BatchOutput out{status.data(), tensions.data(), objective.data(), residual.data()};
             nb::gil_scoped_release release;
