@@ -1,6 +1,7 @@
 """The ``taut`` command.
 
     taut solve      tensions for one pose of a robot (default: the paper's robot)
+    taut workspace  where the robot holds its loads: wrench-feasible (and wrench-closure) positions
     taut robots     the shipped robot models
     taut methods    the solver methods
     taut --version
@@ -15,6 +16,7 @@ import argparse
 import json
 import math
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -167,6 +169,140 @@ def _cmd_methods(args) -> int:
     return 0
 
 
+class _ProgressBar:
+    """A one-line progress bar on stderr, called as bar(done, total) after each chunk."""
+
+    def __init__(self, label: str, width: int = 30):
+        self.label, self.width, self.start = label, width, time.perf_counter()
+
+    def __call__(self, done: int, total: int) -> None:
+        filled = self.width * done // max(1, total)
+        elapsed = time.perf_counter() - self.start
+        bar = "█" * filled + "░" * (self.width - filled)
+        sys.stderr.write(f"\r{self.label} {bar} {100 * done / max(1, total):3.0f} %  {done:,}/{total:,} positions  {elapsed:.1f} s")
+        if done >= total:
+            sys.stderr.write("\r\033[K")
+        sys.stderr.flush()
+
+
+def _workspace_grid(robot, args):
+    from .workspace import Grid
+
+    dim = robot.dim
+    if args.grid is None:
+        lower, upper = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
+    else:
+        if len(args.grid) != 2 * dim:
+            raise CommandError(
+                f"--grid takes {2 * dim} values for {robot.name} ({robot.kind}): "
+                + " ".join(f"{a.upper()}0 {a.upper()}1" for a in "xyz"[:dim])
+            )
+        lower, upper = args.grid[0::2], args.grid[1::2]
+    for flag, values in (("--step", args.step), ("--count", args.count)):
+        if values is not None and len(values) not in (1, dim):
+            raise CommandError(f"{flag} takes 1 value or {dim} (one per axis), got {len(values)}")
+    if args.step is not None:
+        return Grid.from_step(lower, upper, args.step)
+    return Grid.from_count(lower, upper, args.count if args.count is not None else 21)
+
+
+def _workspace_wrenches(robot, args):
+    from .workspace import wrench_box
+
+    n = robot.n_dof
+    sets = []
+    for values in args.wrench or []:
+        if len(values) != n:
+            raise CommandError(f"--wrench needs {n} values for {robot.name}, got {len(values)}")
+        sets.append(np.array(values, dtype=float).reshape(1, n))
+    if args.wrench_box is not None:
+        if len(args.wrench_box) != 2 * n:
+            raise CommandError(f"--wrench-box needs {2 * n} values for {robot.name}: {n} lower bounds, then {n} upper")
+        sets.append(wrench_box(args.wrench_box[:n], args.wrench_box[n:]))
+    return np.vstack(sets) if sets else None
+
+
+def _cmd_workspace(args) -> int:
+    from .workspace import CHUNK, plot_workspace, workspace
+
+    robot = _load_robot(args.robot)
+    grid = _workspace_grid(robot, args)
+    orientations = None
+    if args.orientation:
+        found = [_orientation(robot, values, args.degrees) for values in args.orientation]
+        orientations = np.array(found) if robot.kind == "spatial" else np.array(found, dtype=float)
+    wrenches = _workspace_wrenches(robot, args)
+    for path, suffixes, flag in ((args.output, (".npz", ".csv"), "--output"), (args.plot, (".png",), "--plot")):
+        if path is not None and Path(path).suffix not in suffixes:
+            raise CommandError(f"{flag} {path!r}: the file name must end in {' or '.join(suffixes)}")
+    show_bar = args.progress if args.progress is not None else (sys.stderr.isatty() and grid.size > CHUNK)
+    result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, closure=args.closure,
+                       method=args.method, threads=args.threads,
+                       progress=_ProgressBar(f"taut workspace · {robot.name}") if show_bar else None)
+    written = []
+    if args.output is not None:
+        written.append(str(result.save(args.output)))
+    if args.plot is not None:
+        written.append(str(plot_workspace(result, args.plot, robot=robot)))
+
+    unit = {3: "m³", 2: "m²", 1: "m"}.get(grid.dimension, "")
+    not_feasible = {k: v for k, v in result.status_counts().items() if k not in ("OPTIMAL", "FEASIBLE")}
+    if args.json:
+        out = {
+            "robot": robot.name,
+            "grid": {"lower": list(grid.lower), "upper": list(grid.upper), "count": list(grid.count),
+                     "step": list(grid.step), "positions": grid.size},
+            "orientations": len(result.rotations),
+            "wrenches_per_orientation": int(result.wrenches.shape[1]),
+            "gravity": bool(args.gravity and robot.mass is not None),
+            "method": result.method,
+            "feasible": int(result.feasible.sum()),
+            "fraction": result.fraction,
+            "volume": result.volume,
+            "volume_unit": unit,
+            "not_feasible": not_feasible,
+            "closure": None if result.closure is None else int(result.closure.sum()),
+            "closure_fraction": result.closure_fraction,
+            "closure_volume": result.closure_volume,
+            "elapsed": result.elapsed,
+            "threads": result.threads,
+            "poses_per_second": result.poses_per_second,
+            "written": written,
+        }
+        print(json.dumps(out, indent=2))
+        return 0
+    axes = ", ".join(f"{a} {lo:g} … {hi:g}" for a, lo, hi in zip("xyz", grid.lower, grid.upper))
+    counts = " × ".join(str(c) for c in grid.count)
+    steps = ", ".join(f"{s:g}" for s in (grid.step[:1] if len(set(grid.step)) == 1 else grid.step))
+    print(f"taut {__version__} · workspace of {robot.name} ({robot.kind}, {robot.n_dof} DOF, {robot.n_cables} cables)")
+    print(f"grid             {axes} m; {counts} = {grid.size:,} positions, step {steps} m")
+    if args.orientation:
+        unit_angle = "°" if args.degrees else " rad"
+        listed = "; ".join(", ".join(f"{v:g}" for v in values) + unit_angle for values in args.orientation[:4])
+        more = f"; … ({len(args.orientation)} in all)" if len(args.orientation) > 4 else ""
+        print(f"orientations     {listed}{more}")
+    else:
+        print("orientations     the identity")
+    if robot.mass is None or not args.gravity:
+        weight = "no gravity" if robot.mass is not None else "no mass, so no gravity"
+    else:
+        weight = f"plus the weight of {robot.mass:g} kg"
+    print(f"wrenches         {result.wrenches.shape[1]} per orientation (w as given, {weight})")
+    print(f"method           {result.method}")
+    print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "
+          f"{'area' if grid.dimension == 2 else 'volume'} {result.volume:.6g} {unit}")
+    if not_feasible:
+        print(f"not feasible     " + ", ".join(f"{k} {v:,}" for k, v in not_feasible.items()))
+    if result.closure is not None:
+        print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
+              f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")
+    print(f"time             {result.elapsed:.3f} s on {result.threads} thread{'s' if result.threads > 1 else ''}, "
+          f"{result.poses_per_second:,.0f} poses/s")
+    if written:
+        print(f"wrote            {', '.join(written)}")
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
     parser.add_argument("--version", action="version", version=f"taut {__version__}")
@@ -186,6 +322,37 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=_cmd_solve)
+
+    p = sub.add_parser("workspace", help="wrench-feasible (and wrench-closure) positions on a grid",
+                       description="Where the robot holds its loads: for every position of a grid, whether every "
+                                   "orientation and every wrench of the set is feasible within the tension limits, "
+                                   "and optionally whether the robot has wrench closure there.")
+    p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
+    p.add_argument("--grid", type=float, nargs="+", metavar="BOUND",
+                   help="grid bounds X0 X1 Y0 Y1 [Z0 Z1] in m (default: the box of the frame anchors)")
+    size = p.add_mutually_exclusive_group()
+    size.add_argument("--step", type=float, nargs="+", metavar="S", help="grid step in m, one for all axes or one per axis")
+    size.add_argument("--count", type=int, nargs="+", metavar="N", help="points per axis, ends included (default 21)")
+    p.add_argument("--orientation", type=float, nargs="+", action="append", metavar="ANGLE",
+                   help="one orientation of the set: Z-Y-X Euler angles alpha beta gamma (spatial) or one angle "
+                        "(planar), radians unless --degrees; repeat for several (default: the identity)")
+    p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
+    p.add_argument("--wrench", type=float, nargs="+", action="append", metavar="W",
+                   help="one wrench w of the set (n values, w = −(F; M)); repeat for several")
+    p.add_argument("--wrench-box", type=float, nargs="+", metavar="W",
+                   help="a box of wrenches: n lower bounds then n upper bounds; its 2^n vertices join the set")
+    p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out")
+    p.add_argument("--closure", action="store_true", help="wrench-closure as well")
+    p.add_argument("--method", default="auto", help="feasibility method (default auto: exact for the robot's redundancy)")
+    p.add_argument("--threads", type=int, help="worker threads (default: every core)")
+    p.add_argument("-o", "--output", metavar="FILE", help="write positions, flags and ratios to FILE (.npz or .csv)")
+    p.add_argument("--plot", metavar="FILE", help="draw slices and a 3-D view to FILE (.png; needs matplotlib)")
+    bar = p.add_mutually_exclusive_group()
+    bar.add_argument("--progress", dest="progress", action="store_true", default=None,
+                     help="show a progress bar (default: on a terminal, for grids of more than 65,536 positions)")
+    bar.add_argument("--no-progress", dest="progress", action="store_false")
+    p.add_argument("--json", action="store_true", help="machine-readable summary")
+    p.set_defaults(func=_cmd_workspace)
 
     p = sub.add_parser("robots", help="list the shipped robot models")
     p.add_argument("--json", action="store_true")

@@ -28,27 +28,21 @@ import numpy as np
 
 from . import _core
 from ._checks import real_array
+from .kinematics import check_rotation
+from .robot import _CORE_KIND, _rz
 from .solver import Status, _method
 
 #: ρ must exceed this for closure (workspace.hpp: kClosureTolerance).
 CLOSURE_TOLERANCE = 1e-9
-
-_KINDS = {
-    "point2": _core.PlatformKind.POINT_2D,
-    "point3": _core.PlatformKind.POINT_3D,
-    "planar": _core.PlatformKind.PLANAR,
-    "spatial": _core.PlatformKind.SPATIAL,
-}
-_PLANE_KINDS = ("point2", "planar")  # motion in the x-y plane, z = 0
-
 
 @dataclass(frozen=True)
 class Grid:
     """A regular grid of positions: ``count[i]`` points from ``lower[i]`` to ``upper[i]`` on each axis.
 
     Build it with ``Grid.from_step(lower, upper, step)`` or ``Grid.from_count(lower, upper, count)``;
-    2 axes (x, y) for a robot that moves in a plane, 3 for one in space. Positions run with the last
-    axis fastest (numpy's C order for an array of shape ``count``).
+    one axis per coordinate of the robot's positions (``robot.dim``: 2 for planar and point2, 3 for
+    spatial and point3). Positions run with the last axis fastest (numpy's C order for an array of
+    shape ``count``).
     """
 
     lower: tuple[float, ...]
@@ -133,9 +127,9 @@ class Grid:
         return float(np.prod([s for s, c in zip(self.step, self.count) if c > 1]))
 
     def positions(self) -> np.ndarray:
-        """All points, shape (size, 3); z = 0 on a 2-axis grid."""
+        """All points, shape (size, number of axes)."""
         mesh = np.meshgrid(*self.axes, indexing="ij")
-        out = np.zeros((self.size, 3))
+        out = np.empty((self.size, len(self.count)))
         for i, axis in enumerate(mesh):
             out[:, i] = axis.ravel()
         return out
@@ -166,7 +160,7 @@ class WorkspaceResult:
     """The verdict on every position. Arrays have one entry per position, in the order given (for a
     grid: C order of ``grid.shape``; ``grid_view`` reshapes)."""
 
-    positions: np.ndarray  # (k, 3)
+    positions: np.ndarray  # (k, dim): dim = robot.dim, 2 for a robot in a plane
     status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status
     closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
     rotations: np.ndarray  # (q, 3, 3)
@@ -236,13 +230,11 @@ class WorkspaceResult:
 
     def columns(self) -> dict[str, np.ndarray]:
         """The per-position columns written by ``save``."""
-        out = {
-            "x": self.positions[:, 0],
-            "y": self.positions[:, 1],
-            "z": self.positions[:, 2],
+        out = {axis: self.positions[:, i] for i, axis in enumerate("xyz"[: self.positions.shape[1]])}
+        out.update({
             "status": self.status,
             "feasible": self.feasible,
-        }
+        })
         if self.margin is not None:
             out["margin"] = self.margin
         if self.closure_ratio is not None:
@@ -272,65 +264,47 @@ class WorkspaceResult:
         return path
 
 
-def _kind(robot) -> str:
-    kind = robot.kind
-    if kind not in _KINDS:
-        raise ValueError(f"robot kind {kind!r} is not one of {sorted(_KINDS)}")
-    return kind
-
-
 def _positions(robot, where) -> tuple[np.ndarray, Grid | None]:
-    kind = _kind(robot)
-    plane = kind in _PLANE_KINDS
+    """(k, dim) positions and the grid they came from, if any."""
+    dim = robot.dim
     if isinstance(where, Grid):
-        if plane and len(where.count) == 3 and not (where.lower[2] == where.upper[2] == 0.0):
-            raise ValueError(f"{robot.name} moves in the x-y plane: the grid's z range must be 0 … 0")
-        if not plane and len(where.count) == 2:
-            raise ValueError(f"{robot.name} moves in space: the grid needs 3 axes (x, y, z)")
+        if len(where.count) != dim:
+            raise ValueError(
+                f"the grid has {len(where.count)} axes, but positions of {robot.name} ({robot.kind}) have {dim} "
+                f"coordinates"
+            )
         return where.positions(), where
     positions = real_array("positions", where)
     if positions.ndim == 1:
         positions = positions.reshape(1, -1)
-    width = 2 if plane else 3
-    if positions.ndim != 2 or positions.shape[1] not in ((2, 3) if plane else (3,)):
-        raise ValueError(f"positions must have shape (k, {width}) for {robot.name} ({kind}), got {positions.shape}")
-    if positions.shape[1] == 2:
-        positions = np.column_stack([positions, np.zeros(len(positions))])
-    elif plane and np.any(positions[:, 2] != 0.0):
-        i = int(np.flatnonzero(positions[:, 2] != 0.0)[0])
-        raise ValueError(f"positions[{i}, 2] is {positions[i, 2]}: {robot.name} moves in the x-y plane (z = 0)")
-    return np.ascontiguousarray(positions), None
+    if positions.ndim != 2 or positions.shape[1] != dim:
+        raise ValueError(f"positions must have shape (k, {dim}) for {robot.name} ({robot.kind}), got {positions.shape}")
+    return positions, None
 
 
-def _rotations(robot, orientations) -> np.ndarray:
-    """(q, 3, 3) rotation matrices from the orientation set: rotation matrices for a spatial robot,
-    angles about z (rad) for a planar one, None (the identity) for every kind."""
-    kind = _kind(robot)
+def _orientation_set(robot, orientations) -> tuple[np.ndarray, list]:
+    """The orientation set as (q, 3, 3) rotation matrices, and each orientation as ``Robot.wrench``
+    takes it: rotation matrices (spatial), angles about z in rad (planar), None (point masses); None
+    is the identity."""
+    kind = robot.kind
     if orientations is None:
-        return np.eye(3).reshape(1, 3, 3)
-    if kind.startswith("point"):
-        raise ValueError(f"orientations do not apply to a point-mass robot ({robot.name}); leave them None")
+        identity = {"spatial": np.eye(3), "planar": 0.0}.get(kind)
+        return np.eye(3).reshape(1, 3, 3), [identity]
+    if kind == "spatial":
+        R = check_rotation(orientations, "orientations")
+        R = R.reshape(-1, 3, 3)
+        if len(R) == 0:
+            raise ValueError("orientations is empty: give at least one rotation matrix, or None")
+        return np.ascontiguousarray(R), list(R)
     if kind == "planar":
         angles = real_array("orientations", orientations).reshape(-1)
         if angles.size == 0:
-            raise ValueError("orientations is empty")
-        c, s = np.cos(angles), np.sin(angles)
-        out = np.zeros((angles.size, 3, 3))
-        out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1], out[:, 2, 2] = c, -s, s, c, 1.0
-        return out
-    rotations = real_array("orientations", orientations)
-    if rotations.shape == (3, 3):
-        rotations = rotations.reshape(1, 3, 3)
-    if rotations.ndim != 3 or rotations.shape[1:] != (3, 3) or len(rotations) == 0:
-        raise ValueError(f"orientations must be a rotation matrix (3, 3) or q of them (q, 3, 3), got {rotations.shape}")
-    error = np.abs(np.einsum("qij,qkj->qik", rotations, rotations) - np.eye(3)).max(axis=(1, 2))
-    bad = np.flatnonzero((error > 1e-9) | (np.linalg.det(rotations) < 0))
-    if bad.size:
-        raise ValueError(f"orientations[{int(bad[0])}] is not a rotation matrix (Rᵀ·R = I, det R = +1)")
-    return np.ascontiguousarray(rotations)
+            raise ValueError("orientations is empty: give at least one angle, or None")
+        return _rz(angles), [float(a) for a in angles]
+    raise ValueError(f"orientations must be None for a point mass ({kind!r}): it has no orientation")
 
 
-def _wrench_sets(robot, rotations: np.ndarray, wrenches, gravity: bool) -> np.ndarray:
+def _wrench_sets(robot, orientations: list, wrenches, gravity: bool) -> np.ndarray:
     """(q, s, n): each wrench of the set plus, with gravity, the weight's share for each orientation."""
     n = robot.n_dof
     if wrenches is None:
@@ -341,12 +315,10 @@ def _wrench_sets(robot, rotations: np.ndarray, wrenches, gravity: bool) -> np.nd
             w = w.reshape(1, n)
         if w.ndim != 2 or w.shape[1] != n:
             raise ValueError(f"wrenches must have shape ({n},) or (s, {n}) for {robot.name}, got {w.shape}")
-    sets = np.broadcast_to(w, (len(rotations),) + w.shape).copy()
+    sets = np.repeat(w[np.newaxis], len(orientations), axis=0)
     if gravity:
-        kind = _kind(robot)
-        for o, R in enumerate(rotations):
-            orientation = None if kind.startswith("point") else (math.atan2(R[1, 0], R[0, 0]) if kind == "planar" else R)
-            sets[o] += robot.wrench(force=None, moment=None, gravity=True, orientation=orientation)
+        for o, orientation in enumerate(orientations):
+            sets[o] += robot.wrench(gravity=True, orientation=orientation)
     return np.ascontiguousarray(sets)
 
 
@@ -378,8 +350,7 @@ def workspace(
 ) -> WorkspaceResult:
     """Wrench-feasibility (and optionally wrench-closure) of ``robot`` at every position of ``where``.
 
-    robot: a ``taut.Robot``. where: a ``Grid`` or positions, shape (k, 3) — (k, 2) or z = 0 for a
-    robot that moves in the x-y plane. orientations: None (the identity), a rotation matrix (3, 3)
+    robot: a ``taut.Robot``. where: a ``Grid`` or positions, shape (k, robot.dim). orientations: None (the identity), a rotation matrix (3, 3)
     or q of them (q, 3, 3) for a spatial robot; an angle or q angles (rad) for a planar one.
     wrenches: the set the cables must supply at every orientation, shape (n,) or (s, n), in the
     convention of ``solve`` (w = −(F; M), the external wrench with its sign turned); ``wrench_box``
@@ -388,10 +359,9 @@ def workspace(
     set (closure only; ``status`` is then NOT_RUN). method: the feasibility solver ("auto": the exact
     method for the robot's redundancy). progress: called as progress(done, total) after each chunk.
     """
-    kind = _kind(robot)
     positions, grid = _positions(robot, where)
-    rotations = _rotations(robot, orientations)
-    w = _wrench_sets(robot, rotations, wrenches, gravity)
+    rotations, orientation_list = _orientation_set(robot, orientations)
+    w = _wrench_sets(robot, orientation_list, wrenches, gravity)
     if not feasibility:
         w = w[:, :0, :]
     n, m = robot.n_dof, robot.n_cables
@@ -402,10 +372,11 @@ def workspace(
             f"n = {n}, m = {m}"
         )
     threads = _threads(threads)
-    anchors = real_array("robot.anchors", robot.anchors, shape=(m, 3))
-    attachments = real_array("robot.attachments", robot.attachments, shape=(m, 3))
-    t_min = real_array("robot.t_min", np.broadcast_to(robot.t_min, (m,)))
-    t_max = real_array("robot.t_max", np.broadcast_to(robot.t_max, (m,)))
+    pad = (0, 3 - robot.dim)
+    anchors = np.ascontiguousarray(np.pad(robot.anchors, ((0, 0), pad)))
+    attachments = np.ascontiguousarray(np.pad(robot.attachments, ((0, 0), pad)))
+    positions3 = np.ascontiguousarray(np.pad(positions, ((0, 0), pad)))
+    t_min, t_max = robot.t_min, robot.t_max
     k = len(positions)
     status = np.empty(k, dtype=np.int32)
     ratio = np.empty(k) if closure else None
@@ -413,13 +384,13 @@ def workspace(
     start = time.perf_counter()
     for begin in range(0, k, CHUNK):
         end = min(k, begin + CHUNK)
-        _core.workspace(_KINDS[kind], anchors, attachments, t_min, t_max, positions[begin:end], rotations, w,
+        _core.workspace(_CORE_KIND[robot.kind], anchors, attachments, t_min, t_max, positions3[begin:end], rotations, w,
                         chosen, closure, threads, status[begin:end], ratio[begin:end] if closure else no_ratio)
         if progress is not None:
             progress(end, k)
     elapsed = time.perf_counter() - start
     return WorkspaceResult(positions, status, ratio, rotations, w, _core.method_name(chosen), elapsed, threads,
-                           grid, getattr(robot, "name", ""))
+                           grid, robot.name)
 
 
 def _boundary(inside: np.ndarray) -> np.ndarray:

@@ -134,11 +134,19 @@ NB_MODULE(_core, mod) {
                Method method, bool closure, int threads,
                nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status,
                Out<nb::ndim<1>> closure_ratio) {
+                const std::size_t m = anchors.shape(0), n = static_cast<std::size_t>(dof_of(kind));
+                const std::size_t k = positions.shape(0), q = rotations.shape(0);
+                if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 ||
+                    attachments.shape(0) != m || attachments.shape(1) != 3 || t_min.shape(0) != m ||
+                    t_max.shape(0) != m || positions.shape(1) != 3 || q < 1 || rotations.shape(1) != 3 ||
+                    rotations.shape(2) != 3 || wrenches.shape(0) != q || wrenches.shape(2) != n ||
+                    status.shape(0) != k || (closure_ratio.shape(0) != k && closure_ratio.shape(0) != 0) ||
+                    (closure && closure_ratio.shape(0) != k))
+                    throw nb::value_error("workspace: inconsistent array shapes");
                 WorkspaceQuery query;
                 query.geometry = make_geometry(kind, anchors, attachments);
-                const Eigen::Index m = query.geometry.n_cables();
-                query.t_min = Vec(t_min.data(), m);
-                query.t_max = Vec(t_max.data(), m);
+                query.t_min = Vec(t_min.data(), static_cast<Eigen::Index>(m));
+                query.t_max = Vec(t_max.data(), static_cast<Eigen::Index>(m));
                 query.n_orientations = static_cast<int>(rotations.shape(0));
                 query.rotations = rotations.data();
                 query.n_wrenches = static_cast<int>(wrenches.shape(1));
@@ -147,7 +155,7 @@ NB_MODULE(_core, mod) {
                 query.closure = closure;
                 const WorkspaceOutput out{status.data(), closure_ratio.shape(0) ? closure_ratio.data() : nullptr};
                 nb::gil_scoped_release release;
-                workspace(query, static_cast<std::ptrdiff_t>(positions.shape(0)), positions.data(), threads, out);
+                workspace(query, static_cast<std::ptrdiff_t>(k), positions.data(), threads, out);
             });
 
     mod.def(
