@@ -292,7 +292,8 @@ def _cmd_workspace(args) -> int:
     print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "
           f"{'area' if grid.dimension == 2 else 'volume'} {result.volume:.6g} {unit}")
     if not_feasible:
-        print(f"not feasible     " + ", ".join(f"{k} {v:,}" for k, v in not_feasible.items()))
+        why = {"INVALID_INPUT": " (a cable of zero length: the position is on an anchor)", "NOT_RUN": " (not checked)"}
+        print("not feasible     " + ", ".join(f"{k} {v:,}{why.get(k, '')}" for k, v in not_feasible.items()))
     if result.closure is not None:
         print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
               f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")

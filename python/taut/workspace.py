@@ -404,6 +404,15 @@ def _boundary(inside: np.ndarray) -> np.ndarray:
     return inside & ~interior
 
 
+def _slice_levels(categories: np.ndarray, slices: int) -> list[int]:
+    """Up to ``slices`` z indices, evenly spread over the levels where anything is feasible (or has
+    closure), so that no panel is spent on an empty end of the grid."""
+    nz = categories.shape[2]
+    busy = np.flatnonzero(categories.reshape(-1, nz).max(axis=0) > 0)
+    first, last = (busy[0], busy[-1]) if busy.size else (0, nz - 1)
+    return sorted(set(np.linspace(first, last, min(slices, last - first + 1)).round().astype(int)))
+
+
 def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -> Path:
     """A PNG of the result: slices of a grid at evenly spaced z (or the plane of a 2-D grid),
     coloured by margin where one was computed and by feasibility otherwise, beside a 3-D scatter of
@@ -432,15 +441,19 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     category_names = ["infeasible", "closure only", "wrench-feasible"] if closure is not None else ["infeasible", "", "wrench-feasible"]
 
     planar = grid is not None and grid.dimension <= 2
-    fig = plt.figure(figsize=(9.5, 7.5) if planar else (17, 8.5), layout="constrained")
+    if planar:
+        aspect = (grid.upper[1] - grid.lower[1]) / max(grid.upper[0] - grid.lower[0], 1e-12)
+        size = (10, float(np.clip(1.3 + 7.5 * aspect, 4, 11)))
+    else:
+        size = (17, 7.5)
+    fig = plt.figure(figsize=size, layout="constrained")
     fig.suptitle(title, fontsize=13)
     image = None
     if grid is not None:
         shape = grid.shape + (1,) * (3 - len(grid.shape))
         cats = categories.reshape(shape)
         values = None if quantity is None else np.where(feasible, quantity, np.nan).reshape(shape)
-        nz = shape[2]
-        levels = [0] if nz == 1 else sorted(set(np.linspace(0, nz - 1, min(slices, nz)).round().astype(int)))
+        levels = _slice_levels(cats, slices)
         cols = 1 if planar else 3
         rows = math.ceil(len(levels) / cols)
         sub = fig.subfigures(1, 1 if planar else 2, width_ratios=None if planar else [1.35, 1])
@@ -459,8 +472,17 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
                 image = ax.imshow(values[:, :, level].T, origin="lower", extent=extent, cmap="viridis",
                                   vmin=np.nanmin(values) if np.isfinite(values).any() else 0,
                                   vmax=np.nanmax(values) if np.isfinite(values).any() else 1, interpolation="nearest")
+            if robot is not None:  # the anchors that lie in the slice's rectangle, with room to see them
+                anchors = np.asarray(robot.anchors)[:, :2]
+                seen = ((anchors >= np.array(extent[0::2]) - 1e-9) & (anchors <= np.array(extent[1::2]) + 1e-9)).all(axis=1)
+                if seen.any():
+                    ax.scatter(anchors[seen, 0], anchors[seen, 1], s=40, c="k", marker="s", zorder=3, clip_on=False)
+                    pad = 0.03 * max(extent[1] - extent[0], extent[3] - extent[2])
+                    ax.set_xlim(extent[0] - pad, extent[1] + pad)
+                    ax.set_ylim(extent[2] - pad, extent[3] + pad)
             share = feasible.reshape(shape)[:, :, level].mean()
-            ax.set_title(("" if planar else f"z = {zs[level]:.3g} m · ") + f"{100 * share:.0f} % feasible", fontsize=11)
+            if not planar:
+                ax.set_title(f"z = {zs[level]:.3g} m · {100 * share:.0f} % feasible", fontsize=11)
             ax.set_aspect("equal")
         for ax in axes[len(levels):]:
             ax.set_visible(False)
@@ -504,7 +526,7 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
         ax.set_ylabel("y [m]")
         ax.set_zlabel("z [m]")
         ax.set_title(label + ("" if colours is not None else " (colour: z)"), fontsize=11)
-        ax.legend(loc="upper left", fontsize=9)
+        ax.legend(loc="upper left", fontsize=9, markerscale=3)
         ax.set_box_aspect(np.ptp(np.vstack([result.positions] + ([np.asarray(robot.anchors)] if robot is not None else [])),
                                  axis=0) + 1e-9)
     path = Path(path)
