@@ -20,6 +20,8 @@ else()
   set(_taut_python_default OFF)
 endif()
 option(TAUT_BUILD_PYTHON "Build the Python extension (pip install turns it on)" ${_taut_python_default})
+# The C++ benchmark (benchmarks/): on in the Python build, where `taut reproduce` runs it.
+option(TAUT_BUILD_BENCHMARKS "Build the C++ benchmark taut_bench and its peer plugins" ${_taut_python_default})
 
 # Eigen from the cmeel-eigen wheel lives under <site-packages>/cmeel.prefix, which find_package does
 # not search by itself: add it for every prefix already given (scikit-build-core passes site-packages).
@@ -67,6 +69,10 @@ endif()
 
 if(TAUT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(TAUT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(TAUT_BUILD_TESTS)
