@@ -3,6 +3,7 @@
     taut solve      tensions for one pose of a robot (default: the paper's robot)
     taut robots     the shipped robot models
     taut methods    the solver methods
+    taut reproduce  the paper's Tables 1 and 2, timed against other solvers
     taut --version
 
 Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
@@ -162,6 +163,15 @@ def _cmd_methods(args) -> int:
     return 0
 
 
+def _cmd_reproduce(args) -> int:
+    from .reproduce import run
+
+    mode = "quick" if args.quick else ("full" if args.full else "default")
+    run(mode, out_dir=args.out, cpp=args.cpp, peers=args.peers, bench_path=args.bench, plot=args.plot,
+        progress=args.progress)
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
     parser.add_argument("--version", action="version", version=f"taut {__version__}")
@@ -189,6 +199,24 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("methods", help="list the solver methods")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_methods)
+
+    p = sub.add_parser(
+        "reproduce", help="the paper's Tables 1 and 2, timed against other solvers",
+        description="Ouyang & Shang (2016), section 5, Tables 1 and 2 on the paper's robot: taut's methods and the "
+                    "solvers a user would pick instead (GLPK and qpOASES from C++, HiGHS and scipy from Python), side "
+                    "by side with the paper's MATLAB figures; every result goes to a folder. Peers that are not "
+                    "installed are skipped: pip install highspy scipy matplotlib cmeel-qpoases, and for GLPK "
+                    "apt-get install libglpk-dev before installing taut.")
+    length = p.add_mutually_exclusive_group()
+    length.add_argument("--quick", action="store_true", help="a fast smoke run on part of the grids (a few seconds)")
+    length.add_argument("--full", action="store_true", help="every peer on every problem, more repetitions (minutes)")
+    p.add_argument("--out", metavar="DIR", help="results folder (default results/reproduce-<date>-<time>)")
+    p.add_argument("--no-cpp", dest="cpp", action="store_false", help="skip the C++ benchmark taut_bench")
+    p.add_argument("--no-peers", dest="peers", action="store_false", help="skip the Python peers (HiGHS, scipy)")
+    p.add_argument("--bench", metavar="PATH", help="a taut_bench executable to use instead of the installed one")
+    p.add_argument("--no-plot", dest="plot", action="store_false", help="do not draw per_solve_time.png")
+    p.add_argument("--no-progress", dest="progress", action="store_false", help="no progress display on stderr")
+    p.set_defaults(func=_cmd_reproduce)
     return parser
 
 
