@@ -46,7 +46,7 @@ target_compile_features(taut INTERFACE cxx_std_17)
 if(TAUT_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC src/bindings/core.cpp)
+  nanobind_add_module(_core NB_STATIC NOMINSIZE src/bindings/core.cpp)  # NOMINSIZE: -O3, not -Os, for the solver loop
   target_link_libraries(_core PRIVATE taut)
   target_compile_definitions(_core PRIVATE TAUT_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION taut)

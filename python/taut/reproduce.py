@@ -736,26 +736,26 @@ def _plot(ms: list[Method], path: Path, info: dict) -> bool:
     except ImportError:
         return False
     ms = sorted(ms, key=lambda m: m.pooled["median_ns"])
-    labels = [f"{m.label}\n{m.language}, {m.stage}" for m in ms]
     med = np.array([m.pooled["median_ns"] for m in ms]) / 1e3
     p99 = np.array([m.pooled["p99_ns"] for m in ms]) / 1e3
     worst = np.array([m.pooled["worst_ns"] for m in ms]) / 1e3
-    colors = ["#1f6f3f" if m.label.startswith("taut") else "#888888" for m in ms]
-    fig, ax = plt.subplots(figsize=(8.5, 0.55 * len(ms) + 1.6))
+    labels = [f"{m.label}: {fmt_time(v * 1e3)}\n{m.language}, {m.stage}" for m, v in zip(ms, med)]
+    colors = ["#1f6f3f" if m.label.startswith("taut") else "#8a8a8a" for m in ms]
+    fig, ax = plt.subplots(figsize=(8.5, 0.55 * len(ms) + 2.0))
     y = np.arange(len(ms))
-    ax.barh(y, med, color=colors, height=0.6, label="median")
+    left = 10 ** np.floor(np.log10(med.min() / 2))
+    ax.barh(y, med - left, left=left, color=colors, height=0.6, label="median")
     ax.errorbar(med, y, xerr=[np.zeros_like(med), p99 - med], fmt="none", ecolor="black", capsize=3, label="p99")
-    ax.plot(worst, y, "x", color="#b22222", label="worst")
-    for yi, v in zip(y, med):
-        ax.text(v * 0.92, yi, fmt_time(v * 1e3), va="center", ha="right", color="white", fontsize=8)
+    ax.plot(worst, y, "x", color="#b22222", label="worst case")
     ax.set_xscale("log")
+    ax.set_xlim(left, worst.max() * 2)
     ax.set_yticks(y, labels, fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("time per solve [µs], log scale")
-    ax.set_title("Ouyang & Shang (2016) Tables 1 and 2: time per solve by method", fontsize=10)
+    ax.set_xlabel("time per solve [µs], log scale (green: taut; grey: other solvers)")
+    ax.set_title("Ouyang & Shang (2016) Tables 1 and 2, the paper's robot: time per solve by method", fontsize=10)
     ax.grid(axis="x", which="both", alpha=0.3)
-    ax.legend(loc="lower right", fontsize=8)
-    fig.text(0.01, 0.005, f"taut {info['versions']['taut']} · `taut reproduce{info['flag']}` · {info['machine']['cpu']}, "
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=8, frameon=False)
+    fig.text(0.01, 0.01, f"taut {info['versions']['taut']} · taut reproduce{info['flag']} · {info['machine']['cpu']}, "
              f"{info['machine']['cores']} cores · {info['date'][:10]}", fontsize=7, color="#555555")
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(path, dpi=120)
@@ -821,20 +821,24 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
     bench_exe = Path(bench_path) if bench_path else find_bench()
     if not cpp:
         info["skipped"].append(("C++ benchmark", "--no-cpp"))
+    elif bench_path and not (bench_exe.is_file() and os.access(bench_exe, os.X_OK)):
+        info["skipped"].append(("C++ benchmark", f"--bench {bench_path}: no such executable"))
     elif bench_exe is None:
         info["skipped"].append(("C++ benchmark", "taut_bench is not in this installation (built with the Python "
                                 "package by default; TAUT_BUILD_BENCHMARKS=OFF turns it off)"))
     else:
         robot_file = out / "robot.txt"
         write_bench_robot(robot, robot_file)
-        bench = _run_bench(bench_exe, robot_file, out / "bench.json", plan, prog)
-        if not peers:
-            pass
-        for p in bench["peers"]:
+        try:
+            bench = _run_bench(bench_exe, robot_file, out / "bench.json", plan, prog)
+        except (OSError, RuntimeError, ValueError) as exc:
+            bench = None
+            info["skipped"].append(("C++ benchmark", f"taut_bench failed: {exc}"))
+        for p in (bench or {}).get("peers", []):
             if not p["available"]:
                 info["skipped"].append(({"glpk": "GLPK", "qpoases": "qpOASES"}.get(p["name"], p["name"]) + " (C++)",
                                         p["reason"]))
-        for mth in bench["methods"]:
+        for mth in (bench or {}).get("methods", []):
             if not mth["available"] and mth["name"] != "simplex":
                 info["skipped"].append((f"taut {mth['name']} (C++)", mth.get("reason", "")))
 
@@ -844,7 +848,6 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
     ms = _collect(rows, bench, peers_info, taut_names)
     targets = _targets(ms, batch)
     txt, md = _report(rows, ms, batch, targets, info)
-    elapsed = time.perf_counter() - wall
     print("\n".join(txt), file=stream)
 
     # Every problem: did every method find the same optimum?
@@ -852,7 +855,8 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
     for r in rows:
         diffs = [m.per_row[(r.table, r.row)]["max_diff"] for m in ms if (r.table, r.row) in m.per_row]
         fails = sum(m.per_row[(r.table, r.row)]["failures"] for m in ms if (r.table, r.row) in m.per_row)
-        agree.append({"table": r.table, "row": r.row, "max_objective_difference": max(d for d in diffs if math.isfinite(d)),
+        agree.append({"table": r.table, "row": r.row,
+                      "max_objective_difference": max([d for d in diffs if math.isfinite(d)], default=0.0),
                       "failures": int(fails)})
     worst = max(a["max_objective_difference"] for a in agree)
     failures = sum(a["failures"] for a in agree)
@@ -867,6 +871,7 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         plot_file = None
         info["skipped"].append(("plot", "matplotlib is not installed (pip install matplotlib)"))
 
+    elapsed = time.perf_counter() - wall
     # Files.
     data = {
         "command": f"taut reproduce{flag}",
