@@ -107,7 +107,7 @@ def _builtin_paper_robot() -> PaperRobot:
                   [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], dtype=float)
     return PaperRobot(
         name="ouyang-shang-2016",
-        source="built in (the shipped model file is not in this build)",
+        source="built in; the shipped model file is not in this build",
         anchors=0.5 + 0.5 * s,
         attachments=s * np.array([0.15, 0.10, 0.05]),
         t_min=np.full(8, 1.0),
@@ -689,7 +689,8 @@ def _report(rows, ms, batch, targets, info) -> tuple[list[str], list[str]]:
 
     # Per-solve times over both tables.
     ref = _find(ms, "cpp:ouyang-shang:solve") or py_os
-    header = ["method", "runs in", "timed", "problems", "median", "p99", "worst", "vs taut C++ solve", "max |Δobj| [N]"]
+    header = ["method", "runs in", "what is timed", "problems", "median", "p99", "worst", "vs taut C++ solve",
+              "max |Δobj| [N]"]
     body = []
     for m in ms:
         timed = sum(pr["timed"] for pr in m.per_row.values())
@@ -697,12 +698,11 @@ def _report(rows, ms, batch, targets, info) -> tuple[list[str], list[str]]:
                      fmt_time(m.pooled.get("p99_ns")), fmt_time(m.pooled.get("worst_ns")),
                      fmt_ratio(m.pooled["median_ns"] / ref.pooled["median_ns"]) if ref else "—",
                      fmt_diff(m.pooled.get("max_diff"))])
-    for name, reason in info["skipped"]:
-        body.append([name, "", "", "", "skipped", "", "", "", reason])
-    align = "lllrrrrrl"
+    align = "lllrrrrrr"
     title = "Per-solve times, both tables (one solve at a time, in grid order)"
-    txt += [title, ""] + table_text(header, body, align) + [""]
-    md += [f"### {title}", ""] + table_md(header, body, align) + [""]
+    skipped = [f"{name}: skipped, {reason}" for name, reason in info["skipped"]]
+    txt += [title, ""] + table_text(header, body, align) + ["  " + s for s in skipped] + [""]
+    md += [f"### {title}", ""] + table_md(header, body, align) + [""] + [f"- {s}" for s in skipped] + [""]
     md += ["How each peer is called:", ""] + [f"- **{m.label}** ({m.language}): {m.note}" for m in ms if m.note] + [""]
 
     # Batch throughput.
