@@ -63,16 +63,17 @@ struct Robot {
 // in the same octant), limits 1–540 N, orientation (2°, 3°, 1°) Z-Y-X. The same numbers as the
 // shipped model file; `taut reproduce` passes that file's geometry with --robot.
 Robot paper_robot() {
-    const int sx[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-    const int sy[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-    const int sz[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+    // Cable i sits in the octant with bits i = 4X + 2Y + Z (1 = high side), the order of
+    // models/ouyang-shang-2016.yaml.
+    auto side = [](int i, int bit) { return (i >> bit) & 1 ? 1.0 : -1.0; };
     Robot r;
     r.geometry.kind = taut::PlatformKind::SPATIAL;
     r.geometry.anchors.resize(3, 8);
     r.geometry.attachments.resize(3, 8);
     for (int i = 0; i < 8; ++i) {
-        r.geometry.anchors.col(i) << 0.5 + 0.5 * sx[i], 0.5 + 0.5 * sy[i], 0.5 + 0.5 * sz[i];
-        r.geometry.attachments.col(i) << 0.15 * sx[i], 0.10 * sy[i], 0.05 * sz[i];
+        const double sx = side(i, 2), sy = side(i, 1), sz = side(i, 0);
+        r.geometry.anchors.col(i) << 0.5 + 0.5 * sx, 0.5 + 0.5 * sy, 0.5 + 0.5 * sz;
+        r.geometry.attachments.col(i) << 0.15 * sx, 0.10 * sy, 0.05 * sz;
     }
     r.t_min.setConstant(8, 1.0);
     r.t_max.setConstant(8, 540.0);

@@ -86,7 +86,7 @@ PLANS = {
 
 @dataclass
 class PaperRobot:
-    """What the experiments need of the robot: the shipped model when there is one."""
+    """What the experiments need of the robot, taken from the shipped model file."""
 
     name: str
     source: str
@@ -101,26 +101,10 @@ class PaperRobot:
         return len(self.anchors)
 
 
-def _builtin_paper_robot() -> PaperRobot:
-    # Brief §2 / paper §5: cube [0,1]^3 frame, 0.3 × 0.2 × 0.1 m platform, straight pairing.
-    s = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1],
-                  [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], dtype=float)
-    return PaperRobot(
-        name="ouyang-shang-2016",
-        source="built in; the shipped model file is not in this build",
-        anchors=0.5 + 0.5 * s,
-        attachments=s * np.array([0.15, 0.10, 0.05]),
-        t_min=np.full(8, 1.0),
-        t_max=np.full(8, 540.0),
-    )
-
-
 def paper_robot() -> PaperRobot:
-    """The paper's robot from the shipped model file, or the same numbers built in."""
-    try:
-        from .robot import Robot, model_path  # arrives with the robot models
-    except ImportError:
-        return _builtin_paper_robot()
+    """The paper's robot: the shipped model ``ouyang-shang-2016`` (brief and paper §5)."""
+    from .robot import Robot, model_path
+
     path = model_path("ouyang-shang-2016")
     robot = Robot.load(path)
     m = robot.n_cables
@@ -143,20 +127,7 @@ def rotation() -> np.ndarray:
 
 def structure_matrices(robot: PaperRobot, positions: np.ndarray, R: np.ndarray) -> np.ndarray:
     """A for every position, (k, 6, m), in one C++ call."""
-    positions = np.ascontiguousarray(positions, dtype=float)
-    k = len(positions)
-    if robot.model is not None and hasattr(robot.model, "structure_matrices"):
-        try:
-            return np.ascontiguousarray(robot.model.structure_matrices(positions, R))
-        except (TypeError, ValueError):
-            return np.ascontiguousarray(robot.model.structure_matrices(positions, np.broadcast_to(R, (k, 3, 3))))
-    out = np.empty((k, 6, robot.n_cables))
-    rotations = np.ascontiguousarray(np.broadcast_to(R, (k, 3, 3)))
-    bad = _core.structure_matrices(_core.PlatformKind.SPATIAL, np.ascontiguousarray(robot.anchors),
-                                   np.ascontiguousarray(robot.attachments), positions, rotations, out)
-    if bad is not None:
-        raise ValueError(f"cable {bad[1]} has zero length at position {positions[bad[0]]}")
-    return out
+    return np.ascontiguousarray(robot.model.structure_matrices(np.ascontiguousarray(positions, dtype=float), R))
 
 
 def _steps(lo: float, step: float, count: int) -> np.ndarray:
@@ -439,8 +410,12 @@ def machine_info() -> dict:
                 memory = f"{int(line.split()[1]) / 1024 ** 2:.0f} GiB"
     except OSError:
         pass
+    try:
+        load = [round(v, 2) for v in os.getloadavg()]
+    except OSError:
+        load = None
     return {"cpu": cpu, "cores": os.cpu_count(), "memory": memory, "os": platform.platform(),
-            "python": platform.python_version()}
+            "python": platform.python_version(), "load_average_at_start": load}
 
 
 def versions() -> dict:
@@ -590,10 +565,13 @@ def _targets(ms: list[Method], batch: dict) -> list[dict]:
                 "value": fmt_time(v) if v else "not measured (taut_bench not available)",
                 "pass": None if v is None else v <= TARGETS["pose_median_ns"]})
     highs = _find(ms, "python:highspy:run")
+    highs_call = _find(ms, "python:highspy")
     if solve_ and highs:
         ratio = highs.pooled["median_ns"] / solve_.pooled["median_ns"]
+        whole = highs_call.pooled["median_ns"] / solve_.pooled["median_ns"]
         out.append({"target": "≥ 100× faster per solve than HiGHS (medians: HiGHS run() alone vs taut C++ solve)",
-                    "value": f"{fmt_ratio(ratio)} ({fmt_time(highs.pooled['median_ns'])} vs {fmt_time(solve_.pooled['median_ns'])})",
+                    "value": f"{fmt_ratio(ratio)} ({fmt_time(highs.pooled['median_ns'])} vs "
+                             f"{fmt_time(solve_.pooled['median_ns'])}; the whole highspy call: {fmt_ratio(whole)})",
                     "pass": ratio >= TARGETS["vs_highs"]})
     else:
         out.append({"target": "≥ 100× faster per solve than HiGHS", "value": "not measured (highspy or taut_bench missing)", "pass": None})
@@ -799,7 +777,9 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
           f"{robot.t_min.min():g}–{robot.t_max.max():g} N; (α, β, γ) = (2°, 3°, 1°) Z-Y-X", file=stream)
     print(f"wrench  {WRENCH_NOTE}; objective: the sum of tensions", file=stream)
     m_ = info["machine"]
-    print(f"machine {m_['cpu']}, {m_['cores']} cores, {m_['memory']}, {m_['os']}, Python {m_['python']}", file=stream)
+    load = m_["load_average_at_start"]
+    print(f"machine {m_['cpu']}, {m_['cores']} cores, {m_['memory']}, {m_['os']}, Python {m_['python']}"
+          + (f"; load average {load[0]:g} at start" if load else ""), file=stream)
     print(f"paper   {PAPER_MACHINE}", file=stream)
     print("", file=stream, flush=True)
 
@@ -922,7 +902,8 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         "",
         f"- command: `taut reproduce{flag}` ({elapsed:.0f} s)",
         f"- date: {info['date']}",
-        f"- machine: {m_['cpu']}, {m_['cores']} cores, {m_['memory']}, {m_['os']}, Python {m_['python']}",
+        f"- machine: {m_['cpu']}, {m_['cores']} cores, {m_['memory']}, {m_['os']}, Python {m_['python']}"
+        + (f"; load average {load[0]:g} at start" if load else ""),
         "- versions: " + ", ".join(f"{k} {v}" for k, v in info["versions"].items() if v),
         f"- C++ benchmark: {bench['compiler'] if bench and 'compiler' in bench else 'not run'}"
         + (f"; {bench['build']}; timer overhead {bench['timer_overhead_ns']:.0f} ns, included" if bench else ""),
