@@ -14,7 +14,8 @@
 //              [--peers-dir DIR] [--no-peers] [--progress-lines] [--quiet]
 //
 // Timer: std::chrono::steady_clock around each solve; its own cost (two back-to-back reads, median)
-// is reported and included in every figure. The worst case on a shared machine includes the
+// is reported and included in every figure. The methods take turns on blocks of 256 problems, so
+// that a busy neighbour on a shared machine slows them alike and the ratios stay meaningful. The worst case on a shared machine includes the
 // operating system's interruptions.
 #include "peer.h"
 
@@ -330,7 +331,7 @@ struct Run {  // one method, one stage, one case
     std::string method, stage;
     std::vector<double> ns;         // every sample of every repetition
     std::vector<double> objective;  // per problem, from the last repetition (NaN where it failed)
-    std::size_t failures = 0;       // solves (last repetition) without an optimum
+    std::size_t failures = 0;       // problems without an optimum (last repetition)
     long fallbacks = 0;
     double max_diff = NAN;          // max |objective − Ouyang–Shang objective|
     int repeat = 1;
@@ -359,31 +360,8 @@ struct Progress {
     }
 };
 
-// Times solve_one(i) for every problem i, `repeat` times over the whole grid, in grid order.
-template <typename F>
-void time_grid(const Case& c, int repeat, Run& run, Progress& progress, F&& solve_one) {
-    const std::size_t k = c.size();
-    run.repeat = repeat;
-    run.ns.reserve(k * repeat);
-    run.objective.assign(k, NAN);
-    for (int rep = 0; rep < repeat; ++rep) {
-        run.failures = 0;
-        for (std::size_t i = 0; i < k; ++i) {
-            double objective = NAN;
-            const auto start = Clock::now();
-            const bool ok = solve_one(i, objective);
-            const auto stop = Clock::now();
-            run.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
-            if (rep == repeat - 1) run.objective[i] = ok ? objective : NAN;
-            if (!ok) ++run.failures;
-            if ((i & 1023) == 1023) progress.step(1024);
-        }
-        progress.step(k & 1023);
-    }
-}
-
 struct Options {
-    int repeat = 5, peer_repeat = 1, every = 1;
+    int repeat = 3, peer_repeat = 3, every = 1;
     std::string robot_file, json_file, peers_dir;
     bool peers = true, progress_lines = false, quiet = false;
 };
@@ -414,8 +392,8 @@ Options parse(int argc, char** argv) {
         else if (a == "-h" || a == "--help") {
             std::printf(
                 "taut_bench: single-solve timings on the grids of Ouyang & Shang (2016), Tables 1 and 2.\n\n"
-                "  --repeat N        passes over each grid for taut's methods (default 5)\n"
-                "  --peer-repeat N   passes over each grid for the peers (default 1)\n"
+                "  --repeat N        passes over each grid for taut's methods (default 3)\n"
+                "  --peer-repeat N   passes over each grid for the peers (default 3)\n"
                 "  --every K         use every K-th problem of each grid (default 1: all)\n"
                 "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
                 "  --json FILE       write every figure as JSON to FILE\n"
@@ -515,7 +493,9 @@ int main(int argc, char** argv) {
 
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
         const Case& c = cases[ci];
+        const std::size_t k = c.size();
         const std::string where = "table " + std::to_string(c.table) + " row " + std::to_string(c.row);
+        progress.label = where;
         taut::Problem prob;
         prob.t_min = robot.t_min;
         prob.t_max = robot.t_max;
@@ -526,79 +506,113 @@ int main(int argc, char** argv) {
         // A little warm-up, so that the first samples do not pay for cold caches.
         for (int i = 0; i < 200; ++i) taut::solve_untimed(prob, taut::Method::OUYANG_SHANG, result);
 
+        // Every timed method of this case, in the order they run on each block of problems.
+        struct Timed {
+            Run run;
+            const TautMethod* method = nullptr;  // taut's, or
+            Peer* peer = nullptr;                // a peer's
+            taut_peer* handle = nullptr;
+            bool pose = false;
+            int repeat = 1;
+        };
+        std::vector<Timed> timed;
         for (const auto& tm : methods) {
             if (!tm.available) continue;
-            Run pose{tm.name, "pose"}, solve{tm.name, "solve"};
-            progress.label = where + ": " + tm.name + " (pose -> tensions)";
-            time_grid(c, opt.repeat, pose, progress, [&](std::size_t i, double& objective) {
-                taut::structure_matrix(robot.geometry, c.positions[i], robot.R, prob.A);
-                prob.w = c.wrenches[i];
-                taut::solve_untimed(prob, tm.method, result);
-                objective = result.objective;
-                return taut::succeeded(result.status);
-            });
-            // Solve alone: the matrices are copied into the problem before the clock starts.
-            progress.label = where + ": " + tm.name + " (solve)";
-            const std::size_t k = c.size();
-            solve.repeat = opt.repeat;
-            solve.objective.assign(k, NAN);
-            for (int rep = 0; rep < opt.repeat; ++rep) {
-                solve.failures = 0;
-                for (std::size_t i = 0; i < k; ++i) {
-                    prob.A = c.A_of(i);
-                    prob.w = c.wrenches[i];
-                    const auto start = Clock::now();
-                    taut::solve_untimed(prob, tm.method, result);
-                    const auto stop = Clock::now();
-                    solve.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
-                    const bool ok = taut::succeeded(result.status);
-                    if (rep == opt.repeat - 1) solve.objective[i] = ok ? result.objective : NAN;
-                    if (!ok) ++solve.failures;
-                    if ((i & 1023) == 1023) progress.step(1024);
-                }
-                progress.step(k & 1023);
+            for (bool pose : {true, false}) {
+                Timed t;
+                t.run.method = tm.name;
+                t.run.stage = pose ? "pose" : "solve";
+                t.method = &tm;
+                t.pose = pose;
+                t.repeat = opt.repeat;
+                timed.push_back(std::move(t));
             }
-            runs[ci].push_back(std::move(pose));
-            runs[ci].push_back(std::move(solve));
         }
-
         for (auto& peer : peers) {
             if (!peer.available) continue;
-            taut_peer* handle = peer.create(n, m, robot.t_min.data(), robot.t_max.data(), robot.cost.data());
-            if (!handle) {
+            Timed t;
+            t.handle = peer.create(n, m, robot.t_min.data(), robot.t_max.data(), robot.cost.data());
+            if (!t.handle) {
                 peer.available = false;
                 peer.reason = "the solver could not create its problem object";
                 continue;
             }
-            Run run{peer.name, "solve"};
-            progress.label = where + ": " + peer.name + " (solve)";
-            double T[taut::kMaxCables];
-            // The peer gets A column-major, as Eigen holds it; copies are made before the clock starts.
-            double A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
-            const std::size_t k = c.size();
-            run.repeat = opt.peer_repeat;
-            run.objective.assign(k, NAN);
-            for (int rep = 0; rep < opt.peer_repeat; ++rep) {
-                run.failures = 0;
-                for (std::size_t i = 0; i < k; ++i) {
-                    const auto& A = c.A_of(i);
-                    for (int j = 0; j < m; ++j)
-                        for (int r = 0; r < n; ++r) A_buf[j * n + r] = A(r, j);
-                    for (int r = 0; r < n; ++r) w_buf[r] = c.wrenches[i][r];
-                    double objective = NAN;
-                    const auto start = Clock::now();
-                    const int code = peer.solve(handle, A_buf, w_buf, T, &objective);
-                    const auto stop = Clock::now();
-                    run.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
-                    if (rep == opt.peer_repeat - 1) run.objective[i] = code == 0 ? objective : NAN;
-                    if (code != 0) ++run.failures;
-                    if ((i & 1023) == 1023) progress.step(1024);
+            t.run.method = peer.name;
+            t.run.stage = "solve";
+            t.peer = &peer;
+            t.repeat = opt.peer_repeat;
+            timed.push_back(std::move(t));
+        }
+        for (auto& t : timed) {
+            t.run.repeat = t.repeat;
+            t.run.objective.assign(k, NAN);
+            t.run.ns.reserve(k * t.repeat);
+        }
+
+        // The methods take turns on blocks of problems, so that all of them meet the same
+        // conditions of a shared machine; within a block each goes through the problems in grid
+        // order (the peers warm-start from the previous problem, across blocks too). Repetitions
+        // are whole passes over the grid, so no method sees the same few problems twice in a row.
+        constexpr std::size_t kBlock = 256;
+        double T[taut::kMaxCables];
+        double A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
+        const int passes = std::max(opt.repeat, opt.peer_repeat);
+        for (int rep = 0; rep < passes; ++rep) {
+            for (std::size_t begin = 0; begin < k; begin += kBlock) {
+                const std::size_t end = std::min(k, begin + kBlock);
+                for (auto& t : timed) {
+                    if (rep >= t.repeat) continue;
+                    const bool last = rep == t.repeat - 1;
+                    {
+                    for (std::size_t i = begin; i < end; ++i) {
+                        bool ok;
+                        double objective = NAN;
+                        Clock::time_point start, stop;
+                        if (t.method && t.pose) {
+                            start = Clock::now();
+                            taut::structure_matrix(robot.geometry, c.positions[i], robot.R, prob.A);
+                            prob.w = c.wrenches[i];
+                            taut::solve_untimed(prob, t.method->method, result);
+                            stop = Clock::now();
+                            ok = taut::succeeded(result.status);
+                            objective = result.objective;
+                        } else if (t.method) {
+                            // Solve alone: the matrix is copied into the problem before the clock starts.
+                            prob.A = c.A_of(i);
+                            prob.w = c.wrenches[i];
+                            start = Clock::now();
+                            taut::solve_untimed(prob, t.method->method, result);
+                            stop = Clock::now();
+                            ok = taut::succeeded(result.status);
+                            objective = result.objective;
+                        } else {
+                            // The peer gets A column-major, as Eigen holds it, copied before the clock starts.
+                            const auto& A = c.A_of(i);
+                            for (int j = 0; j < m; ++j)
+                                for (int r = 0; r < n; ++r) A_buf[j * n + r] = A(r, j);
+                            for (int r = 0; r < n; ++r) w_buf[r] = c.wrenches[i][r];
+                            start = Clock::now();
+                            const int code = t.peer->solve(t.handle, A_buf, w_buf, T, &objective);
+                            stop = Clock::now();
+                            ok = code == 0;
+                        }
+                        t.run.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
+                        if (last) {
+                            t.run.objective[i] = ok ? objective : NAN;
+                            if (!ok) ++t.run.failures;
+                        }
+                    }
+                        progress.step(end - begin);
+                    }
                 }
-                progress.step(k & 1023);
             }
-            run.fallbacks = peer.fallbacks(handle);
-            peer.destroy(handle);
-            runs[ci].push_back(std::move(run));
+        }
+        for (auto& t : timed) {
+            if (t.peer) {
+                t.run.fallbacks = t.peer->fallbacks(t.handle);
+                t.peer->destroy(t.handle);
+            }
+            runs[ci].push_back(std::move(t.run));
         }
 
         // Agreement with the Ouyang–Shang optimum (its "solve" run).

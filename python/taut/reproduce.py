@@ -76,8 +76,8 @@ class Plan:
 
 PLANS = {
     "quick": Plan("quick", 1, 1, 25, 25, 40, 10, 2),
-    "default": Plan("default", 5, 1, 1, 1, None, 300, 5),
-    "full": Plan("full", 30, 5, 1, 1, None, None, 20),
+    "default": Plan("default", 3, 3, 1, 1, None, 300, 5),
+    "full": Plan("full", 20, 20, 1, 1, None, None, 20),
 }
 
 
