@@ -467,7 +467,9 @@ def table_text(header: list[str], rows: list[list[str]], align: str) -> list[str
 
 def table_md(header: list[str], rows: list[list[str]], align: str) -> list[str]:
     sep = ["---:" if a == "r" else ":---" for a in align]
-    return ["| " + " | ".join(header) + " |", "| " + " | ".join(sep) + " |"] + ["| " + " | ".join(r) + " |" for r in rows]
+    esc = lambda cells: [c.replace("|", "\\|") for c in cells]  # noqa: E731
+    return (["| " + " | ".join(esc(header)) + " |", "| " + " | ".join(sep) + " |"]
+            + ["| " + " | ".join(esc(r)) + " |" for r in rows])
 
 
 # ------------------------------------------------------------------------------------------------
@@ -905,8 +907,8 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         f"- machine: {m_['cpu']}, {m_['cores']} cores, {m_['memory']}, {m_['os']}, Python {m_['python']}"
         + (f"; load average {load[0]:g} at start" if load else ""),
         "- versions: " + ", ".join(f"{k} {v}" for k, v in info["versions"].items() if v),
-        f"- C++ benchmark: {bench['compiler'] if bench and 'compiler' in bench else 'not run'}"
-        + (f"; {bench['build']}; timer overhead {bench['timer_overhead_ns']:.0f} ns, included" if bench else ""),
+        "- C++ benchmark: " + (f"taut_bench built with {bench['build'].strip()}; timer overhead "
+                               f"{bench['timer_overhead_ns']:.0f} ns, included in every figure" if bench else "not run"),
         f"- robot: {robot.name} ({robot.source}), straight pairing, limits {robot.t_min.min():g}–{robot.t_max.max():g} N, "
         "(α, β, γ) = (2°, 3°, 1°)",
         f"- wrench: {WRENCH_NOTE}",
