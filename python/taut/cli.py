@@ -4,6 +4,7 @@
     taut workspace  where the robot holds its loads: wrench-feasible (and wrench-closure) positions
     taut robots     the shipped robot models
     taut methods    the solver methods
+    taut reproduce  the paper's Tables 1 and 2, timed against other solvers
     taut --version
 
 Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
@@ -16,7 +17,6 @@ import argparse
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -169,22 +169,6 @@ def _cmd_methods(args) -> int:
     return 0
 
 
-class _ProgressBar:
-    """A one-line progress bar on stderr, called as bar(done, total) after each chunk."""
-
-    def __init__(self, label: str, width: int = 30):
-        self.label, self.width, self.start = label, width, time.perf_counter()
-
-    def __call__(self, done: int, total: int) -> None:
-        filled = self.width * done // max(1, total)
-        elapsed = time.perf_counter() - self.start
-        bar = "█" * filled + "░" * (self.width - filled)
-        sys.stderr.write(f"\r{self.label} {bar} {100 * done / max(1, total):3.0f} %  {done:,}/{total:,} positions  {elapsed:.1f} s")
-        if done >= total:
-            sys.stderr.write("\r\033[K")
-        sys.stderr.flush()
-
-
 def _workspace_grid(robot, args):
     from .workspace import Grid
 
@@ -235,10 +219,14 @@ def _cmd_workspace(args) -> int:
     for path, suffixes, flag in ((args.output, (".npz", ".csv"), "--output"), (args.plot, (".png",), "--plot")):
         if path is not None and Path(path).suffix not in suffixes:
             raise CommandError(f"{flag} {path!r}: the file name must end in {' or '.join(suffixes)}")
-    show_bar = args.progress if args.progress is not None else (sys.stderr.isatty() and grid.size > CHUNK)
+    from .reproduce import Progress
+
+    show = args.progress if args.progress is not None else (sys.stderr.isatty() and grid.size > CHUNK)
+    progress = Progress(show)
+    progress.stage(f"workspace of {robot.name}: {grid.size:,} positions")
     result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, closure=args.closure,
-                       method=args.method, threads=args.threads,
-                       progress=_ProgressBar(f"taut workspace · {robot.name}") if show_bar else None)
+                       method=args.method, threads=args.threads, progress=progress.update if show else None)
+    progress.done()
     written = []
     if args.output is not None:
         written.append(str(result.save(args.output)))
@@ -304,6 +292,15 @@ def _cmd_workspace(args) -> int:
     return 0
 
 
+def _cmd_reproduce(args) -> int:
+    from .reproduce import run
+
+    mode = "quick" if args.quick else ("full" if args.full else "default")
+    run(mode, out_dir=args.out, cpp=args.cpp, peers=args.peers, bench_path=args.bench, plot=args.plot,
+        progress=args.progress)
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
     parser.add_argument("--version", action="version", version=f"taut {__version__}")
@@ -350,7 +347,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE", help="draw slices and a 3-D view to FILE (.png; needs matplotlib)")
     bar = p.add_mutually_exclusive_group()
     bar.add_argument("--progress", dest="progress", action="store_true", default=None,
-                     help="show a progress bar (default: on a terminal, for grids of more than 65,536 positions)")
+                     help="show progress on stderr (default: on a terminal, for grids of more than 65,536 positions)")
     bar.add_argument("--no-progress", dest="progress", action="store_false")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_workspace)
@@ -362,6 +359,24 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("methods", help="list the solver methods")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_methods)
+
+    p = sub.add_parser(
+        "reproduce", help="the paper's Tables 1 and 2, timed against other solvers",
+        description="Ouyang & Shang (2016), section 5, Tables 1 and 2 on the paper's robot: taut's methods and the "
+                    "solvers a user would pick instead (GLPK and qpOASES from C++, HiGHS and scipy from Python), side "
+                    "by side with the paper's MATLAB figures; every result goes to a folder. Peers that are not "
+                    "installed are skipped: pip install highspy scipy matplotlib cmeel-qpoases, and for GLPK "
+                    "apt-get install libglpk-dev before installing taut.")
+    length = p.add_mutually_exclusive_group()
+    length.add_argument("--quick", action="store_true", help="a fast smoke run on part of the grids (a few seconds)")
+    length.add_argument("--full", action="store_true", help="every peer on every problem, more repetitions (minutes)")
+    p.add_argument("--out", metavar="DIR", help="results folder (default results/reproduce-<date>-<time>)")
+    p.add_argument("--no-cpp", dest="cpp", action="store_false", help="skip the C++ benchmark taut_bench")
+    p.add_argument("--no-peers", dest="peers", action="store_false", help="skip the Python peers (HiGHS, scipy)")
+    p.add_argument("--bench", metavar="PATH", help="a taut_bench executable to use instead of the installed one")
+    p.add_argument("--no-plot", dest="plot", action="store_false", help="do not draw per_solve_time.png")
+    p.add_argument("--no-progress", dest="progress", action="store_false", help="no progress display on stderr")
+    p.set_defaults(func=_cmd_reproduce)
     return parser
 
 
