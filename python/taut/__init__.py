@@ -11,20 +11,26 @@ from ._core import __version__
 from .kinematics import euler_zyx, rotation_zyx
 from .robot import Robot, RobotFileError, model_path, shipped_models
 from .solver import BatchResult, Result, Status, methods, solve, solve_batch, status_message
+from .workspace import Grid, WorkspaceResult, plot_workspace, workspace, wrench_box
 
 __all__ = [
     "__version__",
     "BatchResult",
+    "Grid",
     "Result",
     "Robot",
     "RobotFileError",
     "Status",
+    "WorkspaceResult",
     "euler_zyx",
     "methods",
     "model_path",
+    "plot_workspace",
     "rotation_zyx",
     "shipped_models",
     "solve",
     "solve_batch",
     "status_message",
+    "workspace",
+    "wrench_box",
 ]

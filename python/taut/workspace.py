@@ -33,7 +33,8 @@ from .robot import _CORE_KIND, _rz
 from .solver import Status, _method
 
 #: ρ must exceed this for closure (workspace.hpp: kClosureTolerance).
-CLOSURE_TOLERANCE = 1e-9
+CLOSURE_TOLERANCE = _core.CLOSURE_TOLERANCE
+
 
 @dataclass(frozen=True)
 class Grid:

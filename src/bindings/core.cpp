@@ -45,6 +45,7 @@ NB_MODULE(_core, mod) {
     mod.attr("__version__") = kVersion;
     mod.attr("MAX_DOF") = kMaxDof;
     mod.attr("MAX_CABLES") = kMaxCables;
+    mod.attr("CLOSURE_TOLERANCE") = kClosureTolerance;
 
     nb::enum_<Status>(mod, "Status", nb::is_arithmetic(), "Outcome of a solve; values are stable (append-only). >= 0 is success.")
         .value("OPTIMAL", Status::OPTIMAL)
