@@ -229,12 +229,13 @@ def polygon(g, N, t_min, t_max, rel_tol: float = 1e-9) -> Polygon:
     if len(pts) == 0:
         return Polygon(np.zeros((0, 2)), tol, scale)
     merge = 100 * tol
-    unique: list[np.ndarray] = []
-    for p in pts[np.lexsort((pts[:, 1], pts[:, 0]))]:
-        if not any(np.max(np.abs(p - q)) <= merge for q in unique[-8:]):
-            if not any(np.max(np.abs(p - q)) <= merge for q in unique):
-                unique.append(p)
-    v = np.array(unique)
+    pts = pts[np.lexsort((pts[:, 1], pts[:, 0]))]
+    close = np.max(np.abs(pts[:, None, :] - pts[None, :, :]), axis=2) <= merge
+    kept: list[int] = []
+    for k in range(len(pts)):  # greedy: a point joins the first kept point it is close to
+        if not any(close[k, q] for q in kept):
+            kept.append(k)
+    v = pts[kept]
     if len(v) >= 3:
         c = v.mean(axis=0)
         v = v[np.argsort(np.arctan2(v[:, 1] - c[1], v[:, 0] - c[0]))]
