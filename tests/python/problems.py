@@ -120,7 +120,11 @@ def null_basis(A: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------------------------------
 # The reference: HiGHS through scipy, with tight tolerances.
 
-HIGHS_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+# Presolve is off: on a badly scaled 5×7 problem, feasible by construction (w = A·T0), HiGHS's
+# presolve (scipy 1.17) reported infeasibility with these tolerances, while the same HiGHS without
+# presolve, its interior-point method and its default tolerances all found the optimum. On problems
+# of this size presolve saves nothing.
+HIGHS_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10, "presolve": False}
 
 
 @dataclass

@@ -321,3 +321,50 @@ def test_batch_with_one_wrench_for_all(base_seed, count_scale):
 def test_default_count_is_at_least_ten_thousand():
     total = sum(count for _, count in P.FAMILIES.values())
     assert total >= 10_000, total
+
+
+# --------------------------------------------------------------------------------------------------
+# The two methods share the reduction and the tolerance: they must agree on feasibility.
+
+
+def test_methods_agree_on_feasibility_just_outside_a_single_point():
+    """A·T = w with A = [−2, 1, −0.01] (n = 1, m = 3) and 1 ≤ T ≤ 540: w = −1084.4 is the least
+    wrench the cables reach, at the single point T = (540, 1, 540). A wrench δ below it is
+    infeasible by δ/3.01 N in the max-norm — within taut's feasibility tolerance (1e-10 × 542 N)
+    for the δ below — so either both methods answer T ≈ (540, 1, 540) or both say INFEASIBLE."""
+    A = np.array([[-2.0, 1.0, -0.01]])
+    for delta in (0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7):
+        w = np.array([-1084.4 - delta])
+        os_ = taut.solve(A, w, 1.0, 540.0, method="ouyang-shang")
+        fc = taut.solve(A, w, 1.0, 540.0, method="feasible-center")
+        assert os_.ok == fc.ok, (
+            f"δ = {delta:g}: ouyang-shang {os_.status.name}, feasible-center {fc.status.name} "
+            f"(tensions {fc.tensions.tolist()}, residual {fc.residual:.3g})"
+        )
+
+
+def test_methods_agree_on_feasibility_near_the_boundary(base_seed, count_scale, report):
+    """Single-point polygons (w on the boundary of the reachable wrenches, constructed exactly) with
+    w moved by ±s·‖w‖∞ in a random direction, s = 1e-12 … 1e-6: on one side the polygon is a tiny
+    triangle, on the other empty by about s·‖w‖∞ — tolerance-sized, so either verdict is defensible,
+    but ouyang-shang and feasible-center work on the same reduced problem with the same tolerance
+    and must give the same one."""
+    rng = P.family_rng(base_seed, "near-boundary")
+    problems = P.degenerate_polygon_family(point=True)(rng, P.scaled(300, count_scale))
+    disagree, verdicts = [], Counter()
+    for p in problems:
+        d = rng.normal(size=p.n)
+        d /= np.linalg.norm(d)
+        for s in (1e-12, 1e-10, 1e-8, 1e-6):
+            for sign in (1.0, -1.0):
+                w = p.w + sign * s * max(1.0, float(np.max(np.abs(p.w)))) * d
+                a = taut.solve(p.A, w, p.t_min, p.t_max, p.cost, method="ouyang-shang")
+                b = taut.solve(p.A, w, p.t_min, p.t_max, p.cost, method="feasible-center")
+                verdicts[s, a.ok, b.ok] += 1
+                if a.ok != b.ok:
+                    q = P.Problem(p.A, w, p.t_min, p.t_max, p.cost)
+                    disagree.append(f"{p.label}, s = {s:g}: ouyang-shang {a.status.name}, feasible-center "
+                                    f"{b.status.name} {b.tensions.tolist()}\n{q.reproducer()}")
+    report("ouyang-shang / feasible-center verdicts near the boundary (s, OS ok, FC ok: count)",
+           [f"{s:g} {a} {b}: {v}" for (s, a, b), v in sorted(verdicts.items())])
+    assert not disagree, fail_report(disagree, 8 * len(problems))
