@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import itertools
 import zlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import linprog
@@ -87,7 +87,6 @@ class Problem:
     single_point: bool = False  # the feasible set is {T0}
     tie_cable: int | None = None  # cost = s·e_j + Aᵀμ: the optimal set is the edge T_j = limit
     flat: bool = False  # cost in the row space of A: every feasible point is optimal (λ = 0)
-    extra: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -559,15 +558,6 @@ def robot_family(name: str):
     return family
 
 
-def _any_geometry(rng, kinds=("spatial", "planar", "point2", "point3", "dense")):
-    kind = rng.choice(kinds)
-    if kind == "dense":
-        A, _ = random_dense(rng)
-        return A, f"dense{A.shape[0]}x{A.shape[1]}"
-    A, _ = GEOMETRIES[kind](rng)
-    return A, kind
-
-
 def tight_family(rng, count):
     """t_min = t_max for one or two cables, at a feasible T: the polygon is a segment or a point."""
     groups, out = _Groups(), []
@@ -660,7 +650,7 @@ def duplicate_family(rng, count):
     return out
 
 
-def _signs_for_single_point(rng, V):
+def _signs_for_single_point(V):
     """Signs σ for three rows v_k of V (3 × 2) such that the σ_k v_k positively span the plane
     (their cone is the whole plane); None when two rows are parallel."""
     a, b, c = V
@@ -701,7 +691,7 @@ def degenerate_polygon_family(point: bool):
                         continue
                     for _try in range(10):
                         idx = rng.choice(m, 3, replace=False)
-                        sig = _signs_for_single_point(rng, Z[idx])
+                        sig = _signs_for_single_point(Z[idx])
                         if sig is not None:
                             break
                     else:

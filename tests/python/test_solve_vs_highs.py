@@ -189,7 +189,9 @@ def test_ouyang_shang_matches_highs(family_cases, report):
 @pytest.mark.parametrize("family_cases", FAMILIES, indirect=True)
 def test_feasible_center_matches_highs(family_cases, count_scale):
     """FEASIBLE exactly when HiGHS finds the problem feasible; a feasible point at the centre of the
-    polygon's bounding box in the free-cable coordinates (checked with HiGHS for a sample)."""
+    polygon's bounding box in the free-cable coordinates: the box of the polygon's vertices
+    (brute-force enumeration on the plane recomputed from A, w and free_cables) for every problem,
+    and the box from four HiGHS LPs for the first 50 (× --count-scale) feasible ones per family."""
     failures = []
     box_budget = P.scaled(50, count_scale)  # 4 LPs each; the first feasible problems of the family
     for case in family_cases:
@@ -199,7 +201,20 @@ def test_feasible_center_matches_highs(family_cases, count_scale):
             errors.append(f"method {r.method!r}")
         if r.ok and case.os.ok and tuple(r.free_cables) != tuple(case.os.free_cables):
             errors.append(f"free cables {r.free_cables} differ from ouyang-shang's {case.os.free_cables}")
+        if r.ok and not errors:
+            # the box from the classifier's brute-force vertex enumeration (problems.polygon), for all
+            g, N = P.reduce_plane(p.A, p.w, r.free_cables)
+            poly = P.polygon(g, N, p.t_min, p.t_max)
+            if poly.empty:
+                errors.append("no vertex found by brute force, yet FEASIBLE")
+            else:
+                x0, x1, y0, y1 = poly.bounds()
+                centre = np.array([0.5 * (x0 + x1), 0.5 * (y0 + y1)])
+                point = r.tensions[list(r.free_cables)]
+                if not np.max(np.abs(point - centre)) <= POINT_TOL * max(1.0, float(np.max(np.abs([x0, x1, y0, y1])))):
+                    errors.append(f"free-cable point {point.tolist()}, centre of the vertices' box {centre.tolist()}")
         if r.ok and not errors and box_budget > 0:
+            # and for a sample, the box from HiGHS: min and max of each free cable's tension
             box_budget -= 1
             for axis, j in enumerate(r.free_cables):
                 lo, hi = P.highs_range(p, j)
