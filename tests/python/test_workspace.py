@@ -20,17 +20,6 @@ PAPER_ORIENTATION = taut.rotation_zyx(*np.radians([2.0, 3.0, 1.0]))
 PAPER_W = [5.0, 5.5, 5.0, 0.5, 0.4, 0.5]
 
 
-@pytest.fixture
-def rng(request):
-    import zlib
-    return np.random.default_rng(zlib.crc32(request.node.nodeid.encode()))
-
-
-@pytest.fixture
-def count_scale():
-    return 1.0
-
-
 def robot(name):
     return taut.Robot.load(taut.model_path(name))
 
