@@ -32,6 +32,11 @@
 // certificate). When it does not — the polygon is empty, λ is parallel to an edge (a tie), lines
 // are (nearly) parallel, or the polygon is a segment or a point — every vertex (pairwise
 // intersection of the 2m lines) is enumerated and checked, which is exact and decides emptiness.
+//
+// Feasible means: some point violates no strip by more than the tolerance (kFeasibilityTolerance
+// times the tension scale), i.e. the polygon with its strips widened by the tolerance is non-empty.
+// Every method on the plane decides it the same way (decide()), so that they agree on feasibility
+// even for a polygon that is empty, or a point, within rounding.
 // Ties are broken towards the centre of the optimal set: the midpoint of an optimal edge, and the
 // Theorem 1 point when λ = 0 (every feasible point is optimal).
 //
@@ -177,8 +182,9 @@ struct Extreme {
     }
 };
 
-// Fourier–Motzkin projection along d: see the header comment.
-inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
+// Fourier–Motzkin projection along d: see the header comment. With slack > 0, of the polygon whose
+// strips are widened by slack on both sides.
+inline Extreme project(const Reduced& red, double dx, double dy, double slack = 0.0) noexcept {
     Extreme e;
     const int m = red.m;
     for (int i = 0; i < m; ++i) {
@@ -191,8 +197,8 @@ inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
             const double inv_D = 1.0 / D;
             const double alpha = (dy * aj - dx * bj) * inv_D;
             const double beta = (dx * bi - dy * ai) * inv_D;
-            const double si = alpha >= 0.0 ? red.hi[i] : red.lo[i];
-            const double sj = beta >= 0.0 ? red.hi[j] : red.lo[j];
+            const double si = alpha >= 0.0 ? red.hi[i] + slack : red.lo[i] - slack;
+            const double sj = beta >= 0.0 ? red.hi[j] + slack : red.lo[j] - slack;
             const double bound = -(alpha * si + beta * sj);
             if (bound > e.value) {
                 e.value = bound;
@@ -232,11 +238,17 @@ struct PlanePoint {
 // Exact fallback: every vertex of the polygon is the intersection of two lines of different strips.
 // Enumerates them all (O(m³)) and returns the optimum of λ·p (centre of the optimal set on ties),
 // or, with theorem1 set, the centre of the bounding box; INFEASIBLE when there is no vertex.
-inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept {
+// With slack > 0 the strips are widened by slack (and points within slack of a strip accepted).
+inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double slack = 0.0) noexcept {
     const int m = red.m;
     const double l0 = red.lambda[0], l1 = red.lambda[1];
     constexpr int kMaxVertices = 2 * kMaxCables * (kMaxCables - 1);  // 4 per pair of strips
     double vx[kMaxVertices], vy[kMaxVertices], vobj[kMaxVertices];
+    // A vertex of the widened strips violates the true ones by slack: accept that, and rounding.
+    const double accept = slack > 0.0 ? slack * (1.0 + 1e-4) : red.tolerance;
+    auto inside = [&](double x, double y) {
+        return std::isfinite(x) && std::isfinite(y) && red.violation(x, y) <= accept;
+    };
     int count = 0;
     double best = INFINITY;
     for (int i = 0; i < m; ++i) {
@@ -247,11 +259,11 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
             const double D = ai * bj - bi * aj;
             if (!(std::fabs(D) > kParallelTolerance * ni * (std::fabs(aj) + std::fabs(bj)))) continue;
             for (int side = 0; side < 4; ++side) {
-                const double si = (side & 1) ? red.hi[i] : red.lo[i];
-                const double sj = (side & 2) ? red.hi[j] : red.lo[j];
+                const double si = (side & 1) ? red.hi[i] + slack : red.lo[i] - slack;
+                const double sj = (side & 2) ? red.hi[j] + slack : red.lo[j] - slack;
                 const double x = (si * bj - bi * sj) / D;
                 const double y = (ai * sj - si * aj) / D;
-                if (!red.contains(x, y)) continue;
+                if (!inside(x, y)) continue;
                 vx[count] = x; vy[count] = y; vobj[count] = l0 * x + l1 * y;
                 best = min_of(best, vobj[count]);
                 ++count;
@@ -283,8 +295,22 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
         out.x = 0.5 * (vx[lo_k] + vx[hi_k]);
         out.y = 0.5 * (vy[lo_k] + vy[hi_k]);
     }
-    out.status = red.contains(out.x, out.y) ? Status::OPTIMAL : Status::NUMERICAL_ERROR;
+    out.status = inside(out.x, out.y) ? Status::OPTIMAL : Status::NUMERICAL_ERROR;
     return out;
+}
+
+// The slow path every method on the plane shares, so that all of them decide feasibility alike:
+// a problem is feasible when some point violates no strip by more than red.tolerance, i.e. when
+// the polygon with its strips widened by the tolerance is non-empty.
+inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
+    const double slack = red.tolerance;
+    // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
+    const double y_min = project(red, 0.0, 1.0, slack).value, y_max = -project(red, 0.0, -1.0, slack).value;
+    if (y_min > y_max + 1e-3 * slack) return {Status::INFEASIBLE, NAN, NAN};
+    const PlanePoint exact = enumerate_vertices(red, theorem1);
+    if (exact.status != Status::INFEASIBLE) return exact;
+    // Empty, or non-empty only within the tolerance: a point of the widened polygon, if any.
+    return enumerate_vertices(red, theorem1, slack);
 }
 
 // λ below this (relative to the cost's size) is zero: every feasible point is optimal.
@@ -294,29 +320,28 @@ inline bool objective_is_flat(const Reduced& red, const Problem& p) noexcept {
     return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= 1e-13 * c_size;
 }
 
-// The LP optimum on the plane.
-inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
-    if (objective_is_flat(red, p)) return enumerate_vertices(red, true);
-    const Extreme e = project(red, red.lambda[0], red.lambda[1]);
-    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
-    // The y-range of §4.1 proves emptiness cheaply (y_min > y_max is a Fourier–Motzkin certificate).
-    const double y_min = project(red, 0.0, 1.0).value, y_max = -project(red, 0.0, -1.0).value;
-    if (y_min > y_max + red.tolerance) return {Status::INFEASIBLE, NAN, NAN};
-    return enumerate_vertices(red, false);
-}
-
 // The paper's Theorem 1 point: the centre of the bounding box found by the projection.
 inline PlanePoint theorem1_point(const Reduced& red) noexcept {
     const Projection pr = project_axes(red);
     const double x = 0.5 * (pr.x_min.value + pr.x_max.value);
     const double y = 0.5 * (pr.y_min.value + pr.y_max.value);
-    if (pr.y_min.value <= pr.y_max.value + red.tolerance && pr.x_min.value <= pr.x_max.value + red.tolerance &&
-        red.contains(x, y))
-        return {Status::FEASIBLE, x, y};
+    if (red.contains(x, y)) return {Status::FEASIBLE, x, y};
     // Empty, or a box edge came from nearly parallel lines: decide exactly.
-    PlanePoint v = enumerate_vertices(red, true);
+    PlanePoint v = decide(red, true);
     if (v.status == Status::OPTIMAL) v.status = Status::FEASIBLE;
     return v;
+}
+
+// The LP optimum on the plane.
+inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
+    if (objective_is_flat(red, p)) {  // every feasible point is optimal: the Theorem 1 point
+        PlanePoint v = theorem1_point(red);
+        if (v.status == Status::FEASIBLE) v.status = Status::OPTIMAL;
+        return v;
+    }
+    const Extreme e = project(red, red.lambda[0], red.lambda[1]);
+    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
+    return decide(red, false);
 }
 
 }  // namespace ouyang_shang

@@ -37,10 +37,13 @@ inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouy
     const int m = p.n_cables();
     if (!succeeded(pt.status)) return fail(pt.status, m, out);
     out.tensions.resize(m);
+    // Snap what is off by the solver's tolerance (and the rounding of a point found on the strips
+    // widened by it, see ouyang_shang::decide) onto the limit.
+    const double snap = 1.001 * red.tolerance;
     for (int j = 0; j < m; ++j) {
         double t = red.tension(j, pt.x, pt.y);
-        if (t < p.t_min[j] && t >= p.t_min[j] - red.tolerance) t = p.t_min[j];
-        if (t > p.t_max[j] && t <= p.t_max[j] + red.tolerance) t = p.t_max[j];
+        if (t < p.t_min[j] && t >= p.t_min[j] - snap) t = p.t_min[j];
+        if (t > p.t_max[j] && t <= p.t_max[j] + snap) t = p.t_max[j];
         if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
         out.tensions[j] = t;
     }

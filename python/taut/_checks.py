@@ -24,7 +24,7 @@ def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None
         raise TypeError(f"{name} must be an array of real numbers, got {value!r}")
     if arr.dtype.kind == "b" or arr.dtype.kind not in "iuf":
         raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
-    arr = np.ascontiguousarray(arr, dtype=np.float64)
+    arr = np.asarray(arr, dtype=np.float64, order="C")  # keeps 0-d values 0-d
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
     if shape is not None and (
@@ -51,9 +51,15 @@ def real_scalar(name: str, value) -> float:
 
 def limits(t_min, t_max, m: int) -> tuple[np.ndarray, np.ndarray]:
     """Tension limits as two arrays of length m (a scalar applies to every cable)."""
-    lo = np.broadcast_to(real_array("t_min", t_min), (m,)) if np.ndim(t_min) == 0 else real_array("t_min", t_min, shape=(m,))
-    hi = np.broadcast_to(real_array("t_max", t_max), (m,)) if np.ndim(t_max) == 0 else real_array("t_max", t_max, shape=(m,))
-    lo, hi = np.ascontiguousarray(lo), np.ascontiguousarray(hi)
+    def one(name, value):
+        arr = real_array(name, value)
+        if arr.ndim == 0:
+            return np.full(m, float(arr))
+        if arr.shape != (m,):
+            raise ValueError(f"{name} must be a scalar or have shape ({m},), got {arr.shape}")
+        return arr
+
+    lo, hi = one("t_min", t_min), one("t_max", t_max)
     bad = np.flatnonzero(lo > hi)
     if bad.size:
         i = int(bad[0])
