@@ -11,10 +11,10 @@
 // λ = (c_f0, c_f1) + Σ_basic c_j (a_j, b_j), h = Σ_basic c_j g_j.
 //
 // Choice of free cables. The paper takes the last two cables and assumes the first n columns
-// invertible. taut runs Gauss–Jordan elimination on [A | w] with complete pivoting: each step takes
-// the largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
-// columns never chosen are the free cables (ties go to the lowest row, then column, index). A pivot
-// below kRankTolerance · max|A| means rank(A) < n.
+// invertible. taut runs Gauss–Jordan elimination on [A | w] with complete pivoting (tableau.hpp):
+// each step takes the largest remaining entry as pivot, so the n pivot columns form a
+// well-conditioned A₁ and the two columns never chosen are the free cables. A pivot below
+// kRankTolerance · max|A| means rank(A) < n.
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -39,6 +39,7 @@
 // is non-empty (it may lie on the boundary).
 #pragma once
 
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
 #include <cmath>
@@ -46,8 +47,6 @@
 namespace taut {
 namespace ouyang_shang {
 
-constexpr double kRankTolerance = 1e-11;      // relative pivot size below which rank(A) < n
-constexpr double kFeasibilityTolerance = 1e-10;  // relative to the tension scale
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
 
@@ -78,54 +77,30 @@ struct Reduced {
     bool contains(double x, double y) const noexcept { return violation(x, y) <= tolerance; }
 };
 
-// Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
+// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
+// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
 inline Status reduce(const Problem& p, Reduced& red) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxCables + 1> M(n, m + 1);
-    M.leftCols(m) = p.A;
-    M.col(m) = p.w;
-    const double a_max = p.A.cwiseAbs().maxCoeff();
-    if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
-    bool basic[kMaxCables] = {};
-    int basic_of_row[kMaxDof];
-    for (int k = 0; k < n; ++k) {
-        int best_row = -1, best_col = -1;
-        double best = 0.0;
-        for (int j = 0; j < m; ++j) {
-            if (basic[j]) continue;
-            for (int i = k; i < n; ++i) {
-                const double v = std::fabs(M(i, j));
-                if (v > best) { best = v; best_row = i; best_col = j; }
-            }
-        }
-        if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
-        if (best_row != k) M.row(k).swap(M.row(best_row));
-        basic[best_col] = true;
-        basic_of_row[k] = best_col;
-        M.row(k) /= M(k, best_col);
-        for (int i = 0; i < n; ++i)
-            if (i != k) M.row(i) -= M(i, best_col) * M.row(k);
-    }
+    Tableau t;
+    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
     int f = 0;
     for (int j = 0; j < m && f < 2; ++j)
-        if (!basic[j]) red.free_cables[f++] = j;
+        if (!t.is_basic(j)) red.free_cables[f++] = j;
     const int fx = red.free_cables[0], fy = red.free_cables[1];
 
     red.m = m;
     red.g[fx] = 0.0; red.a[fx] = 1.0; red.b[fx] = 0.0;
     red.g[fy] = 0.0; red.a[fy] = 0.0; red.b[fy] = 1.0;
     for (int k = 0; k < n; ++k) {
-        const int j = basic_of_row[k];
-        red.g[j] = M(k, m);
-        red.a[j] = -M(k, fx);
-        red.b[j] = -M(k, fy);
+        const int j = t.basic_of_row[k];
+        red.g[j] = t.M[k][m];
+        red.a[j] = -t.M[k][fx];
+        red.b[j] = -t.M[k][fy];
     }
-    double scale = 1.0, lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
+    double lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
     for (int j = 0; j < m; ++j) {
         red.lo[j] = p.t_min[j] - red.g[j];
         red.hi[j] = p.t_max[j] - red.g[j];
-        scale = std::fmax(scale, std::fmax(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-        scale = std::fmax(scale, std::fabs(red.g[j]));
         if (j != fx && j != fy) {
             lx += p.cost[j] * red.a[j];
             ly += p.cost[j] * red.b[j];
@@ -135,7 +110,7 @@ inline Status reduce(const Problem& p, Reduced& red) noexcept {
     red.lambda[0] = lx;
     red.lambda[1] = ly;
     red.h = h;
-    red.tolerance = kFeasibilityTolerance * scale;
+    red.tolerance = feasibility_tolerance(p, t);
     return Status::OPTIMAL;
 }
 
@@ -265,7 +240,7 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
 inline bool objective_is_flat(const Reduced& red, const Problem& p) noexcept {
     double c_size = 0.0;
     for (int j = 0; j < red.m; ++j) c_size += std::fabs(p.cost[j]) * (1.0 + std::fabs(red.a[j]) + std::fabs(red.b[j]));
-    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= 1e-13 * c_size;
+    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= kFlatObjectiveTolerance * c_size;
 }
 
 // The LP optimum on the plane.

@@ -6,7 +6,11 @@
 // otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN.
 #pragma once
 
+#include "taut/closed_form.hpp"
+#include "taut/interval.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/simplex.hpp"
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
 #include <chrono>
@@ -15,10 +19,33 @@ namespace taut {
 
 constexpr double kResidualTolerance = 1e-9;
 
+// The redundancies r = m − n a method handles (AUTO: those it has a method for).
+struct RedundancyRange {
+    int min, max;
+    bool contains(int r) const noexcept { return min <= r && r <= max; }
+};
+
+inline RedundancyRange redundancy_range(Method method) noexcept {
+    switch (method) {
+        case Method::OUYANG_SHANG:
+        case Method::FEASIBLE_CENTER: return {2, 2};
+        case Method::INTERVAL: return {1, 1};
+        case Method::AUTO:
+        case Method::SIMPLEX: return {1, kMaxCables - 1};
+        case Method::CLOSED_FORM:
+        case Method::IMPROVED_CLOSED_FORM: return {0, kMaxCables - 1};
+    }
+    return {1, 0};  // handles nothing
+}
+
 // The method AUTO stands for, for a problem of n DOF and m cables; AUTO itself when none fits.
+// Every choice is exact: r = 1 the interval, r = 2 Ouyang–Shang, r ≥ 3 the simplex.
 inline Method resolve_method(Method method, int n, int m) noexcept {
     if (method != Method::AUTO) return method;
-    if (m == n + 2) return Method::OUYANG_SHANG;
+    const int r = m - n;
+    if (r == 1) return Method::INTERVAL;
+    if (r == 2) return Method::OUYANG_SHANG;
+    if (r >= 3) return Method::SIMPLEX;
     return Method::AUTO;
 }
 
@@ -31,16 +58,15 @@ inline void fail(Status s, int m, Result& out) noexcept {
     out.residual = NAN;
 }
 
-// Tensions from the plane point, then the checks of the header comment.
-inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouyang_shang::PlanePoint& pt,
-                   Result& out) noexcept {
+// The final check every method shares (see the header comment), on the tensions the method left in
+// out.tensions: limits, with entries within answer.tolerance set onto the limit, then the residual.
+inline void finish(const Problem& p, const Answer& answer, Result& out) noexcept {
     const int m = p.n_cables();
-    if (!succeeded(pt.status)) return fail(pt.status, m, out);
-    out.tensions.resize(m);
+    if (!succeeded(answer.status)) return fail(answer.status, m, out);
     for (int j = 0; j < m; ++j) {
-        double t = red.tension(j, pt.x, pt.y);
-        if (t < p.t_min[j] && t >= p.t_min[j] - red.tolerance) t = p.t_min[j];
-        if (t > p.t_max[j] && t <= p.t_max[j] + red.tolerance) t = p.t_max[j];
+        double t = out.tensions[j];
+        if (t < p.t_min[j] && t >= p.t_min[j] - answer.tolerance) t = p.t_min[j];
+        if (t > p.t_max[j] && t <= p.t_max[j] + answer.tolerance) t = p.t_max[j];
         if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
         out.tensions[j] = t;
     }
@@ -55,41 +81,55 @@ inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouy
         size = std::fmax(size, magnitude);
     }
     if (!(residual <= kResidualTolerance * size)) return fail(Status::NUMERICAL_ERROR, m, out);
-    out.status = pt.status;
+    out.status = answer.status;
     out.residual = residual;
     out.objective = p.cost.head(m).dot(out.tensions);
 }
 
+// Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions.
+inline Answer plane_method(const Problem& p, bool optimum, Result& out) noexcept {
+    Answer answer;
+    ouyang_shang::Reduced red;
+    answer.status = ouyang_shang::reduce(p, red);
+    if (!succeeded(answer.status)) return answer;
+    out.free_cables[0] = red.free_cables[0];
+    out.free_cables[1] = red.free_cables[1];
+    const ouyang_shang::PlanePoint pt = optimum ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
+    answer.status = pt.status;
+    answer.tolerance = red.tolerance;
+    if (!succeeded(pt.status)) return answer;
+    out.tensions.resize(p.n_cables());
+    for (int j = 0; j < p.n_cables(); ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
+    return answer;
+}
+
 }  // namespace detail
 
-// Solves without timing (the batch loop uses this); out.solve_time is left alone.
-inline void solve_untimed(const Problem& p, Method method, Result& out) noexcept {
+// Solves without timing (the batch loop uses this); out.solve_time is left alone. basis: the
+// simplex's warm start in and its final basis out (see simplex.hpp); other methods ignore it.
+inline void solve_untimed(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     out.free_cables[0] = out.free_cables[1] = -1;
     const Method chosen = resolve_method(method, n, m);
     out.method = chosen;
-    if (check_problem(p).error != InputError::NONE) return detail::fail(Status::INVALID_INPUT, m > 0 && m <= kMaxCables ? m : 0, out);
+    if (check_problem(p).error != InputError::NONE || chosen == Method::AUTO || !redundancy_range(chosen).contains(m - n))
+        return detail::fail(Status::INVALID_INPUT, m > 0 && m <= kMaxCables ? m : 0, out);
+    Answer answer;
     switch (chosen) {
-        case Method::OUYANG_SHANG:
-        case Method::FEASIBLE_CENTER: {
-            if (m != n + 2) return detail::fail(Status::INVALID_INPUT, m, out);
-            ouyang_shang::Reduced red;
-            const Status reduced = ouyang_shang::reduce(p, red);
-            if (!succeeded(reduced)) return detail::fail(reduced, m, out);
-            out.free_cables[0] = red.free_cables[0];
-            out.free_cables[1] = red.free_cables[1];
-            const ouyang_shang::PlanePoint pt =
-                chosen == Method::OUYANG_SHANG ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
-            return detail::finish(p, red, pt, out);
-        }
-        default: break;  // AUTO with no method for this size
+        case Method::OUYANG_SHANG: answer = detail::plane_method(p, true, out); break;
+        case Method::FEASIBLE_CENTER: answer = detail::plane_method(p, false, out); break;
+        case Method::SIMPLEX: answer = simplex::solve(p, out.tensions, basis); break;
+        case Method::INTERVAL: answer = interval::solve(p, out.tensions); break;
+        case Method::CLOSED_FORM: answer = closed_form::solve(p, out.tensions); break;
+        case Method::IMPROVED_CLOSED_FORM: answer = closed_form::solve_improved(p, out.tensions); break;
+        case Method::AUTO: break;
     }
-    detail::fail(Status::INVALID_INPUT, m, out);
+    detail::finish(p, answer, out);
 }
 
-inline void solve(const Problem& p, Method method, Result& out) noexcept {
+inline void solve(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr) noexcept {
     const auto start = std::chrono::steady_clock::now();
-    solve_untimed(p, method, out);
+    solve_untimed(p, method, out, basis);
     out.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -2,8 +2,12 @@
 #pragma once
 
 #include "taut/batch.hpp"
+#include "taut/closed_form.hpp"
+#include "taut/interval.hpp"
 #include "taut/kinematics.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/simplex.hpp"
 #include "taut/solve.hpp"
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 #include "taut/version.hpp"

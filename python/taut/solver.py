@@ -26,19 +26,34 @@ _METHODS = {
     "auto": _core.Method.AUTO,
     "ouyang-shang": _core.Method.OUYANG_SHANG,
     "feasible-center": _core.Method.FEASIBLE_CENTER,
+    "simplex": _core.Method.SIMPLEX,
+    "interval": _core.Method.INTERVAL,
+    "closed-form": _core.Method.CLOSED_FORM,
+    "improved-closed-form": _core.Method.IMPROVED_CLOSED_FORM,
 }
 
+#: name: (objective, exact, description); the redundancies each handles come from the core.
 _METHOD_INFO = {
-    "ouyang-shang": ("min cᵀT (LP)", "r = 2", True, "Ouyang & Shang 2016: exact LP optimum on the feasible polygon"),
-    "feasible-center": ("none (a feasible point)", "r = 2", False, "Theorem 1 of Ouyang & Shang 2016: centre of the polygon's bounding box"),
+    "auto": ("min cᵀT (LP)", True, "the exact method for the size: interval (r = 1), ouyang-shang (r = 2), simplex (r ≥ 3)"),
+    "ouyang-shang": ("min cᵀT (LP)", True, "Ouyang & Shang 2016: exact LP optimum on the feasible polygon"),
+    "feasible-center": ("none (a feasible point)", False, "Theorem 1 of Ouyang & Shang 2016: centre of the polygon's bounding box"),
+    "simplex": ("min cᵀT (LP)", True, "dense bounded-variable primal simplex; warm start with solve(..., warm_start=result)"),
+    "interval": ("min cᵀT (LP)", True, "Fang et al. 2004: the feasible set is an interval of the null-space line"),
+    "closed-form": ("min ‖T − T_m‖₂ without limits (a heuristic)", False, "Pott's closed form T = T_m + A⁺(w − A·T_m); may miss feasible poses"),
+    "improved-closed-form": ("none (a feasible point)", False, "Pott 2013: clamp the most violating cable, repeat on the rest; may miss feasible poses"),
 }
+
+
+def _redundancy_text(method) -> str:
+    low, high = _core.redundancy_range(method)
+    return f"r = {low}" if low == high else f"r ≥ {low}"
 
 
 def methods() -> list[dict]:
     """Every method: its objective, the redundancies r = m − n it handles, and whether it is exact."""
     return [
-        {"name": name, "objective": obj, "redundancy": red, "exact": exact, "description": text}
-        for name, (obj, red, exact, text) in _METHOD_INFO.items()
+        {"name": name, "objective": obj, "redundancy": _redundancy_text(_METHODS[name]), "exact": exact, "description": text}
+        for name, (obj, exact, text) in _METHOD_INFO.items()
     ]
 
 
@@ -58,6 +73,8 @@ class Result:
     method: str  # the method that ran ("auto" resolved)
     solve_time: float  # seconds, measured in C++ around the solve
     free_cables: tuple[int, int] = field(default=(-1, -1))  # r = 2: the cables of the plane coordinates
+    #: simplex only: (basic cables, on-t_max flag per cable), the warm start for the next solve
+    basis: tuple[tuple[int, ...], tuple[bool, ...]] | None = field(default=None, repr=False)
 
     @property
     def ok(self) -> bool:
@@ -99,14 +116,35 @@ def _method(method: str, n: int, m: int):
     chosen = _core.resolve_method(_METHODS[method], n, m)
     if chosen == _core.Method.AUTO:
         raise ValueError(
-            f"method 'auto' has no method for n = {n} DOF and m = {m} cables yet; "
-            f"taut solves m = n + 2 (two redundant cables)"
+            f"method 'auto' needs at least one redundant cable (r = m − n ≥ 1), got n = {n} DOF and m = {m} "
+            f"cables; 'closed-form' and 'improved-closed-form' also take m = n"
         )
-    if chosen in (_core.Method.OUYANG_SHANG, _core.Method.FEASIBLE_CENTER) and m != n + 2:
+    low, high = _core.redundancy_range(chosen)
+    if not low <= m - n <= high:
         raise ValueError(
-            f"method {method!r} needs m = n + 2 cables (two redundant), got n = {n}, m = {m}"
+            f"method {method!r} needs {_redundancy_text(chosen)} redundant cables (r = m − n), "
+            f"got n = {n}, m = {m}, r = {m - n}"
         )
     return chosen
+
+
+def _warm_basis(warm_start, n: int, m: int) -> tuple[np.ndarray, bool]:
+    """The core's basis array (n basic cables, then m on-t_max flags) and whether it is a warm start."""
+    basis = np.zeros(n + m, dtype=np.int32)
+    if warm_start is None:
+        return basis, False
+    if not isinstance(warm_start, Result):
+        raise TypeError(f"warm_start must be a taut.Result from a previous solve, or None; got {type(warm_start).__name__}")
+    if warm_start.basis is None:
+        return basis, False
+    basic, at_upper = warm_start.basis
+    if len(basic) != n or len(at_upper) != m:
+        raise ValueError(
+            f"warm_start holds a basis for n = {len(basic)}, m = {len(at_upper)}; this problem has n = {n}, m = {m}"
+        )
+    basis[:n] = basic
+    basis[n:] = at_upper
+    return basis, True
 
 
 def _sizes(A: np.ndarray) -> tuple[int, int]:
@@ -124,11 +162,14 @@ def _cost(cost, m: int) -> np.ndarray:
     return real_array("cost", cost, shape=(m,))
 
 
-def solve(A, w, t_min, t_max, cost=None, method: str = "auto") -> Result:
+def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Result | None = None) -> Result:
     """Cable tensions T with A·T = w and t_min ≤ T ≤ t_max, optimal for ``cost`` (default: sum).
 
     A: (n, m) structure matrix. w: (n,) wrench the cables supply. t_min, t_max: scalars or (m,).
     cost: (m,) or None for all ones; negative entries are allowed. method: see ``methods()``.
+    warm_start: the Result of a previous solve of the same robot (e.g. the previous pose of a
+    trajectory); the simplex starts from its basis (a basis that does not fit the new problem is
+    repaired or dropped, never trusted). Other methods ignore it.
     """
     A = real_array("A", A, ndim=2)
     n, m = _sizes(A)
@@ -136,9 +177,13 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto") -> Result:
     lo, hi = limits(t_min, t_max, m)
     c = _cost(cost, m)
     chosen = _method(method, n, m)
+    basis, warm = _warm_basis(warm_start, n, m)
     tensions = np.empty(m)
-    status, ran, objective, residual, seconds, free = _core.solve(A, w, lo, hi, c, chosen, tensions)
-    return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free))
+    status, ran, objective, residual, seconds, free, has_basis = _core.solve(
+        A, w, lo, hi, c, chosen, tensions, basis, warm
+    )
+    kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
+    return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept)
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None) -> BatchResult:

@@ -13,6 +13,7 @@ template <typename... Shape>
 using In = nb::ndarray<const double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
 template <typename... Shape>
 using Out = nb::ndarray<double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
+using Ints = nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>>;
 using Vec = Eigen::Map<const Eigen::VectorXd>;
 
 static Problem make_problem(In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
@@ -69,6 +70,10 @@ NB_MODULE(_core, mod) {
     mod.def("status_message", [](Status s) { return status_message(s); });
     mod.def("method_name", [](Method m) { return method_name(m); });
     mod.def("resolve_method", [](Method m, int n, int cables) { return resolve_method(m, n, cables); });
+    mod.def("redundancy_range", [](Method m) {
+        const RedundancyRange r = redundancy_range(m);
+        return nb::make_tuple(r.min, r.max);
+    });
 
     mod.def("rotation_zyx", [](double alpha, double beta, double gamma, Out<nb::shape<3, 3>> out) {
         const Eigen::Matrix3d R = rotation_zyx(alpha, beta, gamma);
@@ -97,16 +102,32 @@ NB_MODULE(_core, mod) {
                 return nb::none();
             });
 
+    // basis holds n + m ints: the simplex's basic cables, then 1 for each nonbasic cable on t_max.
+    // In: the warm start when warm is set. Out: the simplex's final basis; the last tuple entry
+    // says whether one was written.
     mod.def(
         "solve",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
-           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions) {
+           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm) {
             const Problem p = make_problem(A, w, t_min, t_max, cost);
+            const int n = p.n_dof(), m = p.n_cables();
+            simplex::Basis b;
+            if (warm) {
+                b.n = n;
+                b.m = m;
+                for (int k = 0; k < n; ++k) b.basic[k] = basis(k);
+                for (int j = 0; j < m; ++j) b.at_upper[j] = basis(n + j) != 0;
+            }
             Result r;
-            solve(p, method, r);
-            for (int j = 0; j < p.n_cables(); ++j) tensions(j) = r.tensions[j];
+            solve(p, method, r, &b);
+            for (int j = 0; j < m; ++j) tensions(j) = r.tensions[j];
+            const bool has_basis = r.method == Method::SIMPLEX && b.fits(n, m);
+            if (has_basis) {
+                for (int k = 0; k < n; ++k) basis(k) = b.basic[k];
+                for (int j = 0; j < m; ++j) basis(n + j) = b.at_upper[j] ? 1 : 0;
+            }
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
-                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]));
+                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis);
         });
 
     mod.def(

@@ -1,0 +1,141 @@
+// The problem in canonical form for a basis: the first step that every method shares.
+//
+// Choose n basic cables (columns B of A). Gauss–Jordan elimination of [A | w] on them gives
+//
+//     M = [B⁻¹A | B⁻¹w]      (n × (m + 1)),
+//
+// row k belonging to the basic cable basic_of_row[k], whose column in M is e_k. Every solution of
+// A·T = w then satisfies
+//
+//     T_basic(k) = M(k, m) − Σ_{j nonbasic} M(k, j)·T_j,
+//
+// which is the paper's reduction (eqs. 4–7) for r = 2, the null-space line for r = 1, the simplex
+// tableau for any r, and a well-conditioned system for the closed forms: C = B⁻¹A has the same
+// solutions as A and contains the identity, so C·Cᵀ ⪰ I.
+//
+// Pivots. With complete pivoting each step takes the largest remaining entry among the columns not
+// yet basic and the rows not yet used (ties: lowest column, then lowest row), so B is well
+// conditioned. With given columns (a simplex basis being refactored, or a warm start) each step takes
+// the largest entry of the given column among the rows not yet used (partial pivoting). A pivot
+// below kRankTolerance·max|A| means the columns are numerically dependent; with complete pivoting
+// that is rank(A) < n. Row scaling of A leaves M unchanged, so tolerances on M's entries are
+// absolute.
+#pragma once
+
+#include "taut/types.hpp"
+
+#include <cmath>
+
+namespace taut {
+
+constexpr double kRankTolerance = 1e-11;          // relative pivot size below which rank(A) < n
+constexpr double kFeasibilityTolerance = 1e-10;   // "within the limits", relative to the tension scale
+constexpr double kFlatObjectiveTolerance = 1e-13; // a cost slope this small (relative) is zero
+
+// What a method hands to the shared final check in solve.hpp, with the tensions.
+struct Answer {
+    Status status = Status::NOT_RUN;
+    double tolerance = 0.0;  // feasibility tolerance in newtons: entries this close to a limit are on it
+    int iterations = 0;      // simplex pivots and bound flips; closed-form passes
+};
+
+struct Tableau {
+    int n = 0, m = 0;
+    double M[kMaxDof][kMaxCables + 1];
+    int basic_of_row[kMaxDof];
+    int row_of[kMaxCables];  // the row of a basic cable, −1 for a nonbasic one
+
+    bool is_basic(int j) const noexcept { return row_of[j] >= 0; }
+    double rhs(int k) const noexcept { return M[k][m]; }
+
+    // Gauss–Jordan step on M(row, col): cable col becomes the basic cable of row, and the cable
+    // basic there before (if any) becomes nonbasic.
+    void pivot(int row, int col) noexcept {
+        double* pr = M[row];
+        const double inv = 1.0 / pr[col];
+        for (int j = 0; j <= m; ++j) pr[j] *= inv;
+        pr[col] = 1.0;
+        for (int i = 0; i < n; ++i) {
+            if (i == row) continue;
+            double* pi = M[i];
+            const double f = pi[col];
+            if (f == 0.0) continue;
+            for (int j = 0; j <= m; ++j) pi[j] -= f * pr[j];
+            pi[col] = 0.0;
+        }
+        if (basic_of_row[row] >= 0) row_of[basic_of_row[row]] = -1;
+        basic_of_row[row] = col;
+        row_of[col] = row;
+    }
+
+    void swap_rows(int a, int b) noexcept {
+        if (a == b) return;
+        for (int j = 0; j <= m; ++j) {
+            const double t = M[a][j];
+            M[a][j] = M[b][j];
+            M[b][j] = t;
+        }
+        const int t = basic_of_row[a];
+        basic_of_row[a] = basic_of_row[b];
+        basic_of_row[b] = t;
+        if (basic_of_row[a] >= 0) row_of[basic_of_row[a]] = a;
+        if (basic_of_row[b] >= 0) row_of[basic_of_row[b]] = b;
+    }
+};
+
+// Eliminates [A | w] into t: with complete pivoting (columns == nullptr), or on the n given
+// columns in that order. Returns false when a pivot is below kRankTolerance·max|A| (t is then
+// unspecified), or when there are fewer columns than rows.
+inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr) noexcept {
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    t.n = n;
+    t.m = m;
+    if (m < n) return false;
+    double a_max = 0.0;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+            t.M[i][j] = A(i, j);
+            a_max = std::fmax(a_max, std::fabs(A(i, j)));
+        }
+        t.M[i][m] = w[i];
+        t.basic_of_row[i] = -1;
+    }
+    for (int j = 0; j < m; ++j) t.row_of[j] = -1;
+    if (!(a_max > 0.0)) return false;
+    const double threshold = kRankTolerance * a_max;
+    for (int k = 0; k < n; ++k) {
+        int best_row = -1, best_col = -1;
+        double best = 0.0;
+        if (columns) {
+            best_col = columns[k];
+            if (best_col < 0 || best_col >= m || t.is_basic(best_col)) return false;
+            for (int i = k; i < n; ++i) {
+                const double v = std::fabs(t.M[i][best_col]);
+                if (v > best) { best = v; best_row = i; }
+            }
+        } else {
+            for (int j = 0; j < m; ++j) {
+                if (t.is_basic(j)) continue;
+                for (int i = k; i < n; ++i) {
+                    const double v = std::fabs(t.M[i][j]);
+                    if (v > best) { best = v; best_row = i; best_col = j; }
+                }
+            }
+        }
+        if (!(best > threshold)) return false;
+        t.swap_rows(k, best_row);
+        t.pivot(k, best_col);
+    }
+    return true;
+}
+
+// The feasibility tolerance in newtons: kFeasibilityTolerance times the tension scale, the largest
+// of 1 N, the limits and the basic solution B⁻¹w of the tableau.
+inline double feasibility_tolerance(const Problem& p, const Tableau& t) noexcept {
+    double scale = 1.0;
+    for (int j = 0; j < t.m; ++j) scale = std::fmax(scale, std::fmax(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    for (int k = 0; k < t.n; ++k) scale = std::fmax(scale, std::fabs(t.rhs(k)));
+    return kFeasibilityTolerance * scale;
+}
+
+}  // namespace taut
