@@ -1,28 +1,12 @@
 // The Ouyang–Shang solver on hand-made problems whose answers are known exactly.
 #include <gtest/gtest.h>
 
+#include "problems.hpp"
 #include "taut/taut.hpp"
 
 using namespace taut;
 
-namespace {
-
-// A 2-DOF point mass with 4 cables to the corners of the unit square, at the centre.
-Problem square_point_mass(double wx, double wy) {
-    Problem p;
-    const double s = std::sqrt(0.5);
-    p.A.resize(2, 4);
-    p.A << -s, s, s, -s,
-           -s, -s, s, s;
-    p.w.resize(2);
-    p.w << wx, wy;
-    p.t_min.setConstant(4, 1.0);
-    p.t_max.setConstant(4, 100.0);
-    p.cost.setOnes(4);
-    return p;
-}
-
-}  // namespace
+using taut_test::square_point_mass;
 
 TEST(OuyangShang, SymmetricPointMassAtRest) {
     // w = 0: opposite cables balance, so T1 = T3, T2 = T4 and the optimum is all at t_min.

@@ -1,0 +1,246 @@
+// The interval method, the closed forms, the dispatch in solve() and the final check they share.
+#include <gtest/gtest.h>
+
+#include "problems.hpp"
+#include "taut/taut.hpp"
+
+#include <Eigen/LU>
+
+#include <vector>
+
+using namespace taut;
+using namespace taut_test;
+
+namespace {
+
+// One DOF, two opposite cables: T0 − T1 = w.
+Problem tug_of_war(double w) {
+    Problem p;
+    p.A.resize(1, 2);
+    p.A << 1.0, -1.0;
+    p.w.resize(1);
+    p.w << w;
+    p.t_min.setConstant(2, 1.0);
+    p.t_max.setConstant(2, 100.0);
+    p.cost.setOnes(2);
+    return p;
+}
+
+const Method kAllMethods[] = {Method::AUTO, Method::OUYANG_SHANG, Method::FEASIBLE_CENTER, Method::SIMPLEX,
+                              Method::INTERVAL, Method::CLOSED_FORM, Method::IMPROVED_CLOSED_FORM};
+
+}  // namespace
+
+TEST(Interval, EndsOfTheIntervalForEachCostSign) {
+    Problem p = tug_of_war(5.0);
+    Result r = solve(p, Method::INTERVAL);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    EXPECT_DOUBLE_EQ(r.tensions[0], 6.0);
+    EXPECT_DOUBLE_EQ(r.tensions[1], 1.0);
+    p.cost << -1.0, 0.0;  // pull cable 0 as hard as the limits allow
+    r = solve(p, Method::INTERVAL);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    EXPECT_DOUBLE_EQ(r.tensions[0], 100.0);
+    EXPECT_DOUBLE_EQ(r.tensions[1], 95.0);
+    EXPECT_DOUBLE_EQ(r.objective, -100.0);
+}
+
+TEST(Interval, FlatCostGivesTheMidpoint) {
+    Problem p = tug_of_war(5.0);
+    p.cost << 1.0, -1.0;  // constant (= w) on the feasible line
+    const Result r = solve(p, Method::INTERVAL);
+    ASSERT_EQ(r.status, Status::OPTIMAL);
+    EXPECT_NEAR(r.tensions[1], 48.0, 1e-12);  // T1 ∈ [1, 95]
+    EXPECT_NEAR(r.tensions[0], 53.0, 1e-12);
+}
+
+TEST(Interval, InfeasibleAndRankDeficient) {
+    EXPECT_EQ(solve(tug_of_war(200.0), Method::INTERVAL).status, Status::INFEASIBLE);
+    EXPECT_EQ(solve(tug_of_war(99.0), Method::INTERVAL).status, Status::OPTIMAL);   // T = (100, 1): one point
+    EXPECT_EQ(solve(tug_of_war(99.5), Method::INTERVAL).status, Status::INFEASIBLE);
+    Problem p = tug_of_war(0.0);
+    p.A.setZero();
+    EXPECT_EQ(solve(p, Method::INTERVAL).status, Status::RANK_DEFICIENT);
+}
+
+TEST(Interval, AgreesWithEnumerationAndTheSimplex) {
+    std::mt19937 rng(7);
+    int feasible = 0;
+    for (int n = 1; n <= 6; ++n)
+        for (int trial = 0; trial < 60; ++trial) {
+            const Problem p = random_problem(rng, n, n + 1, trial % 3 == 2 ? 0.05 : 0.0, trial % 2 == 1);
+            const Reference ref = enumerate_basic_solutions(p);
+            const Result iv = solve(p, Method::INTERVAL), sx = solve(p, Method::SIMPLEX);
+            ASSERT_EQ(iv.status, ref.feasible ? Status::OPTIMAL : Status::INFEASIBLE) << n << " " << trial;
+            ASSERT_EQ(sx.status, iv.status);
+            if (!ref.feasible) continue;
+            ++feasible;
+            EXPECT_TRUE(same_objective(iv.objective, ref.objective)) << iv.objective << " vs " << ref.objective;
+            EXPECT_TRUE(same_objective(sx.objective, iv.objective));
+            EXPECT_TRUE(balances_within_limits(p, iv.tensions));
+        }
+    EXPECT_GT(feasible, 150);
+}
+
+TEST(ClosedForm, MidRangeWhenItBalances) {
+    const Result r = solve(square_point_mass(0.0, 0.0), Method::CLOSED_FORM);
+    ASSERT_EQ(r.status, Status::FEASIBLE);
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(r.tensions[j], 50.5, 1e-12);
+}
+
+TEST(ClosedForm, IsPottsFormula) {
+    std::mt19937 rng(11);
+    for (int n = 1; n <= 6; ++n) {
+        const Problem p = random_problem(rng, n, n + 3);
+        Tensions T;  // Pott's point, inside the limits or not
+        ASSERT_NE(closed_form::solve(p, T).status, Status::RANK_DEFICIENT);
+        const Eigen::MatrixXd A = p.A;
+        const Eigen::VectorXd mid = (p.t_min + p.t_max) / 2;
+        const Eigen::VectorXd pott = mid + A.transpose() * (A * A.transpose()).lu().solve(p.w - A * mid);
+        EXPECT_LE((T - pott).cwiseAbs().maxCoeff(), 1e-9 * pott.cwiseAbs().maxCoeff()) << n;
+    }
+}
+
+TEST(ClosedForm, FailsRatherThanViolatingTheLimits) {
+    Problem p = square_point_mass(0.0, 0.0);
+    p.t_max[0] = 20.0;  // Pott's point pulls cable 0 above it: T = T_m + A⁺(−A·T_m) gives T0 = 30.5 N
+    ASSERT_EQ(solve(p, Method::SIMPLEX).status, Status::OPTIMAL);
+    const Result cf = solve(p, Method::CLOSED_FORM);
+    EXPECT_EQ(cf.status, Status::METHOD_FAILED);
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isnan(cf.tensions[j]));
+    const Result icf = solve(p, Method::IMPROVED_CLOSED_FORM);
+    ASSERT_EQ(icf.status, Status::FEASIBLE);
+    EXPECT_TRUE(balances_within_limits(p, icf.tensions));
+    EXPECT_EQ(icf.tensions[0], 20.0);  // the clamped cable
+}
+
+TEST(ClosedForm, InfeasibleAndRankDeficient) {
+    EXPECT_EQ(solve(square_point_mass(0.0, 1000.0), Method::CLOSED_FORM).status, Status::METHOD_FAILED);
+    EXPECT_EQ(solve(square_point_mass(0.0, 1000.0), Method::IMPROVED_CLOSED_FORM).status, Status::METHOD_FAILED);
+    Problem p = square_point_mass(0.0, 0.0);
+    p.A.row(1) = p.A.row(0);
+    EXPECT_EQ(solve(p, Method::CLOSED_FORM).status, Status::RANK_DEFICIENT);
+    EXPECT_EQ(solve(p, Method::IMPROVED_CLOSED_FORM).status, Status::RANK_DEFICIENT);
+}
+
+TEST(ClosedForm, SquareSystem) {
+    Problem p;
+    p.A = Eigen::Matrix2d::Identity();
+    p.w = Eigen::Vector2d(5.0, 6.0);
+    p.t_min.setConstant(2, 1.0);
+    p.t_max.setConstant(2, 10.0);
+    p.cost.setOnes(2);
+    const Result r = solve(p, Method::CLOSED_FORM);
+    ASSERT_EQ(r.status, Status::FEASIBLE);
+    EXPECT_DOUBLE_EQ(r.tensions[0], 5.0);
+    EXPECT_DOUBLE_EQ(r.tensions[1], 6.0);
+    EXPECT_EQ(solve(p, Method::IMPROVED_CLOSED_FORM).status, Status::FEASIBLE);
+    EXPECT_EQ(solve(p, Method::AUTO).status, Status::INVALID_INPUT);  // no redundancy: nothing to optimise
+}
+
+TEST(ClosedForm, EverySuccessIsFeasibleOnRandomProblems) {
+    std::mt19937 rng(3);
+    int successes[2] = {0, 0}, failures = 0;
+    for (int n = 1; n <= 5; ++n)
+        for (int r = 0; r <= 3; ++r)
+            for (int trial = 0; trial < 30; ++trial) {
+                const Problem p = random_problem(rng, n, n + r, trial % 3 == 2 ? 0.02 : 0.0, trial % 2 == 1);
+                const bool feasible = enumerate_basic_solutions(p).feasible;
+                for (int k = 0; k < 2; ++k) {
+                    const Result c = solve(p, k ? Method::IMPROVED_CLOSED_FORM : Method::CLOSED_FORM);
+                    if (succeeded(c.status)) {
+                        ++successes[k];
+                        EXPECT_EQ(c.status, Status::FEASIBLE);
+                        EXPECT_TRUE(feasible);
+                        EXPECT_TRUE(balances_within_limits(p, c.tensions));
+                    } else {
+                        ++failures;
+                        EXPECT_EQ(c.status, Status::METHOD_FAILED);
+                    }
+                }
+            }
+    EXPECT_GT(successes[0], 20);
+    EXPECT_GT(successes[1], successes[0]);  // the improved form covers more
+    EXPECT_GT(failures, 20);
+}
+
+TEST(Dispatch, AutoPicksAnExactMethodForEveryRedundancy) {
+    EXPECT_EQ(resolve_method(Method::AUTO, 6, 7), Method::INTERVAL);
+    EXPECT_EQ(resolve_method(Method::AUTO, 6, 8), Method::OUYANG_SHANG);
+    for (int m = 9; m <= kMaxCables; ++m) EXPECT_EQ(resolve_method(Method::AUTO, 6, m), Method::SIMPLEX);
+    EXPECT_EQ(resolve_method(Method::AUTO, 6, 6), Method::AUTO);
+    EXPECT_EQ(resolve_method(Method::CLOSED_FORM, 6, 6), Method::CLOSED_FORM);
+    std::mt19937 rng(5);
+    for (int r = 1; r <= 6; ++r) {
+        const Problem p = random_problem(rng, 3, 3 + r);
+        const Result a = solve(p, Method::AUTO), s = solve(p, Method::SIMPLEX);
+        EXPECT_EQ(a.method, resolve_method(Method::AUTO, 3, 3 + r));
+        ASSERT_EQ(a.status, Status::OPTIMAL);
+        EXPECT_TRUE(same_objective(a.objective, s.objective));
+    }
+}
+
+TEST(Dispatch, SizesEachMethodHandles) {
+    EXPECT_TRUE(redundancy_range(Method::INTERVAL).contains(1));
+    EXPECT_FALSE(redundancy_range(Method::INTERVAL).contains(2));
+    EXPECT_FALSE(redundancy_range(Method::SIMPLEX).contains(0));
+    EXPECT_TRUE(redundancy_range(Method::CLOSED_FORM).contains(0));
+    EXPECT_FALSE(redundancy_range(Method::OUYANG_SHANG).contains(3));
+    const Problem p = square_point_mass(0.0, 0.0);  // r = 2
+    const Result r = solve(p, Method::INTERVAL);
+    EXPECT_EQ(r.status, Status::INVALID_INPUT);
+    EXPECT_EQ(r.method, Method::INTERVAL);
+    for (Method m : kAllMethods) EXPECT_STRNE(method_name(m), "unknown");
+}
+
+TEST(FinalCheck, RejectsTensionsOutsideTheLimitsOrOffBalance) {
+    const Problem p = square_point_mass(0.0, 0.0);
+    Answer answer;
+    answer.status = Status::OPTIMAL;
+    answer.tolerance = 1e-8;
+    Result out;
+    out.tensions.setConstant(4, 1.0 - 1e-9);  // within the tolerance: set onto the limit
+    detail::finish(p, answer, out);
+    ASSERT_EQ(out.status, Status::OPTIMAL);
+    EXPECT_EQ(out.tensions[0], 1.0);
+    EXPECT_DOUBLE_EQ(out.objective, 4.0);
+    out.tensions.setConstant(4, 1.0 - 1e-6);  // beyond it
+    detail::finish(p, answer, out);
+    EXPECT_EQ(out.status, Status::NUMERICAL_ERROR);
+    EXPECT_TRUE(std::isnan(out.tensions[0]));
+    out.tensions.setConstant(4, 2.0);
+    out.tensions[0] = 3.0;  // within the limits, but A·T ≠ w
+    detail::finish(p, answer, out);
+    EXPECT_EQ(out.status, Status::NUMERICAL_ERROR);
+    answer.status = Status::INFEASIBLE;
+    out.tensions.setConstant(4, 2.0);
+    detail::finish(p, answer, out);
+    EXPECT_EQ(out.status, Status::INFEASIBLE);
+    EXPECT_TRUE(std::isnan(out.tensions[0]));
+}
+
+TEST(Batch, EveryMethodMatchesOneByOne) {
+    const int k = 150, n = 6, m = 8;
+    std::vector<double> A(k * n * m), w(n);
+    std::vector<Problem> problems;
+    for (int s = 0; s < k; ++s) {
+        const Problem p = paper_robot(0.40 + 0.2 * s / k, 0.5, 0.60 - 0.2 * s / k, table1_wrench());
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j) A[(s * n + i) * m + j] = p.A(i, j);
+        problems.push_back(p);
+    }
+    for (int i = 0; i < n; ++i) w[i] = table1_wrench()[i];
+    const Problem& p0 = problems[0];
+    for (Method method : kAllMethods) {
+        if (method == Method::INTERVAL) continue;  // r = 2 here
+        std::vector<int> status(k);
+        std::vector<double> T(k * m), objective(k), residual(k);
+        solve_batch(k, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), method, 2,
+                    {status.data(), T.data(), objective.data(), residual.data()});
+        for (int s = 0; s < k; ++s) {
+            const Result one = solve(problems[s], method);
+            ASSERT_EQ(status[s], static_cast<int>(one.status)) << method_name(method) << " " << s;
+            if (succeeded(one.status)) EXPECT_EQ(objective[s], one.objective);
+        }
+    }
+}

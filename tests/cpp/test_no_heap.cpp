@@ -1,0 +1,131 @@
+// The solve path never touches the heap: every method runs once with Eigen's runtime malloc guard
+// armed, and with every C++ allocation (operator new) counted.
+//
+// Eigen's guard (EIGEN_RUNTIME_NO_MALLOC) is an eigen_assert, so this target is built with
+// -UNDEBUG (tests/cpp/CMakeLists.txt); one test below proves that the guard does fire.
+#include <gtest/gtest.h>
+
+#include "problems.hpp"
+#include "taut/taut.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#error "test_no_heap must be compiled with EIGEN_RUNTIME_NO_MALLOC"
+#endif
+#ifdef NDEBUG
+#error "test_no_heap must be compiled without NDEBUG, or Eigen's guard checks nothing"
+#endif
+
+// Every operator new in this program passes through here (Eigen itself uses malloc: its guard
+// covers that).
+static std::atomic<long> g_allocations{0};
+
+void* operator new(std::size_t size) {
+    ++g_allocations;
+    if (void* p = std::malloc(size ? size : 1)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace taut;
+using namespace taut_test;
+
+namespace {
+
+// Runs f with Eigen's guard armed; returns the number of operator-new calls it made.
+template <typename F>
+long without_heap(F&& f) {
+    const long before = g_allocations.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    f();
+    Eigen::internal::set_is_malloc_allowed(true);
+    return g_allocations.load() - before;
+}
+
+}  // namespace
+
+TEST(NoHeap, EveryMethodSolvesWithoutAllocating) {
+    // Problems built beforehand; each method gets a size it handles and a non-trivial answer.
+    const Problem r2 = paper_robot(0.45, 0.52, 0.55, table1_wrench());  // 6 × 8
+    std::mt19937 rng(1);
+    const Problem r1 = random_problem(rng, 6, 7);
+    const Problem r4 = random_problem(rng, 6, 10, 0.0, true);
+    const Problem r10 = random_problem(rng, 6, 16);
+    Problem tight = r2;
+    tight.t_max[0] = 20.0;  // pushes the closed form into clamping
+    const Problem infeasible = square_point_mass(0.0, 1000.0);
+    Result out;
+    simplex::Basis basis;
+    Status seen[16];
+    int k = 0;
+    const long allocations = without_heap([&] {
+        solve(r2, Method::OUYANG_SHANG, out); seen[k++] = out.status;
+        solve(r2, Method::FEASIBLE_CENTER, out); seen[k++] = out.status;
+        solve(r2, Method::SIMPLEX, out, &basis); seen[k++] = out.status;
+        solve(r2, Method::SIMPLEX, out, &basis); seen[k++] = out.status;  // warm
+        solve(r4, Method::SIMPLEX, out); seen[k++] = out.status;
+        solve(r10, Method::AUTO, out); seen[k++] = out.status;
+        solve(r1, Method::INTERVAL, out); seen[k++] = out.status;
+        solve(r1, Method::AUTO, out); seen[k++] = out.status;
+        solve(r2, Method::CLOSED_FORM, out); seen[k++] = out.status;
+        solve(tight, Method::IMPROVED_CLOSED_FORM, out); seen[k++] = out.status;
+        solve(r2, Method::AUTO, out); seen[k++] = out.status;
+        solve(infeasible, Method::SIMPLEX, out); seen[k++] = out.status;
+        solve(infeasible, Method::IMPROVED_CLOSED_FORM, out); seen[k++] = out.status;
+    });
+    EXPECT_EQ(allocations, 0);
+    const Status expected[] = {Status::OPTIMAL, Status::FEASIBLE, Status::OPTIMAL, Status::OPTIMAL,
+                               Status::OPTIMAL, Status::OPTIMAL, Status::OPTIMAL, Status::OPTIMAL,
+                               Status::FEASIBLE, Status::FEASIBLE, Status::OPTIMAL, Status::INFEASIBLE,
+                               Status::METHOD_FAILED};
+    ASSERT_EQ(k, 13);
+    for (int i = 0; i < k; ++i) EXPECT_EQ(seen[i], expected[i]) << i;
+}
+
+TEST(NoHeap, BatchLoopWithoutAllocating) {
+    const int n = 6, m = 8, count = 4;
+    std::vector<double> A(count * n * m), w(n), T(count * m), objective(count), residual(count);
+    std::vector<int> status(count);
+    for (int s = 0; s < count; ++s) {
+        const Problem p = paper_robot(0.45 + 0.03 * s, 0.5, 0.5, table1_wrench());
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j) A[(s * n + i) * m + j] = p.A(i, j);
+    }
+    for (int i = 0; i < n; ++i) w[i] = table1_wrench()[i];
+    const Problem p0 = paper_robot(0.5, 0.5, 0.5, table1_wrench());
+    const BatchOutput out{status.data(), T.data(), objective.data(), residual.data()};
+    for (Method method : {Method::AUTO, Method::SIMPLEX, Method::CLOSED_FORM, Method::IMPROVED_CLOSED_FORM}) {
+        const long allocations = without_heap([&] {
+            solve_batch_range(0, count, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(),
+                              p0.cost.data(), method, out);
+        });
+        EXPECT_EQ(allocations, 0) << method_name(method);
+        for (int s = 0; s < count; ++s) EXPECT_GE(status[s], 0) << method_name(method) << " " << s;
+    }
+}
+
+TEST(NoHeap, TheCounterSeesAnAllocation) {
+    const long allocations = without_heap([] {
+        std::vector<int>* v = new std::vector<int>(10);
+        delete v;
+    });
+    EXPECT_GE(allocations, 2);
+}
+
+TEST(NoHeapDeathTest, EigensGuardFires) {
+    EXPECT_DEATH(
+        {
+            Eigen::internal::set_is_malloc_allowed(false);
+            Eigen::MatrixXd dynamic(20, 20);
+            dynamic.setZero();
+        },
+        "heap allocation is forbidden");
+}
