@@ -26,14 +26,17 @@
 //
 // Pricing: Dantzig's rule (largest |d_j|), and Bland's rule after a degenerate step (one that moved
 // the leaving cable by no more than the tolerance): the lowest-index improving cable enters and the
-// lowest-index candidate leaves. While steps stay degenerate the cost and the set of infeasible
-// cables do not change, so this is Bland's rule on one fixed LP, which cannot cycle; a
-// non-degenerate step strictly lowers the cost. The iteration cap (pivots plus bound flips) ends any
-// run with ITERATION_LIMIT instead.
+// lowest-index candidate leaves (among those with an acceptable pivot, see the ratio test). While
+// steps stay degenerate the cost and the set of infeasible cables do not change, so this is Bland's
+// rule on one fixed LP, which cannot cycle in exact arithmetic; a non-degenerate step strictly
+// lowers the cost. Tolerances and the pivot threshold make that an argument, not a proof, so the
+// iteration cap (pivots plus bound flips) ends any run with ITERATION_LIMIT instead of a hang.
 //
 // Ratio test (Harris, two passes): pass 1 finds the largest step that keeps every blocking cable
 // within its limit widened by the tolerance; pass 2 picks, among the cables that block no later
-// than that, the one with the largest pivot |M(k, j)| (or the lowest index under Bland's rule).
+// than that, the one with the largest pivot |M(k, j)|, or under Bland's rule the lowest-index one
+// among those whose pivot is at least kRelativePivot of the largest (a tiny pivot would leave an
+// ill-conditioned basis, whose tensions rounding then pushes off a degenerate vertex).
 // If the entering cable's own range is shorter, it flips to its other limit without a pivot.
 // Entries |M(k, j)| ≤ kPivotTolerance never pivot; M does not change when rows of A are scaled.
 //
@@ -54,6 +57,7 @@ namespace simplex {
 constexpr int kIterationLimit = 1000;       // pivots plus bound flips, both phases
 constexpr int kRefactorInterval = 32;       // pivots between fresh tableaux
 constexpr double kPivotTolerance = 1e-9;    // |M(k, j)| at or below this never pivots
+constexpr double kRelativePivot = 0.1;      // Bland's choice: pivots at least this fraction of the largest
 constexpr double kOptimalityTolerance = 1e-11;  // |d_j| relative to max|c| (phase 1: to 1)
 
 // A basis to start the next solve from. Keep it between calls; a default-constructed one (or one of
@@ -191,15 +195,20 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
         int r = -1;
         double theta = range;
         if (pass1 < range) {
-            double pick = -1.0;
+            double ratio[kMaxDof], largest = 0.0;
             for (int k = 0; k < n; ++k) {
                 if (!blocks[k]) continue;
-                const double ratio = (target[k] - x[B[k]]) / rate[k];
-                if (ratio > pass1) continue;
-                const double score = bland ? -static_cast<double>(B[k]) : std::fabs(rate[k]);
-                if (r < 0 || score > pick) { r = k; pick = score; theta = ratio; }
+                ratio[k] = (target[k] - x[B[k]]) / rate[k];
+                if (ratio[k] <= pass1) largest = std::fmax(largest, std::fabs(rate[k]));
+                else blocks[k] = false;
             }
-            theta = std::fmax(theta, 0.0);
+            for (int k = 0; k < n; ++k) {
+                if (!blocks[k]) continue;
+                if (bland ? std::fabs(rate[k]) >= kRelativePivot * largest && (r < 0 || B[k] < B[r])
+                          : std::fabs(rate[k]) == largest && r < 0)
+                    r = k;
+            }
+            theta = std::fmax(ratio[r], 0.0);
         }
 
         // Step.
