@@ -9,6 +9,9 @@ tests/python/random_problems.py (every kind, PER_KIND of each, seed SEED) and Hi
 Keys, for r in 1 … 6: r{r}_A (k, n, n + r), r{r}_w (k, n), r{r}_t_min, r{r}_t_max, r{r}_cost (k, m),
 r{r}_kind (k,) str, r{r}_status (k,) "optimal" / "infeasible", r{r}_objective (k,) NaN unless
 optimal; and "made_with", the versions of scipy and numpy that made the file.
+It also writes tests/data/lp_regressions.npz: problems that once failed, picked out of a problem
+set by (seed, n, r, count, index) in REGRESSIONS, under keys case{i}_A … case{i}_objective as above
+(one problem each) plus case{i}_origin.
 tests/python/test_methods.py loads them and checks every exact method against them.
 """
 
@@ -31,6 +34,11 @@ PER_KIND = 2
 DOFS = (2, 3, 6)
 REDUNDANCIES = (1, 2, 3, 4, 5, 6)
 
+# (seed, n, r, count, index) into problem_set(seed, n, r, count), with why it is kept.
+REGRESSIONS = [
+    ((202, 6, 4, 100, 207), "every cable on a limit; Bland's rule once pivoted on 1e-5 and said INFEASIBLE"),
+]
+
 
 def reference(n: int, seed: int, per_kind: int) -> dict:
     arrays = {}
@@ -49,6 +57,19 @@ def reference(n: int, seed: int, per_kind: int) -> dict:
     return arrays
 
 
+def regressions() -> dict:
+    arrays = {}
+    for i, ((seed, n, r, count, index), why) in enumerate(REGRESSIONS):
+        p = problem_set(seed, n, r, count)[index]
+        status, objective = highs(p)
+        for name in ("A", "w", "t_min", "t_max", "cost", "kind"):
+            arrays[f"case{i}_{name}"] = np.asarray(p[name])
+        arrays[f"case{i}_status"] = np.array(status)
+        arrays[f"case{i}_objective"] = np.array(objective)
+        arrays[f"case{i}_origin"] = np.array(f"problem_set({seed}, {n}, {r}, {count})[{index}]: {why}")
+    return arrays
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=ROOT / "tests" / "data", help="directory for the .npz files")
@@ -62,8 +83,9 @@ def main(argv=None) -> int:
         np.savez_compressed(path, **arrays)
         counts = {r: len(arrays[f"r{r}_kind"]) for r in REDUNDANCIES}
         infeasible = sum(int((arrays[f"r{r}_status"] == "infeasible").sum()) for r in REDUNDANCIES)
-        print(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {sum(counts.values())} problems "
-              f"({infeasible} infeasible), per r: {counts}")
+        print(f"{path.name}: {sum(counts.values())} problems ({infeasible} infeasible), per r: {counts}")
+    np.savez_compressed(args.out / "lp_regressions.npz", **regressions())
+    print(f"lp_regressions.npz: {len(REGRESSIONS)} problems")
     return 0
 
 

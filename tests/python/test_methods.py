@@ -200,6 +200,19 @@ def test_stored_reference_solutions(path):
     assert checked > 0
 
 
+def test_regressions():
+    data = np.load(DATA / "lp_regressions.npz")
+    cases = sorted({key.split("_")[0] for key in data.files})
+    assert cases
+    for case in cases:
+        p = {name: data[f"{case}_{name}"] for name in ("A", "w", "t_min", "t_max", "cost")}
+        p["kind"] = str(data[f"{case}_kind"])
+        n, m = p["A"].shape
+        for method in _exact_methods(m - n):
+            why = _verdict(p, str(data[f"{case}_status"]), float(data[f"{case}_objective"]), _solve(p, method))
+            assert why is None, f"{data[f'{case}_origin']} ({method}): {why}"
+
+
 def test_batch_accepts_every_method():
     rng = np.random.default_rng(9)
     for name in (m["name"] for m in taut.methods()):
