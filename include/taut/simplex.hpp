@@ -40,15 +40,18 @@
 // If the entering cable's own range is shorter, it flips to its other limit without a pivot.
 // Entries |M(k, j)| ≤ kPivotTolerance never pivot; M does not change when rows of A are scaled.
 //
-// Accuracy. The tableau is recomputed from A and w (eliminate() on the current basic columns)
-// every kRefactorInterval pivots and before any verdict: OPTIMAL or INFEASIBLE is only declared on
-// a freshly computed tableau, and the tensions returned are the basic solution of that tableau,
-// so A·T = w holds to rounding. The shared final check in solve.hpp then checks limits and residual.
+// Accuracy. Steps update the tensions incrementally; before any verdict they are recomputed from
+// the tableau, and if they then balance the wrench worse than kDriftTolerance (relative) the
+// tableau itself is recomputed from A and w (eliminate() on the current basic columns), as it is
+// every kRefactorInterval pivots. OPTIMAL or INFEASIBLE is only declared on tensions so checked,
+// and the pricing is repeated on them. The shared final check in solve.hpp then checks limits and
+// residual once more.
 #pragma once
 
 #include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace taut {
@@ -56,6 +59,7 @@ namespace simplex {
 
 constexpr int kIterationLimit = 1000;       // pivots plus bound flips, both phases
 constexpr int kRefactorInterval = 32;       // pivots between fresh tableaux
+constexpr double kDriftTolerance = 1e-12;   // ‖A·T − w‖∞ (relative, see balance()) that calls for a fresh tableau
 constexpr double kPivotTolerance = 1e-9;    // |M(k, j)| at or below this never pivots
 constexpr double kRelativePivot = 0.1;      // Bland's choice: pivots at least this fraction of the largest
 constexpr double kOptimalityTolerance = 1e-11;  // |d_j| relative to max|c| (phase 1: to 1)
@@ -88,7 +92,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
     const double tol = feasibility_tolerance(p, t);
     answer.tolerance = tol;
     double c_max = 0.0;
-    for (int j = 0; j < m; ++j) c_max = std::fmax(c_max, std::fabs(c[j]));
+    for (int j = 0; j < m; ++j) c_max = std::max(c_max, std::fabs(c[j]));
     const double cost_tol = kOptimalityTolerance * c_max;
 
     double x[kMaxCables];       // every cable: nonbasic on a limit, basic from the tableau
@@ -118,7 +122,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
     }
     basics_from_tableau();
 
-    bool fresh = true;   // the basic tensions come straight from a tableau computed from A and w
+    bool fresh = true;   // the basic tensions come straight from the tableau, not from steps
     bool bland = false;  // the previous step was degenerate
     int since_refactor = 0;
     auto refactor = [&]() noexcept {
@@ -153,11 +157,11 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
             if (std::fabs(d) > best) { best = std::fabs(d); q = j; }
         }
         if (q < 0) {
-            if (!fresh) {  // verify on tensions recomputed from A and w (only flips: same tableau)
-                if (since_refactor == 0) {
-                    basics_from_tableau();
-                    fresh = true;
-                } else if (!refactor()) {
+            if (!fresh) {  // verify on basic tensions recomputed from the tableau, refactored if it drifted
+                basics_from_tableau();
+                fresh = true;
+                const Balance b = balance(p, x);
+                if (since_refactor > 0 && !(b.residual <= kDriftTolerance * b.size) && !refactor()) {
                     answer.status = Status::NUMERICAL_ERROR;
                     break;
                 }
@@ -189,7 +193,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
                 target[k] = v > hi[j] + tol ? hi[j] : lo[j];
             }
             blocks[k] = true;
-            pass1 = std::fmin(pass1, (target[k] - v) / rate[k] + tol / std::fabs(rate[k]));
+            pass1 = std::min(pass1, (target[k] - v) / rate[k] + tol / std::fabs(rate[k]));
         }
         const double range = hi[q] - lo[q];
         int r = -1;
@@ -199,7 +203,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
             for (int k = 0; k < n; ++k) {
                 if (!blocks[k]) continue;
                 ratio[k] = (target[k] - x[B[k]]) / rate[k];
-                if (ratio[k] <= pass1) largest = std::fmax(largest, std::fabs(rate[k]));
+                if (ratio[k] <= pass1) largest = std::max(largest, std::fabs(rate[k]));
                 else blocks[k] = false;
             }
             for (int k = 0; k < n; ++k) {
@@ -208,7 +212,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
                           : std::fabs(rate[k]) == largest && r < 0)
                     r = k;
             }
-            theta = std::fmax(ratio[r], 0.0);
+            theta = std::max(ratio[r], 0.0);
         }
 
         // Step.

@@ -2,7 +2,7 @@
 //
 // Every answer is checked before it is called a success: the tensions must lie within the limits
 // (entries off by no more than the feasibility tolerance, i.e. rounding, are set onto the limit)
-// and balance the wrench, ‖A·T − w‖∞ ≤ kResidualTolerance · (1 + ‖w‖∞ + max_i Σ_j |A_ij T_j|);
+// and balance the wrench, ‖A·T − w‖∞ ≤ kResidualTolerance · max(1 + ‖w‖∞, max_i Σ_j |A_ij T_j|);
 // otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN.
 #pragma once
 
@@ -70,19 +70,10 @@ inline void finish(const Problem& p, const Answer& answer, Result& out) noexcept
         if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
         out.tensions[j] = t;
     }
-    double residual = 0.0, size = 1.0 + p.w.cwiseAbs().maxCoeff();
-    for (int i = 0; i < p.n_dof(); ++i) {
-        double sum = -p.w[i], magnitude = 0.0;
-        for (int j = 0; j < m; ++j) {
-            sum += p.A(i, j) * out.tensions[j];
-            magnitude += std::fabs(p.A(i, j) * out.tensions[j]);
-        }
-        residual = std::fmax(residual, std::fabs(sum));
-        size = std::fmax(size, magnitude);
-    }
-    if (!(residual <= kResidualTolerance * size)) return fail(Status::NUMERICAL_ERROR, m, out);
+    const Balance b = balance(p, out.tensions.data());
+    if (!(b.residual <= kResidualTolerance * b.size)) return fail(Status::NUMERICAL_ERROR, m, out);
     out.status = answer.status;
-    out.residual = residual;
+    out.residual = b.residual;
     out.objective = p.cost.head(m).dot(out.tensions);
 }
 

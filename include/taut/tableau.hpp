@@ -24,6 +24,7 @@
 
 #include "taut/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace taut {
@@ -95,7 +96,7 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < m; ++j) {
             t.M[i][j] = A(i, j);
-            a_max = std::fmax(a_max, std::fabs(A(i, j)));
+            a_max = std::max(a_max, std::fabs(A(i, j)));
         }
         t.M[i][m] = w[i];
         t.basic_of_row[i] = -1;
@@ -133,9 +134,32 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
 // of 1 N, the limits and the basic solution B⁻¹w of the tableau.
 inline double feasibility_tolerance(const Problem& p, const Tableau& t) noexcept {
     double scale = 1.0;
-    for (int j = 0; j < t.m; ++j) scale = std::fmax(scale, std::fmax(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-    for (int k = 0; k < t.n; ++k) scale = std::fmax(scale, std::fabs(t.rhs(k)));
+    for (int j = 0; j < t.m; ++j) scale = std::max({scale, std::fabs(p.t_min[j]), std::fabs(p.t_max[j])});
+    for (int k = 0; k < t.n; ++k) scale = std::max(scale, std::fabs(t.rhs(k)));
     return kFeasibilityTolerance * scale;
+}
+
+// How well tensions T (m) balance the wrench: ‖A·T − w‖∞, and the size it is measured against,
+// the largest of 1 + ‖w‖∞ and max_i Σ_j |A_ij T_j| (the terms that cancel).
+struct Balance {
+    double residual = 0.0;
+    double size = 1.0;
+};
+
+inline Balance balance(const Problem& p, const double* T) noexcept {
+    Balance b;
+    b.size = 1.0 + p.w.cwiseAbs().maxCoeff();
+    for (int i = 0; i < p.n_dof(); ++i) {
+        double sum = -p.w[i], magnitude = 0.0;
+        for (int j = 0; j < p.n_cables(); ++j) {
+            const double term = p.A(i, j) * T[j];
+            sum += term;
+            magnitude += std::fabs(term);
+        }
+        b.residual = std::max(b.residual, std::fabs(sum));
+        b.size = std::max(b.size, magnitude);
+    }
+    return b;
 }
 
 }  // namespace taut
