@@ -122,8 +122,8 @@ def _method(method: str, n: int, m: int):
     low, high = _core.redundancy_range(chosen)
     if not low <= m - n <= high:
         raise ValueError(
-            f"method {method!r} needs {_redundancy_text(chosen)} redundant cables (r = m − n), "
-            f"got n = {n}, m = {m}, r = {m - n}"
+            f"method {method!r} handles {_redundancy_text(chosen)} (r = m − n redundant cables), "
+            f"got n = {n} DOF and m = {m} cables: r = {m - n}"
         )
     return chosen
 
