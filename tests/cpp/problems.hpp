@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include <bitset>
 #include <cmath>
 #include <random>
 
@@ -100,7 +101,7 @@ inline Reference enumerate_basic_solutions(const Problem& p) {
     const double tol = 1e-9 * std::fmax(1.0, std::fmax(p.t_max.cwiseAbs().maxCoeff(), p.t_min.cwiseAbs().maxCoeff()));
     Reference ref;
     for (unsigned subset = 0; subset < (1u << m); ++subset) {
-        if (__builtin_popcount(subset) != n) continue;
+        if (static_cast<int>(std::bitset<kMaxCables>(subset).count()) != n) continue;
         Eigen::MatrixXd B(n, n), N(n, m - n);
         int cols[kMaxCables], b = 0, k = 0;
         for (int j = 0; j < m; ++j) {
