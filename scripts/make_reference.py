@@ -9,10 +9,11 @@ tests/python/random_problems.py (every kind, PER_KIND of each, seed SEED) and Hi
 Keys, for r in 1 … 6: r{r}_A (k, n, n + r), r{r}_w (k, n), r{r}_t_min, r{r}_t_max, r{r}_cost (k, m),
 r{r}_kind (k,) str, r{r}_status (k,) "optimal" / "infeasible", r{r}_objective (k,) NaN unless
 optimal; and "made_with", the versions of scipy and numpy that made the file.
-It also writes tests/data/lp_regressions.npz: problems that once failed, picked out of a problem
-set by (seed, n, r, count, index) in REGRESSIONS, under keys case{i}_A … case{i}_objective as above
-(one problem each) plus case{i}_origin.
-tests/python/test_methods.py loads them and checks every exact method against them.
+It also refreshes tests/data/lp_regressions.npz, problems that once made a method fail, kept as
+found (keys case{i}_A … case{i}_kind, one problem each, and case{i}_origin): their HiGHS answers
+case{i}_status and case{i}_objective are recomputed. Add one with
+--add-regression SEED N R COUNT INDEX "why", which takes problem_set(SEED, N, R, COUNT)[INDEX].
+tests/python/test_methods.py loads both and checks every exact method against them.
 """
 
 from __future__ import annotations
@@ -34,12 +35,6 @@ PER_KIND = 2
 DOFS = (2, 3, 6)
 REDUNDANCIES = (1, 2, 3, 4, 5, 6)
 
-# (seed, n, r, count, index) into problem_set(seed, n, r, count), with why it is kept.
-REGRESSIONS = [
-    ((202, 6, 4, 100, 207), "every cable on a limit; Bland's rule once pivoted on 1e-5 and said INFEASIBLE"),
-]
-
-
 def reference(n: int, seed: int, per_kind: int) -> dict:
     arrays = {}
     for r in REDUNDANCIES:
@@ -57,16 +52,24 @@ def reference(n: int, seed: int, per_kind: int) -> dict:
     return arrays
 
 
-def regressions() -> dict:
+def regressions(path: Path, add=None) -> dict:
+    """The kept problems of path, plus add = (seed, n, r, count, index, why), with fresh answers."""
+    kept = dict(np.load(path)) if path.exists() else {}
+    cases = sorted({key.split("_")[0] for key in kept}, key=lambda c: int(c[4:]))
+    problems = [({name: kept[f"{c}_{name}"] for name in ("A", "w", "t_min", "t_max", "cost", "kind")},
+                 str(kept[f"{c}_origin"])) for c in cases]
+    if add:
+        seed, n, r, count, index, why = add
+        p = problem_set(int(seed), int(n), int(r), int(count))[int(index)]
+        problems.append((p, f"problem_set({seed}, {n}, {r}, {count})[{index}] when it was added: {why}"))
     arrays = {}
-    for i, ((seed, n, r, count, index), why) in enumerate(REGRESSIONS):
-        p = problem_set(seed, n, r, count)[index]
+    for i, (p, origin) in enumerate(problems):
         status, objective = highs(p)
         for name in ("A", "w", "t_min", "t_max", "cost", "kind"):
             arrays[f"case{i}_{name}"] = np.asarray(p[name])
         arrays[f"case{i}_status"] = np.array(status)
         arrays[f"case{i}_objective"] = np.array(objective)
-        arrays[f"case{i}_origin"] = np.array(f"problem_set({seed}, {n}, {r}, {count})[{index}]: {why}")
+        arrays[f"case{i}_origin"] = np.array(origin)
     return arrays
 
 
@@ -75,6 +78,8 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "tests" / "data", help="directory for the .npz files")
     parser.add_argument("--seed", type=int, default=SEED)
     parser.add_argument("--per-kind", type=int, default=PER_KIND, help="problems of each kind for each (n, r)")
+    parser.add_argument("--add-regression", nargs=6, metavar=("SEED", "N", "R", "COUNT", "INDEX", "WHY"),
+                        help="keep problem_set(SEED, N, R, COUNT)[INDEX] in lp_regressions.npz")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     for n in DOFS:
@@ -84,8 +89,10 @@ def main(argv=None) -> int:
         counts = {r: len(arrays[f"r{r}_kind"]) for r in REDUNDANCIES}
         infeasible = sum(int((arrays[f"r{r}_status"] == "infeasible").sum()) for r in REDUNDANCIES)
         print(f"{path.name}: {sum(counts.values())} problems ({infeasible} infeasible), per r: {counts}")
-    np.savez_compressed(args.out / "lp_regressions.npz", **regressions())
-    print(f"lp_regressions.npz: {len(REGRESSIONS)} problems")
+    path = args.out / "lp_regressions.npz"
+    arrays = regressions(path, args.add_regression)
+    np.savez_compressed(path, **arrays)
+    print(f"{path.name}: {len([k for k in arrays if k.endswith('_origin')])} problems")
     return 0
 
 

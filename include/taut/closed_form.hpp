@@ -75,7 +75,7 @@ inline int worst_violation(const Problem& p, const bool* is_free, const Tensions
     double most = tol;
     for (int j = 0; j < p.n_cables(); ++j) {
         if (!is_free[j]) continue;
-        const double v = std::fmax(p.t_min[j] - T[j], T[j] - p.t_max[j]);
+        const double v = max_of(p.t_min[j] - T[j], T[j] - p.t_max[j]);
         if (v > most) { most = v; worst = j; }
     }
     return worst;

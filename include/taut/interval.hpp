@@ -49,8 +49,8 @@ inline Answer solve(const Problem& p, Tensions& tensions) noexcept {
         if (j == f || !(std::fabs(k[j]) * free_range > tol)) continue;
         double a = (p.t_min[j] - g[j]) / k[j], b = (p.t_max[j] - g[j]) / k[j];
         if (k[j] < 0.0) { const double s = a; a = b; b = s; }
-        s_lo = std::fmax(s_lo, a);
-        s_hi = std::fmin(s_hi, b);
+        s_lo = max_of(s_lo, a);
+        s_hi = min_of(s_hi, b);
     }
     double s = 0.5 * (s_lo + s_hi);
     if (s_lo <= s_hi && std::fabs(slope) > kFlatObjectiveTolerance * slope_size) s = slope > 0.0 ? s_lo : s_hi;
@@ -58,7 +58,7 @@ inline Answer solve(const Problem& p, Tensions& tensions) noexcept {
     double violation = 0.0;
     for (int j = 0; j < m; ++j) {
         tensions[j] = g[j] + k[j] * s;
-        violation = std::fmax(violation, std::fmax(p.t_min[j] - tensions[j], tensions[j] - p.t_max[j]));
+        violation = max_of(violation, max_of(p.t_min[j] - tensions[j], tensions[j] - p.t_max[j]));
     }
     answer.status = violation <= tol ? Status::OPTIMAL : Status::INFEASIBLE;
     return answer;

@@ -51,7 +51,6 @@
 #include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace taut {
@@ -92,7 +91,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
     const double tol = feasibility_tolerance(p, t);
     answer.tolerance = tol;
     double c_max = 0.0;
-    for (int j = 0; j < m; ++j) c_max = std::max(c_max, std::fabs(c[j]));
+    for (int j = 0; j < m; ++j) c_max = max_of(c_max, std::fabs(c[j]));
     const double cost_tol = kOptimalityTolerance * c_max;
 
     double x[kMaxCables];       // every cable: nonbasic on a limit, basic from the tableau
@@ -193,7 +192,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
                 target[k] = v > hi[j] + tol ? hi[j] : lo[j];
             }
             blocks[k] = true;
-            pass1 = std::min(pass1, (target[k] - v) / rate[k] + tol / std::fabs(rate[k]));
+            pass1 = min_of(pass1, (target[k] - v) / rate[k] + tol / std::fabs(rate[k]));
         }
         const double range = hi[q] - lo[q];
         int r = -1;
@@ -203,7 +202,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
             for (int k = 0; k < n; ++k) {
                 if (!blocks[k]) continue;
                 ratio[k] = (target[k] - x[B[k]]) / rate[k];
-                if (ratio[k] <= pass1) largest = std::max(largest, std::fabs(rate[k]));
+                if (ratio[k] <= pass1) largest = max_of(largest, std::fabs(rate[k]));
                 else blocks[k] = false;
             }
             for (int k = 0; k < n; ++k) {
@@ -212,7 +211,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
                           : std::fabs(rate[k]) == largest && r < 0)
                     r = k;
             }
-            theta = std::max(ratio[r], 0.0);
+            theta = max_of(ratio[r], 0.0);
         }
 
         // Step.

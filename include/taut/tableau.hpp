@@ -14,18 +14,18 @@
 // solutions as A and contains the identity, so C·Cᵀ ⪰ I.
 //
 // Pivots. With complete pivoting each step takes the largest remaining entry among the columns not
-// yet basic and the rows not yet used (ties: lowest column, then lowest row), so B is well
-// conditioned. With given columns (a simplex basis being refactored, or a warm start) each step takes
-// the largest entry of the given column among the rows not yet used (partial pivoting). A pivot
-// below kRankTolerance·max|A| means the columns are numerically dependent; with complete pivoting
-// that is rank(A) < n. Row scaling of A leaves M unchanged, so tolerances on M's entries are
-// absolute.
+// yet basic and the rows not yet used (ties go to the first entry found, scanning rows, then
+// columns, in the current order), so B is well conditioned. With given columns (a simplex basis
+// being refactored, or a warm start) each step takes the largest entry of the given column among
+// the rows not yet used (partial pivoting). A pivot below kRankTolerance·max|A| means the columns
+// are numerically dependent; with complete pivoting that is rank(A) < n. Row scaling of A leaves M
+// unchanged, so tolerances on M's entries are absolute.
 #pragma once
 
 #include "taut/types.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace taut {
 
@@ -68,65 +68,83 @@ struct Tableau {
         basic_of_row[row] = col;
         row_of[col] = row;
     }
-
-    void swap_rows(int a, int b) noexcept {
-        if (a == b) return;
-        for (int j = 0; j <= m; ++j) {
-            const double t = M[a][j];
-            M[a][j] = M[b][j];
-            M[b][j] = t;
-        }
-        const int t = basic_of_row[a];
-        basic_of_row[a] = basic_of_row[b];
-        basic_of_row[b] = t;
-        if (basic_of_row[a] >= 0) row_of[basic_of_row[a]] = a;
-        if (basic_of_row[b] >= 0) row_of[basic_of_row[b]] = b;
-    }
 };
 
 // Eliminates [A | w] into t: with complete pivoting (columns == nullptr), or on the n given
 // columns in that order. Returns false when a pivot is below kRankTolerance·max|A| (t is then
-// unspecified), or when there are fewer columns than rows.
+// unspecified), when a given column is out of range or repeated, or when m < n.
+//
+// LU factorisation with the pivoting of the header comment, row-major, columns swapped physically
+// (cable[c] is the cable in column c), then back substitution of the m − n free columns and of w
+// through the triangular factor: the tableau's entries for the free cables and its right-hand side;
+// its basic columns are the identity.
 inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr) noexcept {
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
     t.n = n;
     t.m = m;
     if (m < n) return false;
+    double L[kMaxDof][kMaxCables + 1];
+    int cable[kMaxCables];
     double a_max = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < m; ++j) {
-            t.M[i][j] = A(i, j);
-            a_max = std::max(a_max, std::fabs(A(i, j)));
+            L[i][j] = A(i, j);
+            a_max = max_of(a_max, std::fabs(L[i][j]));
         }
-        t.M[i][m] = w[i];
-        t.basic_of_row[i] = -1;
+        L[i][m] = w[i];
     }
-    for (int j = 0; j < m; ++j) t.row_of[j] = -1;
+    for (int j = 0; j < m; ++j) cable[j] = j;
     if (!(a_max > 0.0)) return false;
     const double threshold = kRankTolerance * a_max;
     for (int k = 0; k < n; ++k) {
-        int best_row = -1, best_col = -1;
-        double best = 0.0;
+        int best_row = k, best_col = k;
+        double best = -1.0;
         if (columns) {
-            best_col = columns[k];
-            if (best_col < 0 || best_col >= m || t.is_basic(best_col)) return false;
+            best_col = -1;
+            for (int c = k; c < m; ++c)
+                if (cable[c] == columns[k]) best_col = c;
+            if (best_col < 0) return false;
             for (int i = k; i < n; ++i) {
-                const double v = std::fabs(t.M[i][best_col]);
+                const double v = std::fabs(L[i][best_col]);
                 if (v > best) { best = v; best_row = i; }
             }
         } else {
-            for (int j = 0; j < m; ++j) {
-                if (t.is_basic(j)) continue;
-                for (int i = k; i < n; ++i) {
-                    const double v = std::fabs(t.M[i][j]);
-                    if (v > best) { best = v; best_row = i; best_col = j; }
+            for (int i = k; i < n; ++i)
+                for (int c = k; c < m; ++c) {
+                    const double v = std::fabs(L[i][c]);
+                    if (v > best) { best = v; best_row = i; best_col = c; }
                 }
-            }
         }
         if (!(best > threshold)) return false;
-        t.swap_rows(k, best_row);
-        t.pivot(k, best_col);
+        if (best_row != k)
+            for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
+        if (best_col != k) {
+            for (int i = 0; i < n; ++i) std::swap(L[i][k], L[i][best_col]);
+            std::swap(cable[k], cable[best_col]);
+        }
+        const double inv_pivot = 1.0 / L[k][k];
+        for (int i = k + 1; i < n; ++i) {
+            const double f = L[i][k] * inv_pivot;
+            if (f == 0.0) continue;
+            for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
+        }
     }
+    // Back substitution in place: rows below i already hold B⁻¹ applied to columns n … m.
+    for (int i = n - 1; i >= 0; --i) {
+        const double inv_pivot = 1.0 / L[i][i];
+        for (int c = n; c <= m; ++c) {
+            double v = L[i][c];
+            for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
+            L[i][c] = v * inv_pivot;
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < n; ++c) t.M[i][cable[c]] = c == i ? 1.0 : 0.0;
+        for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
+        t.M[i][m] = L[i][m];
+        t.basic_of_row[i] = cable[i];
+    }
+    for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
     return true;
 }
 
@@ -134,8 +152,8 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
 // of 1 N, the limits and the basic solution B⁻¹w of the tableau.
 inline double feasibility_tolerance(const Problem& p, const Tableau& t) noexcept {
     double scale = 1.0;
-    for (int j = 0; j < t.m; ++j) scale = std::max({scale, std::fabs(p.t_min[j]), std::fabs(p.t_max[j])});
-    for (int k = 0; k < t.n; ++k) scale = std::max(scale, std::fabs(t.rhs(k)));
+    for (int j = 0; j < t.m; ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    for (int k = 0; k < t.n; ++k) scale = max_of(scale, std::fabs(t.rhs(k)));
     return kFeasibilityTolerance * scale;
 }
 
@@ -156,8 +174,8 @@ inline Balance balance(const Problem& p, const double* T) noexcept {
             sum += term;
             magnitude += std::fabs(term);
         }
-        b.residual = std::max(b.residual, std::fabs(sum));
-        b.size = std::max(b.size, magnitude);
+        b.residual = max_of(b.residual, std::fabs(sum));
+        b.size = max_of(b.size, magnitude);
     }
     return b;
 }

@@ -49,6 +49,12 @@ def _redundancy_text(method) -> str:
     return f"r = {low}" if low == high else f"r ≥ {low}"
 
 
+def _cables_text(method) -> str:
+    low, high = _core.redundancy_range(method)
+    extra = f" + {low}" if low else ""
+    return f"m = n{extra}" if low == high else f"m ≥ n{extra}"
+
+
 def methods() -> list[dict]:
     """Every method: its objective, the redundancies r = m − n it handles, and whether it is exact."""
     return [
@@ -122,8 +128,8 @@ def _method(method: str, n: int, m: int):
     low, high = _core.redundancy_range(chosen)
     if not low <= m - n <= high:
         raise ValueError(
-            f"method {method!r} handles {_redundancy_text(chosen)} (r = m − n redundant cables), "
-            f"got n = {n} DOF and m = {m} cables: r = {m - n}"
+            f"method {method!r} needs {_cables_text(chosen)} cables ({_redundancy_text(chosen)} redundant), "
+            f"got n = {n} DOF and m = {m} cables"
         )
     return chosen
 

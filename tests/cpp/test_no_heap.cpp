@@ -114,10 +114,10 @@ TEST(NoHeap, BatchLoopWithoutAllocating) {
 
 TEST(NoHeap, TheCounterSeesAnAllocation) {
     const long allocations = without_heap([] {
-        std::vector<int>* v = new std::vector<int>(10);
-        delete v;
+        void* p = ::operator new(64);  // a call, not a new-expression: the compiler may not elide it
+        ::operator delete(p);
     });
-    EXPECT_GE(allocations, 2);
+    EXPECT_EQ(allocations, 1);
 }
 
 TEST(NoHeapDeathTest, EigensGuardFires) {

@@ -18,12 +18,18 @@ Every problem is a dict with A (n, m), w (n,), t_min, t_max, cost (m,) and kind 
   feasible just inside the boundary / infeasible just outside it (by construction).
 
 Costs are all ones, random with negative entries, or zero (a flat objective), picked at random.
-Numbers come from numpy's default_rng(seed) only, so a seed reproduces a problem set.
+Numbers come from numpy's default_rng only, so a seed reproduces a problem set.
+
+problems.py holds the problems with r = 2 and the pieces used here too: the independent
+structure matrix, and the HiGHS reference with its tolerances.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from problems import highs as _highs
+from problems import rotation_zyx, structure_matrix
 
 KINDS = (
     "geometry", "dense", "vertex", "duplicate", "tight", "infeasible", "random-w", "rank-deficient",
@@ -31,35 +37,22 @@ KINDS = (
 )
 
 
-def _unit(v):
-    return v / np.linalg.norm(v, axis=0, keepdims=True)
-
-
 def _geometry_matrix(rng, n, m):
-    """A structure matrix (types.hpp) for random anchors around a platform at a random pose."""
+    """A structure matrix (types.hpp) of m cables for random anchors around a platform at a random
+    pose: spatial for n = 6, planar with rotation for n = 3, a planar point mass for n = 2."""
     if n == 6:
-        anchors = rng.uniform(-1.0, 1.0, (3, m)) * np.array([[2.0], [1.5], [1.0]])
-        attach = rng.uniform(-1.0, 1.0, (3, m)) * np.array([[0.15], [0.10], [0.05]])
-        a, b, g = rng.uniform(-0.2, 0.2, 3)
-        rz = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
-        ry = np.array([[np.cos(b), 0, np.sin(b)], [0, 1, 0], [-np.sin(b), 0, np.cos(b)]])
-        rx = np.array([[1, 0, 0], [0, np.cos(g), -np.sin(g)], [0, np.sin(g), np.cos(g)]])
-        r = rz @ ry @ rx @ attach
-        p = rng.uniform(-0.3, 0.3, (3, 1))
-        u = _unit(anchors - p - r)
-        return np.vstack([u, np.cross(r.T, u.T).T])
-    if n == 3:
-        angle = rng.uniform(0, 2 * np.pi, m)
-        anchors = 2.0 * np.vstack([np.cos(angle), np.sin(angle)])
-        attach = rng.uniform(-0.2, 0.2, (2, m))
-        phi = rng.uniform(-0.3, 0.3)
-        rot = np.array([[np.cos(phi), -np.sin(phi)], [np.sin(phi), np.cos(phi)]])
-        r = rot @ attach
-        u = _unit(anchors - rng.uniform(-0.5, 0.5, (2, 1)) - r)
-        return np.vstack([u, r[0] * u[1] - r[1] * u[0]])
+        anchors = rng.uniform(-1.0, 1.0, (m, 3)) * np.array([2.0, 1.5, 1.0])
+        attachments = rng.uniform(-1.0, 1.0, (m, 3)) * np.array([0.15, 0.10, 0.05])
+        R = rotation_zyx(*rng.uniform(-0.2, 0.2, 3))
+        return structure_matrix("spatial", anchors, attachments, rng.uniform(-0.3, 0.3, 3), R)
     angle = rng.uniform(0, 2 * np.pi, m)
-    anchors = np.vstack([np.cos(angle), np.sin(angle)])
-    return _unit(anchors - rng.uniform(-0.4, 0.4, (n, 1)))
+    ring = np.column_stack([np.cos(angle), np.sin(angle), np.zeros(m)])
+    if n == 3:
+        attachments = np.column_stack([rng.uniform(-0.2, 0.2, (m, 2)), np.zeros(m)])
+        position = np.array([*rng.uniform(-0.5, 0.5, 2), 0.0])
+        return structure_matrix("planar", 2.0 * ring, attachments, position, rotation_zyx(rng.uniform(-0.3, 0.3), 0, 0))
+    position = np.array([*rng.uniform(-0.4, 0.4, 2), 0.0])
+    return structure_matrix("point2", ring, np.zeros((m, 3)), position, np.eye(3))
 
 
 def random_problem(rng, n: int, m: int, kind: str) -> dict:
@@ -106,16 +99,7 @@ def problem_set(seed: int, n: int, r: int, count: int, kinds=KINDS) -> list[dict
 
 
 def highs(problem: dict):
-    """scipy's HiGHS on a problem: ("optimal", objective), ("infeasible", nan) or (other status, nan)."""
-    from scipy.optimize import linprog
-
-    res = linprog(
-        problem["cost"],
-        A_eq=problem["A"],
-        b_eq=problem["w"],
-        bounds=np.column_stack([problem["t_min"], problem["t_max"]]),
-        method="highs",
-    )
-    if res.status == 0:
-        return "optimal", float(res.fun)
-    return ("infeasible" if res.status == 2 else f"status {res.status}: {res.message}"), float("nan")
+    """HiGHS (problems.highs) on a problem: ("optimal", objective), ("infeasible", nan) or
+    ("other", nan) when it could not decide."""
+    ref = _highs(problem["A"], problem["w"], problem["t_min"], problem["t_max"], problem["cost"])
+    return ref.status, ref.objective

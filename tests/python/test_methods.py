@@ -7,15 +7,13 @@
   feasible); every other answer is METHOD_FAILED (RANK_DEFICIENT for a rank-deficient A).
 - The stored reference solutions (tests/data/, made by scripts/make_reference.py) still hold.
 
-Seed and size: the pytest options --seed / --count-scale when a conftest.py defines them, else the
-environment variables TAUT_TEST_SEED / TAUT_TEST_COUNT_SCALE, else the defaults below. The number of
-problems of each kind for each (n, r) is round(PROBLEMS_PER_KIND × count scale), at least 1.
+Seed and size come from the pytest options --seed and --count-scale (conftest.py): there are
+round(PROBLEMS_PER_KIND × count scale), at least 1, problems of each kind for each (n, r).
 """
 
 from __future__ import annotations
 
 import functools
-import os
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +26,6 @@ pytest.importorskip("scipy")
 
 from random_problems import KINDS, highs, problem_set  # noqa: E402
 
-DEFAULT_SEED = 20240611
 PROBLEMS_PER_KIND = 4
 DOFS = (2, 3, 6)
 REDUNDANCIES = (1, 2, 3, 4, 5, 6)
@@ -36,21 +33,9 @@ RELATIVE = 1e-9
 DATA = Path(__file__).resolve().parents[1] / "data"
 
 
-def _option(request, name: str, env: str, default, kind):
-    try:
-        value = request.config.getoption(name)
-    except ValueError:  # no conftest defines the option
-        value = None
-    if value is None:
-        value = os.environ.get(env)
-    return default if value is None else kind(value)
-
-
 @pytest.fixture(scope="module")
-def settings(request):
-    seed = _option(request, "--seed", "TAUT_TEST_SEED", DEFAULT_SEED, int)
-    scale = _option(request, "--count-scale", "TAUT_TEST_COUNT_SCALE", 1.0, float)
-    return seed, max(1, round(PROBLEMS_PER_KIND * scale))
+def settings(base_seed, count_scale):
+    return base_seed, max(1, round(PROBLEMS_PER_KIND * count_scale))
 
 
 @functools.lru_cache(maxsize=None)
@@ -246,11 +231,11 @@ def test_methods_lists_every_method():
 @pytest.mark.parametrize(
     "method, n, m, match",
     [
-        ("interval", 3, 5, "r = 1"),
-        ("ouyang-shang", 3, 4, "r = 2"),
-        ("simplex", 3, 3, "r ≥ 1"),
-        ("closed-form", 3, 2, "r ≥ 0"),
-        ("improved-closed-form", 6, 5, "r ≥ 0"),
+        ("interval", 3, 5, r"m = n \+ 1 cables \(r = 1"),
+        ("ouyang-shang", 3, 4, r"m = n \+ 2 cables \(r = 2"),
+        ("simplex", 3, 3, r"m ≥ n \+ 1 cables \(r ≥ 1"),
+        ("closed-form", 3, 2, r"m ≥ n cables \(r ≥ 0"),
+        ("improved-closed-form", 6, 5, r"m ≥ n cables \(r ≥ 0"),
         ("auto", 3, 3, "at least one redundant cable"),
     ],
 )
