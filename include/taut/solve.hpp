@@ -59,14 +59,17 @@ inline void fail(Status s, int m, Result& out) noexcept {
 }
 
 // The final check every method shares (see the header comment), on the tensions the method left in
-// out.tensions: limits, with entries within answer.tolerance set onto the limit, then the residual.
+// out.tensions: limits, with entries within the tolerance set onto the limit, then the residual.
 inline void finish(const Problem& p, const Answer& answer, Result& out) noexcept {
     const int m = p.n_cables();
     if (!succeeded(answer.status)) return fail(answer.status, m, out);
+    // Snap what is off by the method's tolerance (and the rounding of a point found on limits
+    // widened by it, see ouyang_shang::decide) onto the limit.
+    const double snap = 1.001 * answer.tolerance;
     for (int j = 0; j < m; ++j) {
         double t = out.tensions[j];
-        if (t < p.t_min[j] && t >= p.t_min[j] - answer.tolerance) t = p.t_min[j];
-        if (t > p.t_max[j] && t <= p.t_max[j] + answer.tolerance) t = p.t_max[j];
+        if (t < p.t_min[j] && t >= p.t_min[j] - snap) t = p.t_min[j];
+        if (t > p.t_max[j] && t <= p.t_max[j] + snap) t = p.t_max[j];
         if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
         out.tensions[j] = t;
     }
