@@ -43,18 +43,21 @@ inline bool pass(const Problem& p, const bool* is_free, Tensions& T, double* tol
     if (!eliminate(A, w, t)) return false;
     if (tolerance) *tolerance = feasibility_tolerance(p, t);
 
+    // C = B⁻¹A is the identity on the basic cables and E = M on the others: C·Cᵀ = I + E·Eᵀ.
     using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
     Wrench rho(n);  // B⁻¹(w − A·T_m)
     Small G(n, n);  // C·Cᵀ
     double mid[kMaxCables];
     for (int i = 0; i < count; ++i) mid[i] = 0.5 * (p.t_min[cable_of[i]] + p.t_max[cable_of[i]]);
     for (int a = 0; a < n; ++a) {
-        double v = t.rhs(a);
-        for (int i = 0; i < count; ++i) v -= t.M[a][i] * mid[i];
+        double v = t.rhs(a) - mid[t.basic_of_row[a]];
+        for (int i = 0; i < count; ++i)
+            if (!t.is_basic(i)) v -= t.M[a][i] * mid[i];
         rho[a] = v;
         for (int b = 0; b <= a; ++b) {
-            double s = 0.0;
-            for (int i = 0; i < count; ++i) s += t.M[a][i] * t.M[b][i];
+            double s = a == b ? 1.0 : 0.0;
+            for (int i = 0; i < count; ++i)
+                if (!t.is_basic(i)) s += t.M[a][i] * t.M[b][i];
             G(a, b) = G(b, a) = s;
         }
     }
@@ -63,7 +66,11 @@ inline bool pass(const Problem& p, const bool* is_free, Tensions& T, double* tol
     const Wrench y = llt.solve(rho);
     for (int i = 0; i < count; ++i) {
         double z = 0.0;
-        for (int a = 0; a < n; ++a) z += t.M[a][i] * y[a];
+        if (t.is_basic(i)) {
+            z = y[t.row_of[i]];
+        } else {
+            for (int a = 0; a < n; ++a) z += t.M[a][i] * y[a];
+        }
         T[cable_of[i]] = mid[i] + z;
     }
     return true;

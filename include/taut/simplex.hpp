@@ -88,6 +88,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
         answer.status = Status::RANK_DEFICIENT;
         return answer;
     }
+    t.fill_basic_columns();
     const double tol = feasibility_tolerance(p, t);
     answer.tolerance = tol;
     double c_max = 0.0;
@@ -128,6 +129,7 @@ inline Answer solve(const Problem& p, Tensions& tensions, Basis* basis = nullptr
         int columns[kMaxDof];
         for (int k = 0; k < n; ++k) columns[k] = B[k];
         if (!eliminate(p.A, p.w, t, columns)) return false;
+        t.fill_basic_columns();
         basics_from_tableau();
         fresh = true;
         since_refactor = 0;

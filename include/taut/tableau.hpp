@@ -49,8 +49,14 @@ struct Tableau {
     bool is_basic(int j) const noexcept { return row_of[j] >= 0; }
     double rhs(int k) const noexcept { return M[k][m]; }
 
-    // Gauss–Jordan step on M(row, col): cable col becomes the basic cable of row, and the cable
-    // basic there before (if any) becomes nonbasic.
+    // Writes the basic columns, the identity, which eliminate() leaves out.
+    void fill_basic_columns() noexcept {
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < n; ++k) M[i][basic_of_row[k]] = i == k ? 1.0 : 0.0;
+    }
+
+    // Gauss–Jordan step on M(row, col), basic columns filled: cable col becomes the basic cable of
+    // row, and the cable basic there before (if any) becomes nonbasic.
     void pivot(int row, int col) noexcept {
         double* pr = M[row];
         const double inv = 1.0 / pr[col];
@@ -76,8 +82,8 @@ struct Tableau {
 //
 // LU factorisation with the pivoting of the header comment, row-major, columns swapped physically
 // (cable[c] is the cable in column c), then back substitution of the m − n free columns and of w
-// through the triangular factor: the tableau's entries for the free cables and its right-hand side;
-// its basic columns are the identity.
+// through the triangular factor: the tableau's entries for the free cables and its right-hand side.
+// Its basic columns are the identity and are not written (fill_basic_columns() does, for pivot()).
 inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr) noexcept {
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
     t.n = n;
@@ -139,7 +145,6 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
         }
     }
     for (int i = 0; i < n; ++i) {
-        for (int c = 0; c < n; ++c) t.M[i][cable[c]] = c == i ? 1.0 : 0.0;
         for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
         t.M[i][m] = L[i][m];
         t.basic_of_row[i] = cable[i];
