@@ -2,19 +2,20 @@
 
     python scripts/closed_form_coverage.py            # needs taut installed (pip install .)
 
-For each robot and wrench below, every pose of the grid is solved with the exact LP (method "auto")
-and with each heuristic; the table gives, among the LP-feasible poses, the fraction where the
-heuristic returns tensions (a heuristic never succeeds where the LP is infeasible: its answer is
-checked against A·T = w and the limits).
+For each shipped robot model and wrench below, every pose of a grid is solved with the exact LP
+(method "auto") and with each heuristic; the table gives, among the LP-feasible poses, the share
+where the heuristic returns tensions. A heuristic never succeeds where the LP is infeasible (its
+answer is checked against A·T = w and the limits); the script stops if one does.
 
-Robots (geometry as published; the pairing of frame and platform points is the "straight" one):
-- the paper's robot (Ouyang & Shang 2016, §5): frame cube [0, 1]³ with a winch at each vertex,
-  platform a 0.3 × 0.2 × 0.1 m block, limits 1–540 N, orientation (α, β, γ) = (2°, 3°, 1°), positions
-  0.40 … 0.60 m in steps of 0.01 m on each axis, the two wrenches of its Table 1 taken as w
-  (1: [5.0, 5.5, 5.0, 0.5, 0.4, 0.5], 2: [5.5, 5.0, 5.5, 0.4, 0.5, 0.4]); and the
-  same robot over most of its frame, 0.15 … 0.85 m in steps of 0.05 m;
-- IPAnema 1 (Fraunhofer IPA, as published with CASPR): limits 0–720 N, a 25 kg platform held
-  against gravity (w = (0, 0, m·g, 0, 0, 0)), level, on a grid over its frame.
+Cases:
+- ouyang-shang-2016, the paper's robot (section 5): orientation (α, β, γ) = (2°, 3°, 1°); the
+  Table 1 grid (x, y, z each 0.40 … 0.60 m, step 0.01 m) with each of the two Table 1 wrenches as w
+  (1: [5.0, 5.5, 5.0, 0.5, 0.4, 0.5], 2: [5.5, 5.0, 5.5, 0.4, 0.5, 0.4]); and the same orientation
+  and wrench 1 on a grid over most of the frame (0.15 … 0.85 m, step 0.05 m).
+- every other shipped model: identity orientation (θ = 0 for a planar one), its own weight as the
+  only load (w = robot.wrench(); a model without a mass, w = 0: the cables hold only each other),
+  on a grid over the middle 70 % of the box of its frame anchors (11 points a side in space, 41 in
+  the plane).
 """
 
 from __future__ import annotations
@@ -26,69 +27,46 @@ import sys
 import numpy as np
 
 import taut
-from taut import _core
 
 HEURISTICS = ("closed-form", "improved-closed-form", "feasible-center")
-GRAVITY = 9.81
+PAPER = "ouyang-shang-2016"
+TABLE1 = ([5.0, 5.5, 5.0, 0.5, 0.4, 0.5], [5.5, 5.0, 5.5, 0.4, 0.5, 0.4])
 
 
-def paper_robot():
-    signs = np.array(list(itertools.product((0, 1), repeat=3)), dtype=float)  # frame vertices
-    anchors = signs
-    attachments = (2 * signs - 1) * np.array([0.15, 0.10, 0.05])  # the platform vertex of the same octant
-    return anchors, attachments
-
-
-def ipanema1():
-    top = np.array([[-2.0, 1.5, 2.0], [2.0, 1.5, 2.0], [2.0, -1.5, 2.0], [-2.0, -1.5, 2.0]])
-    bottom = top * np.array([1.0, 1.0, 0.0])
-    square = np.array([[-0.06, 0.06, 0.0], [0.06, 0.06, 0.0], [0.06, -0.06, 0.0], [-0.06, -0.06, 0.0]])
-    return np.vstack([top, bottom]), np.vstack([square, square])
-
-
-def structure_matrices(anchors, attachments, positions, rotation):
-    k, m = len(positions), len(anchors)
-    out = np.empty((k, 6, m))
-    rotations = np.ascontiguousarray(np.broadcast_to(rotation, (k, 3, 3)))
-    bad = _core.structure_matrices(
-        _core.PlatformKind.SPATIAL, np.ascontiguousarray(anchors), np.ascontiguousarray(attachments),
-        np.ascontiguousarray(positions), rotations, out,
-    )
-    if bad is not None:
-        raise ValueError(f"pose {bad[0]}: cable {bad[1]} has zero length")
-    return out
-
-
-def grid(lows, highs, step):
-    axes = [np.arange(lo, hi + step / 2, step) for lo, hi in zip(lows, highs)]
+def grid(lows, highs, points: int):
+    axes = [np.linspace(lo, hi, points) for lo, hi in zip(lows, highs)]
     return np.array(list(itertools.product(*axes)))
 
 
-def cases(step: float):
-    """(label, A (k, 6, m), w, t_min, t_max) for every robot and wrench."""
-    rotation = np.empty((3, 3))
-    _core.rotation_zyx(*np.radians([2.0, 3.0, 1.0]), rotation)
-    anchors, attachments = paper_robot()
-    A = structure_matrices(anchors, attachments, grid([0.4] * 3, [0.6] * 3, step), rotation)
-    table1 = ([5.0, 5.5, 5.0, 0.5, 0.4, 0.5], [5.5, 5.0, 5.5, 0.4, 0.5, 0.4])
-    for i, w in enumerate(table1, 1):
-        yield f"paper robot, 0.40…0.60 m grid, Table 1 wrench {i}", A, np.array(w), 1.0, 540.0
-    A = structure_matrices(anchors, attachments, grid([0.15] * 3, [0.85] * 3, 5 * step), rotation)
-    yield "paper robot, 0.15…0.85 m grid, Table 1 wrench 1", A, np.array(table1[0]), 1.0, 540.0
-    anchors, attachments = ipanema1()
-    positions = grid([-1.5, -1.0, 0.25], [1.5, 1.0, 1.75], 25 * step)
-    A = structure_matrices(anchors, attachments, positions, np.eye(3))
-    yield "IPAnema 1, 25 kg against gravity", A, np.array([0.0, 0.0, 25.0 * GRAVITY, 0.0, 0.0, 0.0]), 0.0, 720.0
+def cases(scale: float):
+    """(label, A (k, n, m), w (n,), t_min, t_max) for every case of the module docstring."""
+    paper = taut.Robot.load(taut.model_path(PAPER))
+    R = taut.rotation_zyx(*np.radians([2.0, 3.0, 1.0]))
+    A = paper.structure_matrices(grid([0.4] * 3, [0.6] * 3, 21), R)
+    for i, w in enumerate(TABLE1, 1):
+        yield f"{PAPER}, Table 1 grid, wrench {i}", A, np.array(w), paper.t_min, paper.t_max
+    A = paper.structure_matrices(grid([0.15] * 3, [0.85] * 3, 15), R)
+    yield f"{PAPER}, 0.15…0.85 m grid, wrench 1", A, np.array(TABLE1[0]), paper.t_min, paper.t_max
+    for name in taut.shipped_models():
+        if name == PAPER:
+            continue
+        robot = taut.Robot.load(taut.model_path(name))
+        lo, hi = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
+        middle, half = (lo + hi) / 2, 0.35 * (hi - lo)
+        points = max(2, round((11 if robot.dim == 3 else 41) * scale))
+        A = robot.structure_matrices(grid(middle - half, middle + half, points))
+        level = np.eye(3) if robot.kind == "spatial" else 0.0 if robot.kind == "planar" else None
+        load = "its weight" if robot.mass else "no load (w = 0)"
+        yield f"{name}, {load}", A, robot.wrench(orientation=level), robot.t_min, robot.t_max
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--step", type=float, default=0.01, help="grid step of the paper robot in m (IPAnema 1: 25×)")
+    parser.add_argument("--scale", type=float, default=1.0, help="grid points per side of the model grids, × this")
     args = parser.parse_args(argv)
-    print(f"{'robot and wrench':50} {'poses':>6} {'LP-feasible':>11}  " + "  ".join(f"{h:>20}" for h in HEURISTICS))
-    for label, A, w, t_min, t_max in cases(args.step):
-        exact = taut.solve_batch(A, w, t_min, t_max, method="auto")
-        feasible = exact.ok
+    print(f"{'robot and load':44} {'poses':>6} {'LP-feasible':>11}  " + "  ".join(f"{h:>20}" for h in HEURISTICS))
+    for label, A, w, t_min, t_max in cases(args.scale):
+        feasible = taut.solve_batch(A, w, t_min, t_max, method="auto").ok
         cells = []
         for heuristic in HEURISTICS:
             if heuristic == "feasible-center" and A.shape[2] - A.shape[1] != 2:
@@ -99,7 +77,7 @@ def main(argv=None) -> int:
                 raise AssertionError(f"{heuristic} succeeded where the LP is infeasible: {label}")
             share = ok[feasible].mean() if feasible.any() else float("nan")
             cells.append(f"{100 * share:19.2f}%")
-        print(f"{label:50} {len(feasible):6d} {int(feasible.sum()):11d}  " + "  ".join(cells))
+        print(f"{label:44} {len(feasible):6d} {int(feasible.sum()):11d}  " + "  ".join(cells))
     return 0
 
 
