@@ -11,10 +11,10 @@
 // λ = (c_f0, c_f1) + Σ_basic c_j (a_j, b_j), h = Σ_basic c_j g_j.
 //
 // Choice of free cables. The paper takes the last two cables and assumes the first n columns
-// invertible. taut runs LU elimination on [A | w] with complete pivoting: each step takes the
-// largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
-// columns never chosen are the free cables (ties go to the first entry found, scanning rows, then
-// columns, in the current order). A pivot below kRankTolerance · max|A| means rank(A) < n.
+// invertible. taut runs LU elimination on [A | w] with complete pivoting (tableau.hpp, shared with
+// the other methods): each step takes the largest remaining entry as pivot, so the n pivot columns
+// form a well-conditioned A₁ and the two columns never chosen are the free cables. A pivot below
+// kRankTolerance · max|A| means rank(A) < n.
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -44,16 +44,14 @@
 // is non-empty (it may lie on the boundary).
 #pragma once
 
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
 #include <cmath>
-#include <utility>
 
 namespace taut {
 namespace ouyang_shang {
 
-constexpr double kRankTolerance = 1e-11;      // relative pivot size below which rank(A) < n
-constexpr double kFeasibilityTolerance = 1e-10;  // relative to the tension scale
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
 
@@ -86,76 +84,30 @@ struct Reduced {
     }
 };
 
-// Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
+// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
+// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
 inline Status reduce(const Problem& p, Reduced& red) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    // LU with complete pivoting of [A | w], row-major; columns are swapped physically and
-    // cable[c] remembers which cable sits in column c.
-    double M[kMaxDof][kMaxCables + 1];
-    int cable[kMaxCables];
-    double a_max = 0.0;
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < m; ++j) {
-            M[i][j] = p.A(i, j);
-            a_max = max_of(a_max, std::fabs(M[i][j]));
-        }
-        M[i][m] = p.w[i];
-    }
-    for (int j = 0; j < m; ++j) cable[j] = j;
-    if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
-    for (int k = 0; k < n; ++k) {
-        int best_row = k, best_col = k;
-        double best = -1.0;
-        for (int i = k; i < n; ++i)
-            for (int c = k; c < m; ++c) {
-                const double v = std::fabs(M[i][c]);
-                if (v > best) { best = v; best_row = i; best_col = c; }
-            }
-        if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
-        if (best_row != k)
-            for (int c = 0; c <= m; ++c) std::swap(M[k][c], M[best_row][c]);
-        if (best_col != k) {
-            for (int i = 0; i < n; ++i) std::swap(M[i][k], M[i][best_col]);
-            std::swap(cable[k], cable[best_col]);
-        }
-        const double inv_pivot = 1.0 / M[k][k];
-        for (int i = k + 1; i < n; ++i) {
-            const double f = M[i][k] * inv_pivot;
-            if (f == 0.0) continue;
-            for (int c = k + 1; c <= m; ++c) M[i][c] -= f * M[k][c];
-        }
-    }
-    // Back substitution for the free columns n, n + 1 and for w (column m): A₁⁻¹B and A₁⁻¹w.
-    double X[kMaxDof][3];
-    const int rhs[3] = {n, n + 1, m};
-    for (int i = n - 1; i >= 0; --i) {
-        const double inv_pivot = 1.0 / M[i][i];
-        for (int r = 0; r < 3; ++r) {
-            double v = M[i][rhs[r]];
-            for (int c = i + 1; c < n; ++c) v -= M[i][c] * X[c][r];
-            X[i][r] = v * inv_pivot;
-        }
-    }
+    Tableau t;
+    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
     // x is the lower-numbered free cable, y the other.
-    const bool swap_xy = cable[n] > cable[n + 1];
-    const int fx = swap_xy ? cable[n + 1] : cable[n], fy = swap_xy ? cable[n] : cable[n + 1];
+    int f = 0;
+    for (int j = 0; j < m && f < 2; ++j)
+        if (!t.is_basic(j)) red.free_cables[f++] = j;
+    const int fx = red.free_cables[0], fy = red.free_cables[1];
     red.m = m;
-    red.free_cables[0] = fx;
-    red.free_cables[1] = fy;
     red.g[fx] = 0.0; red.a[fx] = 1.0; red.b[fx] = 0.0;
     red.g[fy] = 0.0; red.a[fy] = 0.0; red.b[fy] = 1.0;
     for (int i = 0; i < n; ++i) {
-        const int j = cable[i];
-        red.g[j] = X[i][2];
-        red.a[j] = -X[i][swap_xy ? 1 : 0];
-        red.b[j] = -X[i][swap_xy ? 0 : 1];
+        const int j = t.basic_of_row[i];
+        red.g[j] = t.rhs(i);
+        red.a[j] = -t.M[i][fx];
+        red.b[j] = -t.M[i][fy];
     }
-    double scale = 1.0, lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
+    double lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
     for (int j = 0; j < m; ++j) {
         red.lo[j] = p.t_min[j] - red.g[j];
         red.hi[j] = p.t_max[j] - red.g[j];
-        scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-        scale = max_of(scale, std::fabs(red.g[j]));
         if (j != fx && j != fy) {
             lx += p.cost[j] * red.a[j];
             ly += p.cost[j] * red.b[j];
@@ -165,7 +117,7 @@ inline Status reduce(const Problem& p, Reduced& red) noexcept {
     red.lambda[0] = lx;
     red.lambda[1] = ly;
     red.h = h;
-    red.tolerance = kFeasibilityTolerance * scale;
+    red.tolerance = feasibility_tolerance(p, t);
     return Status::OPTIMAL;
 }
 
@@ -317,7 +269,7 @@ inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
 inline bool objective_is_flat(const Reduced& red, const Problem& p) noexcept {
     double c_size = 0.0;
     for (int j = 0; j < red.m; ++j) c_size += std::fabs(p.cost[j]) * (1.0 + std::fabs(red.a[j]) + std::fabs(red.b[j]));
-    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= 1e-13 * c_size;
+    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= kFlatObjectiveTolerance * c_size;
 }
 
 // The paper's Theorem 1 point: the centre of the bounding box found by the projection.

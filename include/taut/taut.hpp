@@ -2,9 +2,13 @@
 #pragma once
 
 #include "taut/batch.hpp"
+#include "taut/closed_form.hpp"
+#include "taut/interval.hpp"
 #include "taut/kinematics.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/simplex.hpp"
 #include "taut/solve.hpp"
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 #include "taut/version.hpp"
 #include "taut/workspace.hpp"
