@@ -75,11 +75,26 @@ def random_sets(r, rng, positions: int):
     return P, orientations, objects, wrenches
 
 
-@pytest.mark.parametrize("name", MODELS)
+# Robots with other redundancies than the shipped ones (r = 2): a point mass on 3 cables (r = 1) and
+# one on 8 cables at the corners of a cube (r = 5).
+OTHER_R = {
+    "triangle-r1": {"name": "triangle-r1", "kind": "point2", "frame_anchors": [[0, 0], [2, 0], [0, 2]],
+                    "tension_limits": {"min": 1.0, "max": 100.0}, "mass": 1.0},
+    "cube-r5": {"name": "cube-r5", "kind": "point3",
+                "frame_anchors": [[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)],
+                "tension_limits": {"min": 1.0, "max": 100.0}, "mass": 1.0},
+}
+
+
+def robot_or_test_robot(name):
+    return taut.Robot.from_dict(OTHER_R[name]) if name in OTHER_R else robot(name)
+
+
+@pytest.mark.parametrize("name", MODELS + list(OTHER_R))
 def test_flags_agree_with_highs_on_every_shipped_robot(name, rng, count_scale):
-    r = robot(name)
+    r = robot_or_test_robot(name)
     P, orientations, objects, wrenches = random_sets(r, rng, int(round(120 * count_scale)))
-    result = workspace(r, P, orientations, wrenches, closure=True)
+    result = workspace(r, P, orientations, wrenches)
     assert result.margin is None  # no max-margin method yet: no margin is made up
     agree = ambiguous = 0
     feasible_seen = infeasible_seen = 0
