@@ -15,6 +15,12 @@
 // largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
 // columns never chosen are the free cables (ties go to the first entry found, scanning rows, then
 // columns, in the current order). A pivot below kRankTolerance · max|A| means rank(A) < n.
+// Along a trajectory a caller may prefer two free cables (e.g. the previous sample's) so that the
+// plane coordinates do not change without reason: reduce(p, red, preferred) keeps them while the
+// smallest pivot of their A₁ (complete pivoting over the other n columns) is at least
+// kPreferredPivotRatio times the smallest pivot of the default choice, i.e. while their A₁ is not
+// much worse conditioned than the best; otherwise it answers the default. reduce(p, red) is the
+// default alone.
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -51,6 +57,7 @@ constexpr double kRankTolerance = 1e-11;      // relative pivot size below which
 constexpr double kFeasibilityTolerance = 1e-10;  // relative to the tension scale
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
+constexpr double kPreferredPivotRatio = 0.125;  // see "Choice of free cables"
 
 // The problem on the plane of the two free cables.
 struct Reduced {
@@ -81,8 +88,11 @@ struct Reduced {
     }
 };
 
-// Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
-inline Status reduce(const Problem& p, Reduced& red) noexcept {
+namespace detail {
+
+// The reduction with the pivot search kept off the columns of cables keep0 and keep1 (when ≥ 0),
+// which then are the free cables; smallest_pivot receives the smallest |pivot|.
+inline Status reduce_keeping(const Problem& p, Reduced& red, int keep0, int keep1, double& smallest_pivot) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     // LU with complete pivoting of [A | w], row-major; columns are swapped physically and
     // cable[c] remembers which cable sits in column c.
@@ -98,15 +108,30 @@ inline Status reduce(const Problem& p, Reduced& red) noexcept {
     }
     for (int j = 0; j < m; ++j) cable[j] = j;
     if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
+    int search_end = m;  // the pivot search covers columns [k, search_end)
+    if (keep0 >= 0) {
+        const int keep[2] = {keep0, keep1};
+        for (int t = 0; t < 2; ++t) {  // move the kept cables to columns n and n + 1
+            int c = 0;
+            while (cable[c] != keep[t]) ++c;
+            const int target = n + t;
+            if (c == target) continue;
+            for (int i = 0; i < n; ++i) std::swap(M[i][c], M[i][target]);
+            std::swap(cable[c], cable[target]);
+        }
+        search_end = n;
+    }
+    smallest_pivot = INFINITY;
     for (int k = 0; k < n; ++k) {
         int best_row = k, best_col = k;
         double best = -1.0;
         for (int i = k; i < n; ++i)
-            for (int c = k; c < m; ++c) {
+            for (int c = k; c < search_end; ++c) {
                 const double v = std::fabs(M[i][c]);
                 if (v > best) { best = v; best_row = i; best_col = c; }
             }
         if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
+        smallest_pivot = min_of(smallest_pivot, best);
         if (best_row != k)
             for (int c = 0; c <= m; ++c) std::swap(M[k][c], M[best_row][c]);
         if (best_col != k) {
@@ -162,6 +187,30 @@ inline Status reduce(const Problem& p, Reduced& red) noexcept {
     red.h = h;
     red.tolerance = kFeasibilityTolerance * scale;
     return Status::OPTIMAL;
+}
+
+}  // namespace detail
+
+// Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
+inline Status reduce(const Problem& p, Reduced& red) noexcept {
+    double smallest_pivot;
+    return detail::reduce_keeping(p, red, -1, -1, smallest_pivot);
+}
+
+// The same, keeping the cables preferred[0], preferred[1] free while their A₁ is well conditioned
+// (see "Choice of free cables"); preferred = {-1, -1} is the default choice.
+inline Status reduce(const Problem& p, Reduced& red, const int preferred[2]) noexcept {
+    double best_pivot;
+    const Status status = detail::reduce_keeping(p, red, -1, -1, best_pivot);
+    if (!succeeded(status) || preferred[0] < 0 || preferred[1] < 0) return status;
+    const bool in_order = preferred[0] < preferred[1];
+    const int f0 = in_order ? preferred[0] : preferred[1], f1 = in_order ? preferred[1] : preferred[0];
+    if (red.free_cables[0] == f0 && red.free_cables[1] == f1) return status;
+    Reduced kept;
+    double kept_pivot;
+    if (succeeded(detail::reduce_keeping(p, kept, f0, f1, kept_pivot)) && kept_pivot >= kPreferredPivotRatio * best_pivot)
+        red = kept;
+    return status;
 }
 
 // The result of projecting the polygon on one direction: min d·p and the lines that attain it.

@@ -3,10 +3,14 @@
 // Every answer is checked before it is called a success: the tensions must lie within the limits
 // (entries off by no more than the feasibility tolerance, i.e. rounding, are set onto the limit)
 // and balance the wrench, ‖A·T − w‖∞ ≤ kResidualTolerance · (1 + ‖w‖∞ + max_i Σ_j |A_ij T_j|);
-// otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN.
+// otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN. The check is the
+// same for every method (finish_tensions); it also sets Result::margin.
 #pragma once
 
+#include "taut/margin.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/polygon.hpp"
+#include "taut/qp.hpp"
 #include "taut/types.hpp"
 
 #include <chrono>
@@ -29,21 +33,13 @@ inline void fail(Status s, int m, Result& out) noexcept {
     out.tensions.setConstant(m, NAN);
     out.objective = NAN;
     out.residual = NAN;
+    out.margin = NAN;
 }
 
-// Tensions from the plane point, then the checks of the header comment.
-inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouyang_shang::PlanePoint& pt,
-                   Result& out) noexcept {
+// The checks of the header comment on out.tensions (m values), then status, objective, margin.
+inline void finish_tensions(const Problem& p, double tolerance, Status status, Result& out) noexcept {
     const int m = p.n_cables();
-    if (!succeeded(pt.status)) return fail(pt.status, m, out);
-    out.tensions.resize(m);
-    for (int j = 0; j < m; ++j) {
-        double t = red.tension(j, pt.x, pt.y);
-        if (t < p.t_min[j] && t >= p.t_min[j] - red.tolerance) t = p.t_min[j];
-        if (t > p.t_max[j] && t <= p.t_max[j] + red.tolerance) t = p.t_max[j];
-        if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
-        out.tensions[j] = t;
-    }
+    if (!snap_to_limits(p, tolerance, out.tensions)) return fail(Status::NUMERICAL_ERROR, m, out);
     double residual = 0.0, size = 1.0 + p.w.cwiseAbs().maxCoeff();
     for (int i = 0; i < p.n_dof(); ++i) {
         double sum = -p.w[i], magnitude = 0.0;
@@ -55,9 +51,75 @@ inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouy
         size = max_of(size, magnitude);
     }
     if (!(residual <= kResidualTolerance * size)) return fail(Status::NUMERICAL_ERROR, m, out);
-    out.status = pt.status;
+    out.status = status;
     out.residual = residual;
     out.objective = p.cost.head(m).dot(out.tensions);
+    out.margin = tension_margin(p, out.tensions);
+}
+
+// Tensions from the plane point, then the shared checks.
+inline void finish(const Problem& p, const ouyang_shang::Reduced& red, const ouyang_shang::PlanePoint& pt,
+                   Result& out) noexcept {
+    const int m = p.n_cables();
+    if (!succeeded(pt.status)) return fail(pt.status, m, out);
+    out.tensions.resize(m);
+    for (int j = 0; j < m; ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
+    finish_tensions(p, red.tolerance, pt.status, out);
+}
+
+// The feasibility tolerance for methods that work on T itself (the plane methods use Reduced's).
+inline double tension_tolerance(const Problem& p) noexcept {
+    double scale = 1.0;
+    for (int j = 0; j < p.n_cables(); ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    return ouyang_shang::kFeasibilityTolerance * scale;
+}
+
+// min-norm, centroid and max-margin.
+inline void solve_smooth(const Problem& p, Method method, Result& out) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    double d2[kMaxCables], ref[kMaxCables];
+    for (int j = 0; j < m; ++j) {
+        const double d = p.weights.size() ? p.weights[j] : 1.0;
+        d2[j] = d * d;
+        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
+    }
+    if (m == n + 2) {
+        ouyang_shang::Reduced red;
+        const Status reduced = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+        if (!succeeded(reduced)) return fail(reduced, m, out);
+        out.free_cables[0] = red.free_cables[0];
+        out.free_cables[1] = red.free_cables[1];
+        if (method == Method::MAX_MARGIN) {
+            double s_star;
+            const ouyang_shang::PlanePoint pt = margin::plane_max_margin(red, p, s_star);
+            finish(p, red, pt, out);
+            if (pt.status == Status::INFEASIBLE) out.margin = s_star;
+            return;
+        }
+        FeasiblePolygon poly;
+        polygon::build(red, poly);
+        return finish(p, red,
+                      method == Method::CENTROID ? polygon::centroid_point(poly)
+                                                 : polygon::min_norm_point(red, poly, d2, ref),
+                      out);
+    }
+    if (method == Method::CENTROID) return fail(Status::INVALID_INPUT, m, out);
+    const double tolerance = tension_tolerance(p);
+    out.tensions.resize(m);
+    if (method == Method::MAX_MARGIN) {
+        double s_star;
+        const Status s = margin::max_margin(p, tolerance, out.tensions.data(), s_star);
+        if (!succeeded(s)) {
+            fail(s, m, out);
+            if (s == Status::INFEASIBLE) out.margin = s_star;
+            return;
+        }
+        return finish_tensions(p, tolerance, s, out);
+    }
+    const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
+    const qp::Outcome r = qp::min_norm(q, 0.1 * tolerance, out.tensions.data());
+    if (!succeeded(r.status)) return fail(r.status, m, out);
+    finish_tensions(p, tolerance, r.status, out);
 }
 
 }  // namespace detail
@@ -74,7 +136,7 @@ inline void solve_untimed(const Problem& p, Method method, Result& out) noexcept
         case Method::FEASIBLE_CENTER: {
             if (m != n + 2) return detail::fail(Status::INVALID_INPUT, m, out);
             ouyang_shang::Reduced red;
-            const Status reduced = ouyang_shang::reduce(p, red);
+            const Status reduced = ouyang_shang::reduce(p, red, p.preferred_free_cables);
             if (!succeeded(reduced)) return detail::fail(reduced, m, out);
             out.free_cables[0] = red.free_cables[0];
             out.free_cables[1] = red.free_cables[1];
@@ -82,6 +144,10 @@ inline void solve_untimed(const Problem& p, Method method, Result& out) noexcept
                 chosen == Method::OUYANG_SHANG ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
             return detail::finish(p, red, pt, out);
         }
+        case Method::MIN_NORM:
+        case Method::CENTROID:
+        case Method::MAX_MARGIN:
+            return detail::solve_smooth(p, chosen, out);  // m < n: rank(A) < n, found by the solvers
         default: break;  // AUTO with no method for this size
     }
     detail::fail(Status::INVALID_INPUT, m, out);

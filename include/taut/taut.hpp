@@ -3,7 +3,10 @@
 
 #include "taut/batch.hpp"
 #include "taut/kinematics.hpp"
+#include "taut/margin.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/polygon.hpp"
+#include "taut/qp.hpp"
 #include "taut/solve.hpp"
 #include "taut/types.hpp"
 #include "taut/version.hpp"

@@ -16,6 +16,16 @@
 //
 // Every size is bounded at compile time, so nothing on the solve path touches the heap.
 //
+// Objectives other than cᵀT (the method picks one; see Method):
+//   min-norm    minimise ½ Σ_j d_j² (T_j − T_ref,j)²   d = Problem::weights (default all ones),
+//               T_ref = Problem::t_ref (default zero); a strictly convex QP, so the optimum is unique.
+//   max-margin  maximise s  subject to  A·T = w,  t_min + s ≤ T ≤ t_max − s   (Borgstrom et al.
+//               2009, "optimally safe"); s* is the largest margin any balancing tensions have.
+//               Ties (several T with margin s*): the one closest to the mid-range (t_min + t_max)/2
+//               in the 2-norm, which is unique.
+//   centroid    not an optimum: the area centroid of the feasible polygon (r = 2), see polygon.hpp.
+// The margin of tensions T is  min_j min(T_j − t_min_j, t_max_j − T_j)  (Result::margin).
+//
 // Two separate axes report what happened (as in OSQP / HiGHS):
 //   * Status — the outcome of a solve that ran: success (≥ 0) or not (< 0, grouped by hundreds).
 //     Values are append-only: a number, once published, keeps its meaning.
@@ -83,6 +93,9 @@ enum class Method : int {
     INTERVAL = 4,         // r = 1: the feasible set is an interval of the null-space line (Fang et al. 2004)
     CLOSED_FORM = 5,      // Pott's closed form T = T_m + A⁺(w − A·T_m); not optimising
     IMPROVED_CLOSED_FORM = 6,  // Pott 2013: clamp the worst cable and repeat; not optimising
+    MIN_NORM = 7,         // min ½‖D(T − T_ref)‖²: on the feasible polygon for r = 2, an active-set QP for any r
+    CENTROID = 8,         // r = 2: area centroid of the feasible polygon (a feasible point, not an optimum)
+    MAX_MARGIN = 9,       // max the smallest distance to a limit, exact LP; any r
 };
 
 inline const char* method_name(Method m) noexcept {
@@ -94,17 +107,27 @@ inline const char* method_name(Method m) noexcept {
         case Method::INTERVAL: return "interval";
         case Method::CLOSED_FORM: return "closed-form";
         case Method::IMPROVED_CLOSED_FORM: return "improved-closed-form";
+        case Method::MIN_NORM: return "min-norm";
+        case Method::CENTROID: return "centroid";
+        case Method::MAX_MARGIN: return "max-margin";
     }
     return "unknown";
 }
 
-// One tension-distribution problem. Sizes: A n×m, w n, t_min / t_max / cost m.
+// One tension-distribution problem. Sizes: A n×m, w n, t_min / t_max / cost m; weights and t_ref
+// m or empty (empty: the default).
 struct Problem {
     StructureMatrix A;
     Wrench w;
     Tensions t_min;
     Tensions t_max;
     Tensions cost;  // c; all ones is the sum of tensions (the paper's objective)
+    // Optional, for min-norm only: d (> 0; empty means all ones) and T_ref (empty means zero).
+    Tensions weights;
+    Tensions t_ref;
+    // Optional, for r = 2 methods: two cables to keep as the plane coordinates while their A₁ stays
+    // well conditioned (ouyang_shang::reduce); {-1, -1} lets the reduction choose.
+    int preferred_free_cables[2] = {-1, -1};
 
     int n_dof() const noexcept { return static_cast<int>(A.rows()); }
     int n_cables() const noexcept { return static_cast<int>(A.cols()); }
@@ -118,6 +141,8 @@ struct Result {
     double residual = 0.0;          // ‖A·T − w‖∞
     double solve_time = 0.0;        // seconds, measured around the solve
     int free_cables[2] = {-1, -1};  // r = 2 methods: the cables whose tensions are the 2-D coordinates
+    double margin = NAN;            // min_j min(T_j − t_min_j, t_max_j − T_j); max-margin: s*, also when
+                                    // negative (INFEASIBLE: the limits lack −s* on each side)
 };
 
 // What is wrong with a problem, for callers that want to know which argument.
@@ -126,11 +151,13 @@ enum class InputError : int {
     BAD_SIZE,        // n or m out of range, or w / t_min / t_max / cost of the wrong length
     NOT_FINITE,      // NaN or inf in A, w, cost, t_min or t_max
     LIMITS_ORDER,    // t_min[i] > t_max[i]
+    NOT_POSITIVE,    // weights[i] ≤ 0
+    BAD_INDEX,       // preferred_free_cables: out of range, or twice the same cable
 };
 
 struct InputCheck {
     InputError error = InputError::NONE;
-    const char* argument = "";  // "A", "w", "t_min", "t_max", "cost"
+    const char* argument = "";  // "A", "w", "t_min", "t_max", "cost", "weights", "t_ref", "preferred_free_cables"
     int index = -1;             // flat index of the offending entry, or -1
 };
 
@@ -162,7 +189,38 @@ inline InputCheck check_problem(const Problem& p) noexcept {
     }
     for (int j = 0; j < m; ++j)
         if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
+    if (p.weights.size() != 0 && p.weights.size() != m) return {InputError::BAD_SIZE, "weights", -1};
+    if (p.t_ref.size() != 0 && p.t_ref.size() != m) return {InputError::BAD_SIZE, "t_ref", -1};
+    for (int j = 0; j < p.weights.size(); ++j) {
+        if (!std::isfinite(p.weights[j])) return {InputError::NOT_FINITE, "weights", j};
+        if (!(p.weights[j] > 0.0)) return {InputError::NOT_POSITIVE, "weights", j};
+    }
+    for (int j = 0; j < p.t_ref.size(); ++j)
+        if (!std::isfinite(p.t_ref[j])) return {InputError::NOT_FINITE, "t_ref", j};
+    const int f0 = p.preferred_free_cables[0], f1 = p.preferred_free_cables[1];
+    if (f0 != -1 || f1 != -1)
+        if (f0 < 0 || f0 >= m || f1 < 0 || f1 >= m || f0 == f1) return {InputError::BAD_INDEX, "preferred_free_cables", -1};
     return {};
+}
+
+// Sets tensions within `tolerance` outside [t_min, t_max] onto the limit (rounding, not a
+// violation); false when an entry lies farther out or is NaN.
+inline bool snap_to_limits(const Problem& p, double tolerance, Tensions& T) noexcept {
+    for (int j = 0; j < p.n_cables(); ++j) {
+        double t = T[j];
+        if (t < p.t_min[j] && t >= p.t_min[j] - tolerance) t = p.t_min[j];
+        if (t > p.t_max[j] && t <= p.t_max[j] + tolerance) t = p.t_max[j];
+        if (!(t >= p.t_min[j] && t <= p.t_max[j])) return false;
+        T[j] = t;
+    }
+    return true;
+}
+
+// min_j min(T_j − t_min_j, t_max_j − T_j): how far the tensions keep from their limits.
+inline double tension_margin(const Problem& p, const Tensions& T) noexcept {
+    double margin = INFINITY;
+    for (int j = 0; j < p.n_cables(); ++j) margin = min_of(margin, min_of(T[j] - p.t_min[j], p.t_max[j] - T[j]));
+    return margin;
 }
 
 }  // namespace taut

@@ -1,0 +1,262 @@
+// An exact QP for any redundancy: the min-norm objective of types.hpp,
+//
+//     minimise ½ Σ_j d_j (T_j − ref_j)²   subject to   A·T = w,   lo ≤ T ≤ hi,      (d_j = weight_j² > 0)
+//
+// by the dual active-set method of Goldfarb & Idnani (1983), specialised to bound constraints.
+//
+// Active set W: cables held at a bound (at_lower or at_upper); the others are free (F). For a given
+// W the equality-constrained minimiser is, with a_j the column j of A and μ ∈ Rⁿ,
+//     T_j = bound_j (j ∈ W),   T_j = ref_j + a_j·μ / d_j (j ∈ F),   M μ = w − Σ_W a_j T_j − Σ_F a_j ref_j,
+//     M = Σ_F a_j a_jᵀ / d_j   (n × n, positive definite while A_F has rank n: Cholesky),
+// and the bound multipliers are u_j = σ_j (d_j (T_j − ref_j) − a_j·μ), σ_j = +1 at lower, −1 at upper.
+// The dual method starts from W = ∅ (the least-norm solution of A·T = w, every u ≥ 0 trivially)
+// and keeps u ≥ 0 throughout. Each round takes the most violated bound p (side σ) and moves
+// towards it: with M r = σ a_p / d_p (M over F, p ∈ F),
+//     primal direction  z_j = (σ[j = p] − a_j·r) / d_j (j ∈ F),  z_j = 0 (j ∈ W)
+//     dual direction    r_j = −σ_j a_j·r (j ∈ W)
+// The full step t₂ = violation_p / (σ z_p) makes p active; the partial step t₁ = min u_j / r_j over
+// r_j > 0 is where a multiplier of W reaches zero first, and that cable is freed. When z = 0 (a_p
+// depends on the other free columns) and no r_j > 0 the bound cannot be met: INFEASIBLE. Every full
+// step raises the dual objective strictly, so no active set repeats and the method ends in finitely
+// many steps at the exact optimum (up to rounding). After each full step T, μ and u are recomputed
+// from W, so rounding does not accumulate.
+//
+// Warm start: a previous active set is a valid start when its multipliers are ≥ 0 (cables with a
+// negative one are freed first); this is what a trajectory passes from one sample to the next.
+//
+// Fixed sizes (n ≤ kMaxDof, m ≤ kMaxCables), plain arrays, no allocation.
+#pragma once
+
+#include "taut/types.hpp"
+
+#include <cmath>
+
+namespace taut {
+namespace qp {
+
+constexpr double kRankTolerance = 1e-14;       // Cholesky pivot of M relative to its largest diagonal
+constexpr double kDependentTolerance = 1e-12;  // σ z_p d_p below this: a_p depends on the free columns
+
+enum Bound : signed char { FREE = 0, AT_LOWER = 1, AT_UPPER = -1 };
+
+// Which cables sit at a bound; carried from one solve to the next for a warm start.
+struct ActiveSet {
+    int m = 0;  // 0: no warm start
+    signed char bound[kMaxCables] = {};
+};
+
+// The data of one QP. d and ref point at m values.
+struct MinNorm {
+    const StructureMatrix* A;
+    const Wrench* w;
+    const double* lo;
+    const double* hi;
+    const double* d;
+    const double* ref;
+};
+
+struct Outcome {
+    Status status = Status::NOT_RUN;
+    int iterations = 0;
+};
+
+namespace detail {
+
+// Cholesky of the n × n matrix M in place (lower triangle); false when a pivot is below
+// kRankTolerance · max diagonal.
+inline bool cholesky(double M[kMaxDof][kMaxDof], int n) noexcept {
+    double diag = 0.0;
+    for (int i = 0; i < n; ++i) diag = max_of(diag, M[i][i]);
+    if (!(diag > 0.0)) return false;
+    for (int k = 0; k < n; ++k) {
+        double v = M[k][k];
+        for (int t = 0; t < k; ++t) v -= M[k][t] * M[k][t];
+        if (!(v > kRankTolerance * diag)) return false;
+        const double l = std::sqrt(v);
+        M[k][k] = l;
+        for (int i = k + 1; i < n; ++i) {
+            double s = M[i][k];
+            for (int t = 0; t < k; ++t) s -= M[i][t] * M[k][t];
+            M[i][k] = s / l;
+        }
+    }
+    return true;
+}
+
+inline void cholesky_solve(const double L[kMaxDof][kMaxDof], int n, double* x) noexcept {
+    for (int i = 0; i < n; ++i) {
+        double s = x[i];
+        for (int t = 0; t < i; ++t) s -= L[i][t] * x[t];
+        x[i] = s / L[i][i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = x[i];
+        for (int t = i + 1; t < n; ++t) s -= L[t][i] * x[t];
+        x[i] = s / L[i][i];
+    }
+}
+
+// M = Σ_F a_j a_jᵀ / d_j, factored; false when A_F has rank < n.
+inline bool factor_free(const MinNorm& q, const signed char* bound, double L[kMaxDof][kMaxDof]) noexcept {
+    const StructureMatrix& A = *q.A;
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k <= i; ++k) L[i][k] = 0.0;
+    for (int j = 0; j < m; ++j) {
+        if (bound[j] != FREE) continue;
+        const double inv = 1.0 / q.d[j];
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k <= i; ++k) L[i][k] += A(i, j) * A(k, j) * inv;
+    }
+    return cholesky(L, n);
+}
+
+// The minimiser for the active set `bound`, its μ and the multipliers u of the held cables.
+inline bool equality_minimiser(const MinNorm& q, const signed char* bound, double* T, double* u) noexcept {
+    const StructureMatrix& A = *q.A;
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    double L[kMaxDof][kMaxDof];
+    if (!factor_free(q, bound, L)) return false;
+    double mu[kMaxDof];
+    for (int i = 0; i < n; ++i) mu[i] = (*q.w)[i];
+    for (int j = 0; j < m; ++j) {
+        T[j] = bound[j] == AT_LOWER ? q.lo[j] : bound[j] == AT_UPPER ? q.hi[j] : q.ref[j];
+        for (int i = 0; i < n; ++i) mu[i] -= A(i, j) * T[j];
+    }
+    cholesky_solve(L, n, mu);
+    for (int j = 0; j < m; ++j) {
+        double a_mu = 0.0;
+        for (int i = 0; i < n; ++i) a_mu += A(i, j) * mu[i];
+        if (bound[j] == FREE) {
+            T[j] = q.ref[j] + a_mu / q.d[j];
+            u[j] = 0.0;
+        } else {
+            u[j] = bound[j] * (q.d[j] * (T[j] - q.ref[j]) - a_mu);
+        }
+    }
+    return true;
+}
+
+}  // namespace detail
+
+// Solves the QP of the header comment. tolerance (newtons): a free cable this close outside its
+// limits counts as within them. T receives m tensions. `warm` (may be null) gives a starting active
+// set when warm->m equals m, and receives the final one.
+inline Outcome min_norm(const MinNorm& q, double tolerance, double* T, ActiveSet* warm = nullptr) noexcept {
+    const StructureMatrix& A = *q.A;
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    Outcome out;
+    signed char bound[kMaxCables] = {};
+    double u[kMaxCables];
+    bool started = false;
+    if (warm && warm->m == m) {
+        for (int j = 0; j < m; ++j) bound[j] = warm->bound[j];
+        // Free the cables whose multiplier is negative, most negative first, until all are ≥ 0.
+        for (int round = 0; round <= m && !started; ++round) {
+            if (!detail::equality_minimiser(q, bound, T, u)) break;
+            int worst = -1;
+            double worst_u = -tolerance;  // u in N per unit of d: compare with the same scale
+            for (int j = 0; j < m; ++j)
+                if (bound[j] != FREE && u[j] < worst_u) { worst_u = u[j]; worst = j; }
+            if (worst < 0) started = true;
+            else bound[worst] = FREE;
+        }
+    }
+    if (!started) {
+        for (int j = 0; j < m; ++j) bound[j] = FREE;
+        if (!detail::equality_minimiser(q, bound, T, u)) {
+            out.status = Status::RANK_DEFICIENT;
+            return out;
+        }
+    }
+    for (int j = 0; j < m; ++j)
+        if (u[j] < 0.0) u[j] = 0.0;
+    const int max_iterations = 8 * m + 16;
+    while (true) {
+        // The most violated bound of a free cable.
+        int p = -1;
+        double violation = tolerance;
+        signed char side = FREE;
+        for (int j = 0; j < m; ++j) {
+            if (bound[j] != FREE) continue;
+            if (q.lo[j] - T[j] > violation) { violation = q.lo[j] - T[j]; p = j; side = AT_LOWER; }
+            if (T[j] - q.hi[j] > violation) { violation = T[j] - q.hi[j]; p = j; side = AT_UPPER; }
+        }
+        if (p < 0) break;
+        while (true) {
+            if (++out.iterations > max_iterations) {
+                out.status = Status::ITERATION_LIMIT;
+                return out;
+            }
+            double L[kMaxDof][kMaxDof];
+            if (!detail::factor_free(q, bound, L)) {
+                out.status = Status::NUMERICAL_ERROR;  // the active set stays independent in exact arithmetic
+                return out;
+            }
+            double r[kMaxDof];
+            for (int i = 0; i < n; ++i) r[i] = side * A(i, p) / q.d[p];
+            detail::cholesky_solve(L, n, r);
+            double z[kMaxCables], dual[kMaxCables];
+            for (int j = 0; j < m; ++j) {
+                double a_r = 0.0;
+                for (int i = 0; i < n; ++i) a_r += A(i, j) * r[i];
+                if (bound[j] == FREE) {
+                    z[j] = ((j == p ? side : 0) - a_r) / q.d[j];
+                    dual[j] = 0.0;
+                } else {
+                    z[j] = 0.0;
+                    dual[j] = -bound[j] * a_r;
+                }
+            }
+            // Partial step: the first multiplier of W to reach zero.
+            double t1 = INFINITY;
+            int k = -1;
+            for (int j = 0; j < m; ++j)
+                if (bound[j] != FREE && dual[j] > 0.0 && u[j] / dual[j] < t1) { t1 = u[j] / dual[j]; k = j; }
+            // Full step: p reaches its bound.
+            const double rise = side * z[p];
+            const double gap = side == AT_LOWER ? q.lo[p] - T[p] : T[p] - q.hi[p];
+            const double t2 = rise * q.d[p] > kDependentTolerance ? gap / rise : INFINITY;
+            const double t = min_of(t1, t2);
+            if (!(t < INFINITY)) {
+                out.status = Status::INFEASIBLE;
+                return out;
+            }
+            for (int j = 0; j < m; ++j) {
+                if (t2 < INFINITY) T[j] += t * z[j];
+                if (bound[j] != FREE) u[j] -= t * dual[j];
+            }
+            if (t2 <= t1) {
+                bound[p] = side;
+                if (!detail::equality_minimiser(q, bound, T, u)) {
+                    out.status = Status::NUMERICAL_ERROR;
+                    return out;
+                }
+                for (int j = 0; j < m; ++j)
+                    if (u[j] < 0.0) u[j] = 0.0;
+                break;
+            }
+            bound[k] = FREE;
+            u[k] = 0.0;
+        }
+    }
+    if (warm) {
+        warm->m = m;
+        for (int j = 0; j < m; ++j) warm->bound[j] = bound[j];
+    }
+    out.status = Status::OPTIMAL;
+    return out;
+}
+
+// The least-norm solution of A·T = w (every cable free, d = 1, ref = 0); false when rank(A) < n.
+inline bool least_norm(const StructureMatrix& A, const Wrench& w, double* T) noexcept {
+    const int m = static_cast<int>(A.cols());
+    double ones[kMaxCables], zeros[kMaxCables], u[kMaxCables];
+    signed char bound[kMaxCables] = {};
+    for (int j = 0; j < m; ++j) { ones[j] = 1.0; zeros[j] = 0.0; bound[j] = FREE; }
+    const MinNorm q{&A, &w, zeros, zeros, ones, zeros};
+    return detail::equality_minimiser(q, bound, T, u);
+}
+
+}  // namespace qp
+}  // namespace taut
