@@ -20,8 +20,10 @@
 // (t_min + t_max)/2 in the 2-norm among those with margin ≥ s* − kRelaxation·tol (one min-norm
 // problem: on the shrunk polygon for r = 2, by qp.hpp otherwise), which is unique, does not depend
 // on the free cables and moves continuously with the problem where the optimal set does. The
-// slack kRelaxation·tol (tol the feasibility tolerance) keeps rounding from emptying that set; the
-// problem counts as INFEASIBLE when s* < −kRelaxation·tol, the polygon's own rule.
+// slack kRelaxation·tol (tol the feasibility tolerance) keeps rounding from emptying that set; when
+// the point found is within tol of the LP's optimal vertex (a unique optimum) the vertex itself is
+// returned, whose margin is s* exactly. The problem counts as INFEASIBLE when
+// s* < −kRelaxation·tol, the polygon's own rule.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"
@@ -48,6 +50,10 @@ struct Simplex {
     double t[kMaxRows + 1][kMaxColumns];
     double cost[kMaxStructural];
     int basis[kMaxRows];
+    double row_scale[kMaxRows];
+
+    // After run(): the optimal multiplier of row i (the dual LP's variable: max fᵀπ, Eᵀπ ≤ c).
+    double dual(int i) const noexcept { return -t[rows][cols + i] * row_scale[i]; }
 
     int rhs() const noexcept { return cols + rows; }
 
@@ -101,6 +107,7 @@ struct Simplex {
             double size = 0.0;
             for (int j = 0; j < cols; ++j) size = max_of(size, std::fabs(t[i][j]));
             const double scale = (size > 0.0 ? 1.0 / size : 1.0) * (t[i][cols] < 0.0 ? -1.0 : 1.0);
+            row_scale[i] = scale;
             for (int j = 0; j < cols; ++j) t[i][j] *= scale;
             t[i][last] = t[i][cols] * scale;
             for (int j = cols; j < last; ++j) t[i][j] = j - cols == i ? 1.0 : 0.0;
@@ -145,8 +152,9 @@ struct Simplex {
 
 }  // namespace detail
 
-// r = 2: s* on the plane (the dual LP of the header comment).
-inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star) noexcept {
+// r = 2: s* on the plane (the dual LP of the header comment) and an optimal point (x, y): the
+// dual LP's multipliers are (−x, −y, s).
+inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star, double& x, double& y) noexcept {
     detail::Simplex lp;
     lp.rows = 3;
     lp.cols = 2 * red.m;
@@ -166,6 +174,8 @@ inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star) noe
     if (!succeeded(s)) return s == Status::INFEASIBLE ? Status::NUMERICAL_ERROR : s;
     s_star = 0.0;
     for (int k = 0; k < lp.cols; ++k) s_star += lp.cost[k] * lambda[k];
+    x = -lp.dual(0);
+    y = -lp.dual(1);
     return Status::OPTIMAL;
 }
 
@@ -173,7 +183,8 @@ inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star) noe
 inline ouyang_shang::PlanePoint plane_max_margin(const ouyang_shang::Reduced& red, const Problem& p,
                                                  double& s_star) noexcept {
     s_star = NAN;
-    const Status s = plane_margin(red, s_star);
+    double vx, vy;
+    const Status s = plane_margin(red, s_star, vx, vy);
     if (!succeeded(s)) return {s, NAN, NAN};
     if (s_star < -polygon::kRelaxation * red.tolerance) return {Status::INFEASIBLE, NAN, NAN};
     FeasiblePolygon optimal_set;
@@ -182,6 +193,11 @@ inline ouyang_shang::PlanePoint plane_max_margin(const ouyang_shang::Reduced& re
     for (int j = 0; j < red.m; ++j) mid[j] = 0.5 * (p.t_min[j] + p.t_max[j]);
     ouyang_shang::PlanePoint pt = polygon::min_norm_point(red, optimal_set, nullptr, mid);
     if (pt.status == Status::INFEASIBLE) pt.status = Status::NUMERICAL_ERROR;  // the LP said it is not empty
+    // A unique optimum: the LP's vertex itself, whose margin is s* without the slack.
+    if (succeeded(pt.status) && std::hypot(pt.x - vx, pt.y - vy) <= red.tolerance && red.contains(vx, vy)) {
+        pt.x = vx;
+        pt.y = vy;
+    }
     return pt;
 }
 
@@ -232,9 +248,13 @@ inline Status max_margin(const Problem& p, double tolerance, double* T, double& 
         ones[j] = 1.0;
     }
     const qp::MinNorm q{&p.A, &p.w, lo, hi, ones, mid};
-    if (qp::min_norm(q, 0.1 * tolerance, T).status == Status::OPTIMAL) return Status::OPTIMAL;
-    // Rounding in a nearly degenerate optimal set: the LP's own vertex is optimal too.
-    for (int j = 0; j < m; ++j) T[j] = p.t_min[j] + s_star + z[j];
+    const bool tie_broken = qp::min_norm(q, 0.1 * tolerance, T).status == Status::OPTIMAL;
+    // The LP's own vertex when the tie rule lands on it (a unique optimum: margin s* without the
+    // slack), or when rounding defeats the tie rule in a nearly degenerate optimal set.
+    double gap = 0.0;
+    for (int j = 0; j < m; ++j) gap = max_of(gap, std::fabs(T[j] - (p.t_min[j] + s_star + z[j])));
+    if (!tie_broken || gap <= tolerance)
+        for (int j = 0; j < m; ++j) T[j] = p.t_min[j] + s_star + z[j];
     return Status::OPTIMAL;
 }
 

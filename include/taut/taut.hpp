@@ -8,5 +8,6 @@
 #include "taut/polygon.hpp"
 #include "taut/qp.hpp"
 #include "taut/solve.hpp"
+#include "taut/trajectory.hpp"
 #include "taut/types.hpp"
 #include "taut/version.hpp"

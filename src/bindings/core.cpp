@@ -59,7 +59,15 @@ NB_MODULE(_core, mod) {
         .value("SIMPLEX", Method::SIMPLEX)
         .value("INTERVAL", Method::INTERVAL)
         .value("CLOSED_FORM", Method::CLOSED_FORM)
-        .value("IMPROVED_CLOSED_FORM", Method::IMPROVED_CLOSED_FORM);
+        .value("IMPROVED_CLOSED_FORM", Method::IMPROVED_CLOSED_FORM)
+        .value("MIN_NORM", Method::MIN_NORM)
+        .value("CENTROID", Method::CENTROID)
+        .value("MAX_MARGIN", Method::MAX_MARGIN);
+    nb::enum_<PolygonKind>(mod, "PolygonKind", "What the feasible set of two redundant cables is.")
+        .value("EMPTY", PolygonKind::EMPTY)
+        .value("POINT", PolygonKind::POINT)
+        .value("SEGMENT", PolygonKind::SEGMENT)
+        .value("POLYGON", PolygonKind::POLYGON);
     nb::enum_<PlatformKind>(mod, "PlatformKind")
         .value("POINT_2D", PlatformKind::POINT_2D)
         .value("POINT_3D", PlatformKind::POINT_3D)
@@ -97,16 +105,83 @@ NB_MODULE(_core, mod) {
                 return nb::none();
             });
 
+    // weights and t_ref: (m,) or empty for the default; preferred: two cables or (-1, -1).
     mod.def(
         "solve",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
-           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions) {
-            const Problem p = make_problem(A, w, t_min, t_max, cost);
+           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, In<nb::ndim<1>> weights,
+           In<nb::ndim<1>> t_ref, int preferred0, int preferred1) {
+            Problem p = make_problem(A, w, t_min, t_max, cost);
+            if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
+            if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(t_ref.shape(0)));
+            p.preferred_free_cables[0] = preferred0;
+            p.preferred_free_cables[1] = preferred1;
             Result r;
             solve(p, method, r);
             for (int j = 0; j < p.n_cables(); ++j) tensions(j) = r.tensions[j];
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
-                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]));
+                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), r.margin);
+        });
+
+    // Fills xy (capacity, 2) and vertex tensions (capacity, m); returns (status, kind, count, area,
+    // centroid x, centroid y, free cable 0, free cable 1).
+    mod.def("max_polygon_vertices", [] { return kMaxPolygonVertices; });
+    mod.def(
+        "feasible_polygon",
+        [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost,
+           int preferred0, int preferred1, Out<nb::ndim<2>> xy, Out<nb::ndim<2>> vertex_tensions) {
+            const std::size_t m = A.shape(1);
+            Problem p = make_problem(A, w, t_min, t_max, cost);
+            p.preferred_free_cables[0] = preferred0;
+            p.preferred_free_cables[1] = preferred1;
+            ouyang_shang::Reduced red;
+            const Status reduced = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+            FeasiblePolygon poly;
+            if (succeeded(reduced)) polygon::build(red, poly);
+            Tensions T(static_cast<Eigen::Index>(m));
+            for (int k = 0; k < poly.count; ++k) {
+                xy(k, 0) = poly.x[k];
+                xy(k, 1) = poly.y[k];
+                for (std::size_t j = 0; j < m; ++j) T[j] = red.tension(static_cast<int>(j), poly.x[k], poly.y[k]);
+                snap_to_limits(p, red.tolerance, T);
+                for (std::size_t j = 0; j < m; ++j) vertex_tensions(k, j) = T[j];
+            }
+            const Status status = !succeeded(reduced) ? reduced
+                                  : poly.kind == PolygonKind::EMPTY ? Status::INFEASIBLE
+                                                                    : Status::FEASIBLE;
+            return nb::make_tuple(status, poly.kind, poly.count, poly.area, poly.centroid[0], poly.centroid[1],
+                                  red.free_cables[0], red.free_cables[1]);
+        });
+
+    // k samples in order (trajectory.hpp). weights (m,) or empty; t_ref (k, m), (1, m) or (0, m).
+    mod.def(
+        "solve_trajectory",
+        [](In<nb::ndim<3>> A, In<nb::ndim<2>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost,
+           In<nb::ndim<1>> weights, In<nb::ndim<2>> t_ref, Method method, double max_rate, int first0, int first1,
+           nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status, Out<nb::ndim<2>> tensions,
+           nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<2>> free_cables,
+           Out<nb::ndim<1>> margin,
+           nb::ndarray<unsigned char, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> rate_exceeded) {
+            TrajectoryInput in;
+            in.k = static_cast<std::ptrdiff_t>(A.shape(0));
+            in.n = static_cast<int>(A.shape(1));
+            in.m = static_cast<int>(A.shape(2));
+            in.A = A.data();
+            in.w = w.data();
+            in.t_min = t_min.data();
+            in.t_max = t_max.data();
+            in.cost = cost.data();
+            in.weights = weights.shape(0) ? weights.data() : nullptr;
+            in.t_ref = t_ref.shape(0) ? t_ref.data() : nullptr;
+            in.t_ref_stride = t_ref.shape(0) > 1 ? in.m : 0;
+            in.method = method;
+            in.max_rate = max_rate;
+            in.first_free_cables[0] = first0;
+            in.first_free_cables[1] = first1;
+            const TrajectoryOutput out{status.data(), tensions.data(), free_cables.data(), margin.data(),
+                                       rate_exceeded.data()};
+            nb::gil_scoped_release release;
+            solve_trajectory(in, out);
         });
 
     mod.def(

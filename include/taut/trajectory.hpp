@@ -1,0 +1,140 @@
+// solve_trajectory(): k samples in order, as a controller meets them along a trajectory.
+//
+// Sample s is the problem (A_s, w_s, t_min, t_max, cost, weights, t_ref_s), solved by solve_untimed()
+// with three things carried over from the previous sample that succeeded:
+//   * its free cables, as Problem::preferred_free_cables (r = 2 methods): the plane coordinates
+//     stay the same while that choice stays well conditioned (ouyang_shang::reduce), so a method
+//     that depends on them (feasible-center) does not jump because the reduction changed its mind;
+//   * its active set, as a warm start of the QP (min-norm with r ≠ 2; the polygon methods of r = 2
+//     do not iterate);
+//   * with max_rate < ∞, its tensions T_prev: the limits become
+//       max(t_min, T_prev − max_rate) ≤ T ≤ min(t_max, T_prev + max_rate),
+//     a band that contains T_prev, so it is never inverted. When that problem has no solution the
+//     sample is solved with its own limits and rate_exceeded[s] = 1.
+// A sample that fails carries nothing over; the next one starts afresh (no band, default choice).
+//
+// Layout as in batch.hpp: A holds k row-major n × m matrices, w k rows of n, t_ref k rows of m
+// (t_ref_stride = m) or one row for all (stride 0) or none (null); weights m values or null.
+// Outputs: status (k), tensions (k × m), free_cables (k × 2, −1 when not r = 2), margin (k),
+// rate_exceeded (k). No allocation.
+#pragma once
+
+#include "taut/qp.hpp"
+#include "taut/solve.hpp"
+#include "taut/types.hpp"
+
+#include <cstddef>
+
+namespace taut {
+
+struct TrajectoryInput {
+    std::ptrdiff_t k = 0;
+    int n = 0, m = 0;
+    const double* A = nullptr;
+    const double* w = nullptr;
+    const double* t_min = nullptr;
+    const double* t_max = nullptr;
+    const double* cost = nullptr;
+    const double* weights = nullptr;   // may be null
+    const double* t_ref = nullptr;     // may be null
+    std::ptrdiff_t t_ref_stride = 0;
+    Method method = Method::AUTO;
+    double max_rate = INFINITY;        // N per sample
+    int first_free_cables[2] = {-1, -1};  // preferred free cables of the first sample
+};
+
+struct TrajectoryOutput {
+    int* status;
+    double* tensions;
+    int* free_cables;
+    double* margin;
+    unsigned char* rate_exceeded;
+};
+
+namespace detail {
+
+// One sample: solve_untimed, except min-norm with r ≠ 2, which runs the QP from `warm`.
+inline void solve_sample(const Problem& p, Method method, qp::ActiveSet& warm, Result& r) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (resolve_method(method, n, m) != Method::MIN_NORM || m == n + 2 || check_problem(p).error != InputError::NONE) {
+        solve_untimed(p, method, r);
+        return;
+    }
+    r.method = Method::MIN_NORM;
+    r.free_cables[0] = r.free_cables[1] = -1;
+    double d2[kMaxCables], ref[kMaxCables];
+    for (int j = 0; j < m; ++j) {
+        const double d = p.weights.size() ? p.weights[j] : 1.0;
+        d2[j] = d * d;
+        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
+    }
+    const double tolerance = tension_tolerance(p);
+    r.tensions.resize(m);
+    const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
+    const qp::Outcome o = qp::min_norm(q, 0.1 * tolerance, r.tensions.data(), &warm);
+    if (!succeeded(o.status)) {
+        warm.m = 0;
+        return fail(o.status, m, r);
+    }
+    finish_tensions(p, tolerance, o.status, r);
+}
+
+}  // namespace detail
+
+inline void solve_trajectory(const TrajectoryInput& in, TrajectoryOutput out) noexcept {
+    const int n = in.n, m = in.m;
+    Problem p;
+    p.A.resize(n, m);
+    p.w.resize(n);
+    p.t_min = Eigen::Map<const Eigen::VectorXd>(in.t_min, m);
+    p.t_max = Eigen::Map<const Eigen::VectorXd>(in.t_max, m);
+    p.cost = Eigen::Map<const Eigen::VectorXd>(in.cost, m);
+    if (in.weights) p.weights = Eigen::Map<const Eigen::VectorXd>(in.weights, m);
+    if (in.t_ref) p.t_ref.resize(m);
+    p.preferred_free_cables[0] = in.first_free_cables[0];
+    p.preferred_free_cables[1] = in.first_free_cables[1];
+    const bool rate_limited = in.max_rate < INFINITY;
+    Tensions previous;
+    bool have_previous = false;
+    qp::ActiveSet warm;
+    Result r;
+    for (std::ptrdiff_t s = 0; s < in.k; ++s) {
+        const double* As = in.A + s * n * m;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j) p.A(i, j) = As[i * m + j];
+        for (int i = 0; i < n; ++i) p.w[i] = in.w[s * n + i];
+        if (in.t_ref)
+            for (int j = 0; j < m; ++j) p.t_ref[j] = in.t_ref[s * in.t_ref_stride + j];
+        bool exceeded = false;
+        if (rate_limited && have_previous) {
+            for (int j = 0; j < m; ++j) {
+                p.t_min[j] = max_of(in.t_min[j], previous[j] - in.max_rate);
+                p.t_max[j] = min_of(in.t_max[j], previous[j] + in.max_rate);
+            }
+            detail::solve_sample(p, in.method, warm, r);
+            for (int j = 0; j < m; ++j) {
+                p.t_min[j] = in.t_min[j];
+                p.t_max[j] = in.t_max[j];
+            }
+            exceeded = !succeeded(r.status);
+        }
+        if (!rate_limited || !have_previous || exceeded) detail::solve_sample(p, in.method, warm, r);
+        out.status[s] = static_cast<int>(r.status);
+        for (int j = 0; j < m; ++j) out.tensions[s * m + j] = r.tensions[j];
+        out.free_cables[2 * s] = r.free_cables[0];
+        out.free_cables[2 * s + 1] = r.free_cables[1];
+        out.margin[s] = r.margin;
+        out.rate_exceeded[s] = exceeded && succeeded(r.status) ? 1 : 0;
+        have_previous = succeeded(r.status);
+        if (have_previous) {
+            previous = r.tensions;
+            p.preferred_free_cables[0] = r.free_cables[0];
+            p.preferred_free_cables[1] = r.free_cables[1];
+        } else {
+            p.preferred_free_cables[0] = p.preferred_free_cables[1] = -1;
+            warm.m = 0;
+        }
+    }
+}
+
+}  // namespace taut
