@@ -20,6 +20,8 @@ else()
   set(_taut_python_default OFF)
 endif()
 option(TAUT_BUILD_PYTHON "Build the Python extension (pip install turns it on)" ${_taut_python_default})
+# The C++ benchmark (benchmarks/): on in the Python build, where `taut reproduce` runs it.
+option(TAUT_BUILD_BENCHMARKS "Build the C++ benchmark taut_bench and its peer plugins" ${_taut_python_default})
 
 # Eigen from the cmeel-eigen wheel lives under <site-packages>/cmeel.prefix, which find_package does
 # not search by itself: add it for every prefix already given (scikit-build-core passes site-packages).
@@ -44,7 +46,7 @@ target_compile_features(taut INTERFACE cxx_std_17)
 if(TAUT_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC src/bindings/core.cpp)
+  nanobind_add_module(_core NB_STATIC NOMINSIZE src/bindings/core.cpp)  # NOMINSIZE: -O3, not -Os, for the solver loop
   target_link_libraries(_core PRIVATE taut)
   target_compile_definitions(_core PRIVATE TAUT_VERSION_STRING="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION taut)
@@ -67,6 +69,10 @@ endif()
 
 if(TAUT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(TAUT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(TAUT_BUILD_TESTS)

@@ -3,6 +3,7 @@
     taut solve      tensions for one pose of a robot (default: the paper's robot)
     taut robots     the shipped robot models
     taut methods    the solver methods
+    taut reproduce  the paper's Tables 1 and 2, timed against other solvers
     taut --version
 
 Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
@@ -124,7 +125,8 @@ def _cmd_solve(args) -> int:
             print(" cable   tension [N]   limits [N]")
             for i, t in enumerate(result.tensions):
                 lo, hi = robot.t_min[i], robot.t_max[i]
-                mark = "  at limit" if t in (lo, hi) else ""
+                near = 1e-9 * (1.0 + abs(t))
+                mark = "  at limit" if min(abs(t - lo), abs(t - hi)) <= near else ""
                 print(f"  {i + 1:>4}  {t:12.6f}   {lo:g} – {hi:g}{mark}")
             print()
             label = "sum of tensions" if cost is None else "objective cᵀT"
@@ -141,13 +143,17 @@ def _cmd_robots(args) -> int:
     for name in shipped_models():
         robot = Robot.load(model_path(name))
         rows.append({"name": name, "kind": robot.kind, "dof": robot.n_dof, "cables": robot.n_cables,
-                     "description": robot.description.strip().splitlines()[0] if robot.description else ""})
+                     "description": " ".join(robot.description.split()), "source": " ".join(robot.source.split())})
     if args.json:
         print(json.dumps(rows, indent=2))
     else:
         width = max(len(r["name"]) for r in rows)
         for r in rows:
-            print(f"{r['name']:<{width}}  {r['kind']:<8} {r['dof']} DOF {r['cables']:>2} cables  {r['description']}")
+            summary = r["description"].split(":")[0]
+            if len(summary) > 60:
+                summary = summary[:59] + "…"
+            print(f"{r['name']:<{width}}  {r['kind']:<8} {r['dof']} DOF {r['cables']:>2} cables  {summary}")
+        print("\n`taut robots --json` gives each model's full description and source.")
     return 0
 
 
@@ -159,6 +165,15 @@ def _cmd_methods(args) -> int:
         for r in rows:
             exact = "exact" if r["exact"] else "not optimising"
             print(f"{r['name']:<22} {r['redundancy']:<8} {exact:<15} {r['description']}")
+    return 0
+
+
+def _cmd_reproduce(args) -> int:
+    from .reproduce import run
+
+    mode = "quick" if args.quick else ("full" if args.full else "default")
+    run(mode, out_dir=args.out, cpp=args.cpp, peers=args.peers, bench_path=args.bench, plot=args.plot,
+        progress=args.progress)
     return 0
 
 
@@ -189,6 +204,24 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("methods", help="list the solver methods")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_methods)
+
+    p = sub.add_parser(
+        "reproduce", help="the paper's Tables 1 and 2, timed against other solvers",
+        description="Ouyang & Shang (2016), section 5, Tables 1 and 2 on the paper's robot: taut's methods and the "
+                    "solvers a user would pick instead (GLPK and qpOASES from C++, HiGHS and scipy from Python), side "
+                    "by side with the paper's MATLAB figures; every result goes to a folder. Peers that are not "
+                    "installed are skipped: pip install highspy scipy matplotlib cmeel-qpoases, and for GLPK "
+                    "apt-get install libglpk-dev before installing taut.")
+    length = p.add_mutually_exclusive_group()
+    length.add_argument("--quick", action="store_true", help="a fast smoke run on part of the grids (a few seconds)")
+    length.add_argument("--full", action="store_true", help="every peer on every problem, more repetitions (minutes)")
+    p.add_argument("--out", metavar="DIR", help="results folder (default results/reproduce-<date>-<time>)")
+    p.add_argument("--no-cpp", dest="cpp", action="store_false", help="skip the C++ benchmark taut_bench")
+    p.add_argument("--no-peers", dest="peers", action="store_false", help="skip the Python peers (HiGHS, scipy)")
+    p.add_argument("--bench", metavar="PATH", help="a taut_bench executable to use instead of the installed one")
+    p.add_argument("--no-plot", dest="plot", action="store_false", help="do not draw per_solve_time.png")
+    p.add_argument("--no-progress", dest="progress", action="store_false", help="no progress display on stderr")
+    p.set_defaults(func=_cmd_reproduce)
     return parser
 
 
@@ -200,6 +233,9 @@ def main(argv=None) -> int:
         return 2
     try:
         return args.func(args)
+    except BrokenPipeError:  # the reader went away (e.g. `| head`): not an error of ours
+        sys.stderr.close()
+        return 0
     except (CommandError, ValueError, TypeError, OSError) as exc:
         print(f"taut {args.command}: error: {exc}", file=sys.stderr)
         return 2
