@@ -11,20 +11,32 @@ from ._core import __version__
 from .kinematics import euler_zyx, rotation_zyx
 from .robot import Robot, RobotFileError, model_path, shipped_models
 from .solver import BatchResult, Result, Status, methods, solve, solve_batch, status_message
+from .polygon import FeasiblePolygon, PolygonKind, feasible_polygon
+from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence, solve_trajectory
+from . import figures  # matplotlib is imported only when a figure is drawn
 
 __all__ = [
     "__version__",
     "BatchResult",
+    "Continuity",
+    "FeasiblePolygon",
+    "PolygonKind",
+    "TrajectoryResult",
     "Result",
     "Robot",
     "RobotFileError",
     "Status",
+    "continuity",
     "euler_zyx",
+    "feasible_polygon",
+    "figures",
     "methods",
     "model_path",
     "rotation_zyx",
     "shipped_models",
     "solve",
     "solve_batch",
+    "solve_sequence",
+    "solve_trajectory",
     "status_message",
 ]

@@ -4,6 +4,8 @@
     taut robots     the shipped robot models
     taut methods    the solver methods
     taut reproduce  the paper's Tables 1 and 2, timed against other solvers
+    taut trajectory tensions along a trajectory read from a CSV file, with a continuity check
+    taut plot-polygon  one pose's feasible polygon (two redundant cables) as a PNG
     taut --version
 
 Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
@@ -21,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .solver import methods, solve
+from .solver import Status, methods, solve
 
 DEFAULT_ROBOT = "ouyang-shang-2016"
 
@@ -81,7 +83,14 @@ def _format_time(seconds: float) -> str:
     return f"{seconds * 1e3:.2f} ms"
 
 
-def _cmd_solve(args) -> int:
+def _cost_option(robot, cost):
+    if cost is not None and len(cost) != robot.n_cables:
+        raise CommandError(f"--cost needs {robot.n_cables} values for {robot.name}, got {len(cost)}")
+    return cost
+
+
+def _pose_problem(args):
+    """The robot, pose, A, w and cost that the options of _add_pose_arguments give."""
     robot = _load_robot(args.robot)
     position = args.position
     if position is None:
@@ -89,9 +98,11 @@ def _cmd_solve(args) -> int:
     orientation = _orientation(robot, args.orientation, args.degrees)
     A = robot.structure_matrix(position, orientation)
     w = _wrench(robot, args, orientation)
-    cost = args.cost
-    if cost is not None and len(cost) != robot.n_cables:
-        raise CommandError(f"--cost needs {robot.n_cables} values for {robot.name}, got {len(cost)}")
+    return robot, position, A, w, _cost_option(robot, args.cost)
+
+
+def _cmd_solve(args) -> int:
+    robot, position, A, w, cost = _pose_problem(args)
     result = solve(A, w, robot.t_min, robot.t_max, cost=cost, method=args.method)
     if args.json:
         out = {
@@ -177,12 +188,147 @@ def _cmd_reproduce(args) -> int:
     return 0
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
-    parser.add_argument("--version", action="version", version=f"taut {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+def _cmd_plot_polygon(args) -> int:
+    from .figures import plot_polygon
+    from .polygon import feasible_polygon
 
-    p = sub.add_parser("solve", help="tensions for one pose", description="Tensions for one pose of a robot.")
+    robot, position, A, w, cost = _pose_problem(args)
+    if robot.n_cables != robot.n_dof + 2:
+        raise CommandError(f"{robot.name} has {robot.n_cables} cables for {robot.n_dof} DOF: the feasible polygon "
+                           f"needs two redundant cables (m = n + 2)")
+    poly = feasible_polygon(A, w, robot.t_min, robot.t_max)
+    out = Path(args.output)
+    plot_polygon(A, w, robot.t_min, robot.t_max, out, cost=cost,
+                 title=f"{robot.name} at ({', '.join(f'{v:g}' for v in position)}) m")
+    print(f"feasible set: {poly.kind.name.lower()}, {len(poly.vertices_xy)} vertices, area {poly.area:.6g} N², "
+          f"free cables {poly.free_cables[0] + 1} and {poly.free_cables[1] + 1}")
+    print(f"written to {out}")
+    return 0 if not poly.empty else 1
+
+
+# Columns of a trajectory CSV, by robot kind: position, optional orientation, then w1 … wn.
+_POSITION_COLUMNS = {"spatial": ["x", "y", "z"], "planar": ["x", "y"], "point2": ["x", "y"], "point3": ["x", "y", "z"]}
+_ORIENTATION_COLUMNS = {"spatial": ["alpha", "beta", "gamma"], "planar": ["theta"], "point2": [], "point3": []}
+
+
+def _read_trajectory_csv(path: Path, robot, degrees: bool):
+    """positions (k, dim), orientations (per Robot.structure_matrices) and wrenches (k, n) from a CSV."""
+    import csv
+
+    from .kinematics import rotation_zyx
+
+    kind, n = robot.kind, robot.n_dof
+    pos_cols, ori_cols = _POSITION_COLUMNS[kind], _ORIENTATION_COLUMNS[kind]
+    w_cols = [f"w{i + 1}" for i in range(n)]
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    rows = [r for r in rows if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    if not rows:
+        raise CommandError(f"{path}: empty file (expected a header row: {','.join(pos_cols + ori_cols + w_cols)})")
+    header = [c.strip() for c in rows[0]]
+    known = set(pos_cols + ori_cols + w_cols)
+    for c in header:
+        if c not in known:
+            raise CommandError(f"{path}: unknown column {c!r}; a {kind} robot takes {', '.join(pos_cols + ori_cols + w_cols)}"
+                               + (" (orientation columns optional)" if ori_cols else ""))
+    missing = [c for c in pos_cols + w_cols if c not in header]
+    if missing:
+        raise CommandError(f"{path}: missing column(s) {', '.join(missing)}")
+    has_ori = [c in header for c in ori_cols]
+    if any(has_ori) and not all(has_ori):
+        raise CommandError(f"{path}: give all of the orientation columns {', '.join(ori_cols)} or none")
+    data = np.empty((len(rows) - 1, len(header)))
+    for r, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            raise CommandError(f"{path}, line {r}: {len(row)} values for {len(header)} columns")
+        for c, cell in enumerate(row):
+            try:
+                data[r - 2, c] = float(cell)
+            except ValueError:
+                raise CommandError(f"{path}, line {r}, column {header[c]!r}: {cell.strip()!r} is not a number") from None
+    if not np.isfinite(data).all():
+        r, c = np.argwhere(~np.isfinite(data))[0]
+        raise CommandError(f"{path}, line {r + 2}, column {header[c]!r}: values must be finite")
+    if data.shape[0] == 0:
+        raise CommandError(f"{path}: no samples after the header")
+    col = {c: data[:, header.index(c)] for c in header}
+    positions = np.stack([col[c] for c in pos_cols], axis=1)
+    wrenches = np.stack([col[c] for c in w_cols], axis=1)
+    orientations = None
+    if ori_cols and all(has_ori):
+        angles = np.stack([col[c] for c in ori_cols], axis=1)
+        if degrees:
+            angles = np.radians(angles)
+        orientations = np.array([rotation_zyx(*a) for a in angles]) if kind == "spatial" else angles[:, 0]
+    return positions, orientations, wrenches
+
+
+def _json_flat_lists(obj: dict) -> str:
+    """Indented JSON with each innermost list on one line (lists of samples can be long)."""
+    import re
+
+    return re.sub(r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(obj, indent=2))
+
+
+def _cmd_trajectory(args) -> int:
+    from .trajectory import solve_trajectory
+
+    robot = _load_robot(args.robot)
+    src = Path(args.input)
+    if not src.is_file():
+        raise CommandError(f"{src}: no such file")
+    positions, orientations, wrenches = _read_trajectory_csv(src, robot, args.degrees)
+    for name, values in (("--weights", args.weights), ("--t-ref", args.t_ref)):
+        if values is not None and len(values) != robot.n_cables:
+            raise CommandError(f"{name} needs {robot.n_cables} values for {robot.name}, got {len(values)}")
+    res = solve_trajectory(robot, positions, orientations, wrenches, method=args.method, t_ref=args.t_ref,
+                           weights=args.weights, cost=_cost_option(robot, args.cost), max_rate=args.max_rate)
+    m = robot.n_cables
+    to_stdout = args.output == "-"
+    out = None if to_stdout else Path(args.output or src.with_name(src.stem + "-tensions.csv"))
+    lines = ["sample,status," + ",".join(f"t{j + 1}" for j in range(m)) + ",margin,rate_exceeded"]
+    for s in range(len(res)):
+        status = Status(int(res.status[s])).name
+        values = ",".join("" if not np.isfinite(t) else f"{t:.10g}" for t in res.tensions[s])
+        margin = "" if not np.isfinite(res.margin[s]) else f"{res.margin[s]:.10g}"
+        lines.append(f"{s},{status},{values},{margin},{int(res.rate_exceeded[s])}")
+    text = "\n".join(lines) + "\n"
+    if to_stdout:
+        sys.stdout.write(text)
+    else:
+        out.write_text(text)
+    report = sys.stderr if to_stdout else sys.stdout
+    c = res.continuity
+    ok = int(res.ok.sum())
+    if args.json:
+        print(_json_flat_lists({
+            "robot": robot.name, "method": res.method, "samples": len(res), "solved": ok,
+            "failed": [int(i) for i in np.flatnonzero(~res.ok)], "continuous": c.continuous,
+            "max_step": None if c.max_step_at < 0 else c.max_step, "max_step_at": c.max_step_at,
+            "max_score": None if c.max_score_at < 0 else c.max_score, "jumps": [int(i) for i in c.jump_indices],
+            "rate_exceeded": [int(i) for i in np.flatnonzero(res.rate_exceeded)],
+            "output": None if to_stdout else str(out),
+        }), file=report)
+    else:
+        print(f"taut {__version__} · {robot.name} · {len(res)} samples · method {res.method}", file=report)
+        failed = np.flatnonzero(~res.ok)
+        print(f"solved       {ok} of {len(res)}" + (f" (failed at samples {', '.join(map(str, failed[:8]))}"
+                                                   + (", …" if failed.size > 8 else "") + ")" if failed.size else ""),
+              file=report)
+        print(f"continuity   {c.summary()}", file=report)
+        if args.max_rate is not None:
+            over = np.flatnonzero(res.rate_exceeded)
+            print(f"max rate     {args.max_rate:g} N per sample: " + (
+                "kept at every step" if not over.size else
+                f"not feasible at samples {', '.join(map(str, over[:8]))}" + (", …" if over.size > 8 else "")
+                + " (solved there without it)"), file=report)
+        if not to_stdout:
+            print(f"tensions     written to {out}", file=report)
+    return 0 if ok == len(res) else 1
+
+
+def _add_pose_arguments(p) -> None:
+    """--robot and the options of one pose and its wrench, shared by solve and plot-polygon."""
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
     p.add_argument("--position", type=float, nargs="+", metavar="X", help="platform position in m (default: centre of the frame anchors)")
     p.add_argument("--orientation", type=float, nargs="+", metavar="ANGLE",
@@ -193,6 +339,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--moment", type=float, nargs="+", metavar="M", help="external moment in N·m")
     p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out of w")
     p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
+    parser.add_argument("--version", action="version", version=f"taut {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("solve", help="tensions for one pose", description="Tensions for one pose of a robot.")
+    _add_pose_arguments(p)
     p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=_cmd_solve)
@@ -222,6 +377,36 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--no-plot", dest="plot", action="store_false", help="do not draw per_solve_time.png")
     p.add_argument("--no-progress", dest="progress", action="store_false", help="no progress display on stderr")
     p.set_defaults(func=_cmd_reproduce)
+
+    p = sub.add_parser(
+        "trajectory", help="tensions along a trajectory from a CSV file, with a continuity check",
+        description="Solves the samples of a CSV file in order (as taut.solve_trajectory) and writes their tensions "
+                    "to a CSV file. Input columns, with a header row: the position (x,y,z for spatial and point3 "
+                    "robots, x,y for planar and point2), optionally the orientation (alpha,beta,gamma Z-Y-X Euler "
+                    "angles for spatial, theta for planar; radians unless --degrees), and the wrench the cables "
+                    "supply w1 … wn (n = the robot's DOF, w = −(F; M), gravity included: used as given). Lines "
+                    "starting with # are skipped. Output columns: sample,status,t1 … tm,margin,rate_exceeded. "
+                    "Exit code 1 when a sample has no solution.")
+    p.add_argument("input", metavar="INPUT.csv", help="the samples")
+    p.add_argument("-o", "--output", metavar="FILE", help="output CSV (default INPUT-tensions.csv beside the input; - for stdout)")
+    p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
+    p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
+    p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
+    p.add_argument("--max-rate", type=float, metavar="N", help="largest tension change per sample in N, kept where feasible")
+    p.add_argument("--t-ref", type=float, nargs="+", metavar="T", help="min-norm: reference tensions (m values, N)")
+    p.add_argument("--weights", type=float, nargs="+", metavar="D", help="min-norm: weights (m values, > 0)")
+    p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+    p.add_argument("--json", action="store_true", help="the summary as JSON")
+    p.set_defaults(func=_cmd_trajectory)
+
+    p = sub.add_parser(
+        "plot-polygon", help="one pose's feasible polygon as a PNG",
+        description="Draws the feasible polygon of one pose of a robot with two redundant cables (m = n + 2), on the "
+                    "plane of its two free cables, with the LP optimum, the Theorem 1 point, the centroid, the "
+                    "min-norm and the max-margin point marked. Pose and wrench options as for `taut solve`.")
+    _add_pose_arguments(p)
+    p.add_argument("-o", "--output", default="polygon.png", metavar="FILE", help="PNG file (default polygon.png)")
+    p.set_defaults(func=_cmd_plot_polygon)
     return parser
 
 

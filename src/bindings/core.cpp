@@ -142,17 +142,19 @@ NB_MODULE(_core, mod) {
                                   nb::make_tuple(r.free_cables[0], r.free_cables[1]), r.margin);
         });
 
-    // Fills xy (capacity, 2) and vertex tensions (capacity, m); returns (status, kind, count, area,
-    // centroid x, centroid y, free cable 0, free cable 1).
+    // Fills xy (capacity, 2), vertex tensions (capacity, m) and the centroid's tensions (m); returns
+    // (status, kind, count, area, centroid x, centroid y, free cable 0, free cable 1).
     mod.def("max_polygon_vertices", [] { return kMaxPolygonVertices; });
     mod.def(
         "feasible_polygon",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost,
-           int preferred0, int preferred1, Out<nb::ndim<2>> xy, Out<nb::ndim<2>> vertex_tensions) {
+           int preferred0, int preferred1, Out<nb::ndim<2>> xy, Out<nb::ndim<2>> vertex_tensions,
+           Out<nb::ndim<1>> centroid_tensions) {
             Problem p = make_problem(A, w, t_min, t_max, cost);
             const std::size_t m = A.shape(1);
             if (xy.shape(0) < static_cast<std::size_t>(kMaxPolygonVertices) || xy.shape(1) != 2 ||
-                vertex_tensions.shape(0) < static_cast<std::size_t>(kMaxPolygonVertices) || vertex_tensions.shape(1) != m)
+                vertex_tensions.shape(0) < static_cast<std::size_t>(kMaxPolygonVertices) || vertex_tensions.shape(1) != m ||
+                centroid_tensions.shape(0) != m)
                 throw nb::value_error("feasible_polygon: inconsistent array shapes");
             p.preferred_free_cables[0] = preferred0;
             p.preferred_free_cables[1] = preferred1;
@@ -161,13 +163,18 @@ NB_MODULE(_core, mod) {
             FeasiblePolygon poly;
             if (succeeded(reduced)) polygon::build(red, poly);
             Tensions T(static_cast<Eigen::Index>(m));
+            const auto tensions_at = [&](double x, double y) {  // on the limits where rounding left them
+                for (std::size_t j = 0; j < m; ++j) T[j] = red.tension(static_cast<int>(j), x, y);
+                snap_to_limits(p, red.tolerance, T);
+            };
             for (int k = 0; k < poly.count; ++k) {
                 xy(k, 0) = poly.x[k];
                 xy(k, 1) = poly.y[k];
-                for (std::size_t j = 0; j < m; ++j) T[j] = red.tension(static_cast<int>(j), poly.x[k], poly.y[k]);
-                snap_to_limits(p, red.tolerance, T);
+                tensions_at(poly.x[k], poly.y[k]);
                 for (std::size_t j = 0; j < m; ++j) vertex_tensions(k, j) = T[j];
             }
+            if (poly.kind != PolygonKind::EMPTY) tensions_at(poly.centroid[0], poly.centroid[1]);
+            for (std::size_t j = 0; j < m; ++j) centroid_tensions(j) = poly.kind != PolygonKind::EMPTY ? T[j] : NAN;
             const Status status = !succeeded(reduced) ? reduced
                                   : poly.kind == PolygonKind::EMPTY ? Status::INFEASIBLE
                                                                     : Status::FEASIBLE;

@@ -1,0 +1,214 @@
+"""The paper's figures and the feasible polygon, drawn with matplotlib (Agg, PNG files).
+
+``paper_figures(out_dir)`` draws Ouyang & Shang (2016), section 5, on the shipped robot
+``ouyang-shang-2016`` (straight pairing, the model file's cable order, orientation (2°, 3°, 1°)):
+
+* Fig. 9: the Theorem 1 point (method feasible-center) along x = y = z from 0.40 m to 0.65 m,
+  step 0.002 m, w = [5.5, 5, 5.5, 0.4, 0.5, 0.4];
+* Fig. 10: the LP optimum (ouyang-shang, min sum of tensions) along the same line;
+* Fig. 11: the LP optimum at (0.5, 0.5, 0.5) for w1 = 5, w2 = w3 = 6·sin φ, w4 = w5 = w6 = 0.4,
+  φ from 45° to 90° in steps of 0.5°;
+* the same two trajectories with min-norm, centroid and max-margin, for comparison.
+
+Each trajectory is solved in order by ``solve_trajectory`` and judged by its continuity diagnostics.
+``plot_polygon`` draws one pose's feasible polygon with the points of the methods marked.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+#: The paper's trajectories: (name, x label, description).
+LINE_WRENCH = (5.5, 5.0, 5.5, 0.4, 0.5, 0.4)
+PAPER_ORIENTATION_DEG = (2.0, 3.0, 1.0)
+
+# (key, file, trajectory, method, title)
+_FIGURES = [
+    ("fig9", "fig9_theorem1_line.png", "line", "feasible-center", "Fig. 9: Theorem 1 point (feasible-center)"),
+    ("fig10", "fig10_lp_line.png", "line", "ouyang-shang", "Fig. 10: LP optimum, min ΣT (ouyang-shang)"),
+    ("fig11", "fig11_lp_wrench_sweep.png", "sweep", "ouyang-shang", "Fig. 11: LP optimum, min ΣT (ouyang-shang)"),
+    ("line_min_norm", "line_min_norm.png", "line", "min-norm", "min ‖T‖² (min-norm)"),
+    ("line_centroid", "line_centroid.png", "line", "centroid", "Centroid of the feasible polygon"),
+    ("line_max_margin", "line_max_margin.png", "line", "max-margin", "Largest margin to the limits (max-margin)"),
+    ("sweep_min_norm", "sweep_min_norm.png", "sweep", "min-norm", "min ‖T‖² (min-norm)"),
+    ("sweep_centroid", "sweep_centroid.png", "sweep", "centroid", "Centroid of the feasible polygon"),
+    ("sweep_max_margin", "sweep_max_margin.png", "sweep", "max-margin", "Largest margin to the limits (max-margin)"),
+]
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def paper_trajectories(robot=None) -> dict:
+    """The two trajectories of section 5 as arrays: {"line": ..., "sweep": ...}, each a dict with
+    positions (k, 3), orientation (3, 3), wrenches (k, 6), the abscissa x (k,) and its label."""
+    from .kinematics import rotation_zyx
+
+    R = rotation_zyx(*np.radians(PAPER_ORIENTATION_DEG))
+    s = np.round(0.40 + 0.002 * np.arange(126), 10)  # 0.40 … 0.65 m
+    phi = 45.0 + 0.5 * np.arange(91)  # 45 … 90°
+    sweep_w = np.zeros((phi.size, 6))
+    sweep_w[:, 0] = 5.0
+    sweep_w[:, 1] = sweep_w[:, 2] = 6.0 * np.sin(np.radians(phi))
+    sweep_w[:, 3:] = 0.4
+    return {
+        "line": {
+            "positions": np.stack([s, s, s], axis=1),
+            "orientation": R,
+            "wrenches": np.tile(LINE_WRENCH, (s.size, 1)),
+            "x": s,
+            "xlabel": "platform position x = y = z [m]",
+            "note": "w = [5.5, 5, 5.5, 0.4, 0.5, 0.4] (N, N·m)",
+        },
+        "sweep": {
+            "positions": np.tile([0.5, 0.5, 0.5], (phi.size, 1)),
+            "orientation": R,
+            "wrenches": sweep_w,
+            "x": phi,
+            "xlabel": "φ [°]   (w₂ = w₃ = 6·sin φ N)",
+            "note": "position (0.5, 0.5, 0.5) m; w₁ = 5 N, w₄ = w₅ = w₆ = 0.4 N·m",
+        },
+    }
+
+
+def _draw_tensions(plt, x, tensions, xlabel, title, note, verdict, path, t_min):
+    m = tensions.shape[1]
+    fig, ax = plt.subplots(figsize=(7.5, 4.6), dpi=110)
+    colors = plt.get_cmap("tab10").colors
+    styles = ["-", "--"]
+    for j in range(m):
+        label = f"$t_{{{j + 1}}}$"
+        if np.all(np.abs(tensions[:, j] - t_min) <= 1e-9 * (1.0 + abs(t_min))):
+            label += f" = {t_min:g} N"  # on the lower limit throughout: the lines overlap there
+        ax.plot(x, tensions[:, j], styles[(j // 10) % 2], color=colors[j % 10], lw=1.6, label=label)
+    ax.axhline(t_min, color="0.5", lw=0.8, ls=":")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("cable tension [N]")
+    ax.set_title(title, fontsize=11)
+    ax.set_xlim(x[0], x[-1])
+    ax.grid(True, color="0.9", lw=0.6)
+    ax.legend(ncol=1, fontsize=8.5, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False, title="cable",
+              title_fontsize=8.5)
+    fig.text(0.01, 0.01, f"{note}; lower limit 1 N dotted. {verdict}", fontsize=7.5, color="0.3")
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def paper_figures(out_dir) -> dict:
+    """Draws the paper's Figs. 9–11 and the comparison trajectories as PNG files in out_dir.
+
+    Returns one entry per figure, keyed fig9, fig10, fig11, line_min_norm, line_centroid,
+    line_max_margin, sweep_min_norm, sweep_centroid, sweep_max_margin; each a dict with
+    file (name in out_dir), path, title, trajectory ("line" or "sweep"), method, samples, ok (every
+    sample solved), continuous (bool, from the continuity diagnostics of ``solve_trajectory``),
+    max_step [N] and max_step_at (its sample), max_score (the worst step against its neighbours'
+    rate) and jumps (the samples flagged), summary (one line).
+    """
+    from .robot import Robot, model_path
+    from .trajectory import solve_trajectory
+
+    plt = _pyplot()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    robot = Robot.load(model_path("ouyang-shang-2016"))
+    trajectories = paper_trajectories()
+    results = {}
+    for key, file, name, method, title in _FIGURES:
+        tr = trajectories[name]
+        res = solve_trajectory(robot, tr["positions"], tr["orientation"], tr["wrenches"], method=method)
+        c = res.continuity
+        verdict = ("continuous" if c.continuous else f"discontinuous at samples {list(map(int, c.jump_indices))}") + (
+            f" (largest step {c.max_step:.3g} N)" if c.max_step_at >= 0 else "")
+        where = "along x = y = z" if name == "line" else "wrench sweep"
+        _draw_tensions(plt, tr["x"], res.tensions, tr["xlabel"], f"{title}, {where}", tr["note"], verdict,
+                       out / file, float(robot.t_min.min()))
+        results[key] = {
+            "file": file,
+            "path": str(out / file),
+            "title": title,
+            "trajectory": name,
+            "method": method,
+            "samples": len(res),
+            "ok": bool(res.ok.all()),
+            "continuous": bool(c.continuous),
+            "max_step": c.max_step,
+            "max_step_at": c.max_step_at,
+            "max_score": c.max_score,
+            "jumps": [int(i) for i in c.jump_indices],
+            "summary": c.summary(),
+        }
+    return results
+
+
+def plot_polygon(A, w, t_min, t_max, ax=None, *, cost=None, title=None):
+    """Draws the feasible polygon of one pose (m = n + 2) with the methods' points marked.
+
+    Marked: the LP optimum (ouyang-shang, for ``cost``, default the sum), the Theorem 1 point
+    (feasible-center) with the bounding box it is the centre of, the centroid, the min-norm point
+    and the max-margin point. Axes are the tensions of the two free cables.
+    ax: a matplotlib Axes to draw into, a file path to save a PNG to, or None for a new figure.
+    Returns the Axes, or the path when one was given.
+    """
+    from .polygon import PolygonKind, feasible_polygon
+    from .solver import solve
+
+    plt = _pyplot()
+    path = None
+    if isinstance(ax, (str, os.PathLike)):
+        path, ax = Path(ax), None
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(8.0, 5.2), dpi=110)
+    else:
+        fig = ax.figure
+    poly = feasible_polygon(A, w, t_min, t_max)
+    f0, f1 = poly.free_cables
+    ax.set_xlabel(f"$t_{{{f0 + 1}}}$ (free cable {f0 + 1}) [N]")
+    ax.set_ylabel(f"$t_{{{f1 + 1}}}$ (free cable {f1 + 1}) [N]")
+    ax.set_title(title or f"Feasible polygon: {poly.kind.name.lower()}, {len(poly.vertices_xy)} vertices", fontsize=11)
+    if poly.kind == PolygonKind.EMPTY:
+        ax.text(0.5, 0.5, "no feasible tensions" if f0 >= 0 else "rank(A) < n", transform=ax.transAxes,
+                ha="center", va="center")
+    else:
+        V = poly.vertices_xy
+        closed = np.vstack([V, V[:1]])
+        if poly.kind == PolygonKind.POLYGON:
+            ax.fill(V[:, 0], V[:, 1], color="#cfe3f3", zorder=1)
+        ax.plot(closed[:, 0], closed[:, 1], "-", color="#2b6a99", lw=1.5, zorder=2, label="feasible set")
+        ax.plot(V[:, 0], V[:, 1], "o", color="#2b6a99", ms=3.5, zorder=3)
+        lo, hi = V.min(axis=0), V.max(axis=0)
+        ax.add_patch(plt.Rectangle(lo, *(hi - lo), fill=False, ls="--", lw=0.9, ec="0.45", zorder=2,
+                                   label="bounding box"))
+        marks = [  # the LP optimum and min-norm often coincide: the second mark is smaller
+            ("ouyang-shang", "LP optimum (min cᵀT)", "s", "#c0392b", 11),
+            ("feasible-center", "Theorem 1 point", "D", "#7f7f7f", 8.5),
+            ("centroid", "centroid", "o", "#27ae60", 9),
+            ("min-norm", "min-norm (min ‖T‖²)", "^", "#8e44ad", 6.5),
+            ("max-margin", "max-margin", "v", "#e67e22", 9.5),
+        ]
+        for method, label, marker, color, size in marks:
+            r = solve(A, w, t_min, t_max, cost=cost if method == "ouyang-shang" else None, method=method,
+                      prefer_free_cables=(f0, f1))
+            if r.ok:
+                ax.plot(r.tensions[f0], r.tensions[f1], marker, color=color, ms=size, mec="white", mew=0.8,
+                        zorder=4, label=label)
+        pad = 0.06 * max(float(np.max(hi - lo)), 1.0)
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+    ax.grid(True, color="0.92", lw=0.6)
+    if path is not None:
+        fig.tight_layout()
+        fig.savefig(path)
+        plt.close(fig)
+        return path
+    return ax

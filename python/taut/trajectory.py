@@ -1,0 +1,233 @@
+"""Tensions along a trajectory, and whether they are continuous.
+
+``solve_trajectory(robot, positions, orientations, wrenches, method=...)`` solves k samples in order
+(the loop runs in C++, see ``include/taut/trajectory.hpp``): each sample keeps the previous one's
+free cables while they stay well conditioned (so the plane coordinates of r = 2 methods do not
+change without reason), warm-starts the QP of min-norm for r ≠ 2, and with ``max_rate`` keeps each
+step within T_prev ± max_rate when it can. ``solve_sequence`` does the same from structure matrices.
+
+Continuity (``Continuity``). For consecutive samples s − 1, s that both succeeded:
+
+* the step is ΔT_s = max_j |T_s,j − T_{s−1},j| [N];
+* the change of the data is δ_s = ‖w_s − w_{s−1}‖∞ + τ · ‖A_s − A_{s−1}‖∞ [N], with ‖·‖∞ of a
+  matrix its largest row sum of absolute values and τ the median over the samples of ‖T_s‖∞:
+  to first order a solution moves by A⁺(Δw − ΔA·T), so δ_s is the size of that cause in newtons;
+* the rate ρ_s = ΔT_s / δ_s (tension change per unit of data change);
+* the local typical rate ρ̃_s = the median of ρ over the judged steps s' ≠ s with |s' − s| ≤ 3
+  (up to six neighbours, fewer at the ends), and the score ρ_s / ρ̃_s.
+
+A step is a jump (``jumps[s]``) when its score exceeds jump_factor (default 3) and ΔT_s > 1e-9·(1 + τ)
+(rounding is no jump). A step whose data did not change (δ_s = 0) is a jump as soon as it moves by
+more than rounding. The trajectory is ``continuous`` when no step is a jump. Steps next to a failed
+sample, and steps without a neighbour to compare with, are not judged (NaN score).
+
+Why local: along a smooth trajectory ρ drifts (the paper's LP optimum along x = y = z speeds up
+2.3-fold), so no single typical rate fits the whole of it, but next to each step it changes little.
+Where a smooth solution has a kink (a cable reaches or leaves a limit) the step lies between the
+rates on its two sides and scores below 2 against a centred window; a jump adds a change that does
+not shrink with the sampling, and scores (jump + normal step) / normal step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _core
+from ._checks import limits, real_array, real_scalar
+from .solver import Status, _cost, _method, _objective_options, _preferred_free_cables, _sizes
+
+DEFAULT_JUMP_FACTOR = 3.0
+NEIGHBOURS = 3  # steps on each side that make the local typical rate
+
+
+@dataclass(frozen=True)
+class Continuity:
+    """How the tensions of a trajectory change from sample to sample (see the module docstring).
+
+    Arrays have one entry per sample s (the step from s − 1 to s); entry 0 and steps next to a
+    failed sample are NaN (``jumps`` False).
+    """
+
+    steps: np.ndarray          # (k,) ΔT_s [N]
+    data_steps: np.ndarray     # (k,) δ_s [N]
+    rates: np.ndarray          # (k,) ρ_s = ΔT_s / δ_s
+    scores: np.ndarray         # (k,) ρ_s / ρ̃_s, the step against its neighbours
+    jumps: np.ndarray          # (k,) bool
+    jump_factor: float
+    max_step: float            # the largest ΔT_s [N], NaN when there is no step
+    max_step_at: int           # its sample s (the step from s − 1 to s), −1 when there is none
+    max_score: float           # the largest score, NaN when no step was judged
+    max_score_at: int
+
+    @property
+    def continuous(self) -> bool:
+        return not bool(self.jumps.any())
+
+    @property
+    def jump_indices(self) -> np.ndarray:
+        return np.flatnonzero(self.jumps)
+
+    def summary(self) -> str:
+        """One line: continuous or not, the largest step and where, the worst score."""
+        if self.max_step_at < 0:
+            return "no consecutive successful samples: continuity not judged"
+        if self.continuous:
+            head = "continuous"
+        else:
+            head = f"DISCONTINUOUS: {int(self.jumps.sum())} jump(s) at samples {_list(self.jump_indices)}"
+        text = f"{head}; largest step {self.max_step:.4g} N at sample {self.max_step_at}"
+        if self.max_score_at >= 0:
+            text += f"; worst step {self.max_score:.2f}× its neighbours' rate at sample {self.max_score_at}"
+        return text
+
+
+def _list(indices, limit: int = 8) -> str:
+    shown = ", ".join(str(int(i)) for i in indices[:limit])
+    return shown + (", …" if len(indices) > limit else "")
+
+
+@dataclass(frozen=True)
+class TrajectoryResult:
+    """The answers along a trajectory of k samples; ``status`` holds the integer codes of ``Status``."""
+
+    status: np.ndarray          # (k,) int32
+    tensions: np.ndarray        # (k, m), NaN rows where not ok
+    free_cables: np.ndarray     # (k, 2) the plane's cables for r = 2 methods, −1 otherwise
+    margin: np.ndarray          # (k,) smallest distance to a limit [N] (max-margin: s*, also when < 0)
+    rate_exceeded: np.ndarray   # (k,) bool: max_rate could not be kept at this sample (solved without it)
+    method: str
+    continuity: Continuity
+
+    @property
+    def ok(self) -> np.ndarray:
+        return self.status >= 0
+
+    @property
+    def continuous(self) -> bool:
+        return self.continuity.continuous
+
+    def __len__(self) -> int:
+        return len(self.status)
+
+
+def continuity(A, w, tensions, ok=None, jump_factor: float = DEFAULT_JUMP_FACTOR) -> Continuity:
+    """The continuity diagnostics of tensions (k, m) solved for A (k, n, m) and w (k, n).
+
+    ok: (k,) bool, the samples that succeeded (default: the rows without NaN).
+    """
+    A = np.asarray(A, dtype=float)
+    w = np.asarray(w, dtype=float)
+    T = np.asarray(tensions, dtype=float)
+    k = T.shape[0]
+    ok = np.all(np.isfinite(T), axis=1) if ok is None else np.asarray(ok, dtype=bool)
+    jump_factor = real_scalar("jump_factor", jump_factor)
+    if not jump_factor > 1.0:
+        raise ValueError(f"jump_factor must be greater than 1, got {jump_factor}")
+    steps, data_steps, rates, scores = (np.full(k, np.nan) for _ in range(4))
+    jumps = np.zeros(k, dtype=bool)
+    valid = np.zeros(k, dtype=bool)
+    valid[1:] = ok[1:] & ok[:-1]
+    if not valid.any():
+        return Continuity(steps, data_steps, rates, scores, jumps, jump_factor, float("nan"), -1, float("nan"), -1)
+    tau = float(np.median(np.max(np.abs(T[ok]), axis=1)))
+    s = np.flatnonzero(valid)
+    steps[s] = np.max(np.abs(T[s] - T[s - 1]), axis=1)
+    dA = np.max(np.sum(np.abs(A[s] - A[s - 1]), axis=2), axis=1)
+    dw = np.max(np.abs(w[s] - w[s - 1]), axis=1)
+    data_steps[s] = dw + tau * dA
+    moved = s[data_steps[s] > 0]
+    rates[moved] = steps[moved] / data_steps[moved]
+    floor = 1e-9 * (1.0 + tau)
+    for i in s:
+        if data_steps[i] == 0.0:
+            jumps[i] = steps[i] > floor
+            continue
+        window = rates[max(0, i - NEIGHBOURS): i + NEIGHBOURS + 1]
+        neighbours = np.delete(window, i - max(0, i - NEIGHBOURS))
+        neighbours = neighbours[np.isfinite(neighbours)]
+        if neighbours.size == 0:
+            continue
+        typical = float(np.median(neighbours))
+        if typical > 0.0:
+            scores[i] = rates[i] / typical
+            jumps[i] = scores[i] > jump_factor and steps[i] > floor
+        else:  # the neighbours did not move at all
+            scores[i] = np.inf if steps[i] > floor else 0.0
+            jumps[i] = steps[i] > floor
+    at = int(s[np.argmax(steps[s])])
+    judged = np.flatnonzero(~np.isnan(scores))
+    score_at = int(judged[np.argmax(scores[judged])]) if judged.size else -1
+    return Continuity(steps, data_steps, rates, scores, jumps, jump_factor, float(steps[at]), at,
+                      float(scores[score_at]) if score_at >= 0 else float("nan"), score_at)
+
+
+def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weights=None, t_ref=None,
+                   max_rate=None, prefer_free_cables=None, jump_factor: float = DEFAULT_JUMP_FACTOR) -> TrajectoryResult:
+    """``solve_trajectory`` from the structure matrices: k samples solved in order.
+
+    A: (k, n, m). w: (k, n), or (n,) for every sample. t_min, t_max: scalars or (m,).
+    cost: (m,) or None. weights: min-norm only, scalar or (m,). t_ref: min-norm only, (m,) for every
+    sample or (k, m). max_rate: None or N per sample (> 0). prefer_free_cables: the first sample's
+    free cables (r = 2), None for taut's choice; later samples keep the previous sample's.
+    """
+    A = real_array("A", A, ndim=3)
+    k = A.shape[0]
+    n, m = _sizes(A)
+    w = real_array("w", w)
+    if w.shape == (n,):
+        w = np.ascontiguousarray(np.broadcast_to(w, (k, n)))
+    elif w.shape != (k, n):
+        raise ValueError(f"w must have shape ({k}, {n}) or ({n},) to match A of shape {A.shape}, got {w.shape}")
+    lo, hi = limits(t_min, t_max, m)
+    c = _cost(cost, m)
+    chosen = _method(method, n, m)
+    ref_rows = None
+    if t_ref is not None and np.ndim(t_ref) == 2:
+        ref_rows = real_array("t_ref", t_ref, shape=(k, m))
+        d, _ = _objective_options(method, chosen, weights, ref_rows[0] if k else np.zeros(m), m)
+    else:
+        d, ref = _objective_options(method, chosen, weights, t_ref, m)
+        ref_rows = ref.reshape(1, m) if ref.size else np.empty((0, m))
+    if max_rate is None:
+        rate = float("inf")
+    else:
+        rate = real_scalar("max_rate", max_rate)
+        if not rate > 0:
+            raise ValueError(f"max_rate must be positive (N per sample), got {rate}")
+    first = _preferred_free_cables(prefer_free_cables, n, m)
+    status = np.empty(k, dtype=np.int32)
+    tensions = np.empty((k, m))
+    free = np.empty((k, 2), dtype=np.int32)
+    margin = np.empty(k)
+    exceeded = np.empty(k, dtype=np.uint8)
+    if k:
+        _core.solve_trajectory(A, w, lo, hi, c, d, np.ascontiguousarray(ref_rows), chosen, rate, *first,
+                               status, tensions, free, margin, exceeded)
+    ok = status >= 0
+    return TrajectoryResult(
+        status=status,
+        tensions=tensions,
+        free_cables=free,
+        margin=margin,
+        rate_exceeded=exceeded.astype(bool),
+        method=_core.method_name(chosen),
+        continuity=continuity(A, w, tensions, ok, jump_factor),
+    )
+
+
+def solve_trajectory(robot, positions, orientations, wrenches, method: str = "auto", *, t_ref=None, max_rate=None,
+                     weights=None, cost=None, prefer_free_cables=None,
+                     jump_factor: float = DEFAULT_JUMP_FACTOR) -> TrajectoryResult:
+    """Tensions for k samples of a robot's trajectory, solved in order, with continuity diagnostics.
+
+    robot: a ``taut.Robot``. positions: (k, dim) [m]. orientations: as ``Robot.structure_matrices``
+    (spatial: (k, 3, 3), one (3, 3) or None; planar: (k,) angles [rad], a scalar or None; point
+    masses: None). wrenches: (k, n) or (n,), the wrench w the cables supply at each sample.
+    method, t_ref, max_rate, weights, cost, prefer_free_cables, jump_factor: as ``solve_sequence``.
+    Limits are the robot's.
+    """
+    A = robot.structure_matrices(positions, orientations)
+    return solve_sequence(A, wrenches, robot.t_min, robot.t_max, method, cost=cost, weights=weights, t_ref=t_ref,
+                          max_rate=max_rate, prefer_free_cables=prefer_free_cables, jump_factor=jump_factor)
