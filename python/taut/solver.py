@@ -132,9 +132,10 @@ def _objective_options(method: str, chosen, weights, t_ref, m: int) -> tuple[np.
     if weights is None:
         d = empty
     else:
-        d = real_array("weights", weights)
-        if d.ndim == 0:
-            d = np.full(m, float(d))
+        scalar = np.ndim(weights) == 0
+        d = real_array("weights", weights)  # a scalar comes back with shape (1,)
+        if scalar:
+            d = np.full(m, float(d[0]))
         elif d.shape != (m,):
             raise ValueError(f"weights must be a scalar or have shape ({m},), got {d.shape}")
         bad = np.flatnonzero(d <= 0)
