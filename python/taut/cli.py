@@ -385,8 +385,11 @@ def _parser() -> argparse.ArgumentParser:
                     "robots, x,y for planar and point2), optionally the orientation (alpha,beta,gamma Z-Y-X Euler "
                     "angles for spatial, theta for planar; radians unless --degrees), and the wrench the cables "
                     "supply w1 … wn (n = the robot's DOF, w = −(F; M), gravity included: used as given). Lines "
-                    "starting with # are skipped. Output columns: sample,status,t1 … tm,margin,rate_exceeded. "
-                    "Exit code 1 when a sample has no solution.")
+                    "starting with # are skipped. Output columns: sample,status,t1 … tm,margin,rate_exceeded "
+                    "(margin: the smallest distance of the tensions to a limit, N). Then it prints a continuity "
+                    "summary: the largest tension step, and the steps out of proportion to the motion, each step's "
+                    "rate of change against its neighbours' (the test is defined in taut.trajectory). Exit code 1 "
+                    "when a sample has no solution.")
     p.add_argument("input", metavar="INPUT.csv", help="the samples")
     p.add_argument("-o", "--output", metavar="FILE", help="output CSV (default INPUT-tensions.csv beside the input; - for stdout)")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
