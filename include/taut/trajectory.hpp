@@ -4,7 +4,8 @@
 // with three things carried over from the previous sample that succeeded:
 //   * its free cables, as Problem::preferred_free_cables (r = 2 methods): the plane coordinates
 //     stay the same while that choice stays well conditioned (ouyang_shang::reduce), so a method
-//     that depends on them (feasible-center) does not jump because the reduction changed its mind;
+//     that depends on them (feasible-center) does not jump because the reduction changed its mind.
+//     The coordinates are those cables' own tensions, so there is no basis whose sign could flip;
 //   * its active set, as a warm start of the QP (min-norm with r ≠ 2; the polygon methods of r = 2
 //     do not iterate);
 //   * with max_rate < ∞, its tensions T_prev: the limits become
