@@ -16,18 +16,20 @@
 //     min −σ   subject to   A u + (A·1) σ = w − A (t_min + s₀·1),   u_j + v_j + 2σ = t_max_j − t_min_j − 2 s₀,
 // n + m rows and 2m + 1 columns.
 //
-// Ties. Several tensions can share the margin s*; taut returns the one closest to the mid-range
-// (t_min + t_max)/2 in the 2-norm among those with margin ≥ s* − kRelaxation·tol (one min-norm
-// problem: on the shrunk polygon for r = 2, by qp.hpp otherwise), which is unique, does not depend
-// on the free cables and moves continuously with the problem where the optimal set does. The
-// slack kRelaxation·tol (tol the feasibility tolerance) keeps rounding from emptying that set; when
-// the point found is within tol of the LP's optimal vertex (a unique optimum) the vertex itself is
-// returned, whose margin is s* exactly. The problem counts as INFEASIBLE when
-// s* < −kRelaxation·tol, the polygon's own rule.
+// Ties. When the final simplex basis proves the optimum unique (r = 2: a nondegenerate basis of
+// the dual LP, whose dual — the point — is then determined; any r: every nonbasic reduced cost
+// positive) that vertex is the answer. Otherwise several tensions may share the margin s* (often:
+// the narrowest cable held at its mid-range leaves a segment of optima), and taut returns the one
+// closest to the mid-range (t_min + t_max)/2 in the 2-norm among them: the min-norm QP of qp.hpp
+// with the limits shrunk by s*, whose tolerance (kQpTolerance × the feasibility tolerance) absorbs
+// the rounding of s*. That point is unique, does not depend on the free cables and moves
+// continuously with the problem where the optimal set does. Either way the margin is s* up to
+// rounding. The problem counts as INFEASIBLE when s* < −kRelaxation·tol (tol the feasibility
+// tolerance), the feasible polygon's own rule.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"
-#include "taut/polygon.hpp"
+#include "taut/polygon.hpp"  // kRelaxation
 #include "taut/qp.hpp"
 #include "taut/types.hpp"
 
@@ -43,6 +45,8 @@ constexpr int kMaxStructural = 2 * kMaxCables + 1;
 constexpr int kMaxColumns = kMaxStructural + kMaxRows + 1;  // structural, artificial, right-hand side
 constexpr double kPivotTolerance = 1e-11;                   // rows are scaled to a largest entry of 1
 constexpr double kCostTolerance = 1e-11;                    // relative to the largest cost
+constexpr double kUniqueTolerance = 1e-9;                   // basic values / reduced costs above it are not zero
+constexpr double kQpTolerance = 0.1;                        // the tie rule's QP tolerance, × the feasibility tolerance
 
 // min cᵀz, E z = f, z ≥ 0: fill rows, cols, t[i][j] (E), t[i][cols] (f) and cost, then run().
 struct Simplex {
@@ -54,6 +58,24 @@ struct Simplex {
 
     // After run(): the optimal multiplier of row i (the dual LP's variable: max fᵀπ, Eᵀπ ≤ c).
     double dual(int i) const noexcept { return -t[rows][cols + i] * row_scale[i]; }
+
+    // After run(): every basic variable above `eps` (a nondegenerate basis, so the dual LP's
+    // optimum is unique: its constraints of the basic columns are tight and determine it).
+    bool nondegenerate(double eps) const noexcept {
+        for (int i = 0; i < rows; ++i)
+            if (basis[i] >= cols || !(t[i][rhs()] > eps)) return false;
+        return true;
+    }
+
+    // After run(): every nonbasic reduced cost above `eps` (so this optimum is the only one).
+    bool unique_optimum(double eps) const noexcept {
+        for (int j = 0; j < cols; ++j) {
+            bool basic = false;
+            for (int i = 0; i < rows && !basic; ++i) basic = basis[i] == j;
+            if (!basic && !(t[rows][j] > eps)) return false;
+        }
+        return true;
+    }
 
     int rhs() const noexcept { return cols + rows; }
 
@@ -153,8 +175,9 @@ struct Simplex {
 }  // namespace detail
 
 // r = 2: s* on the plane (the dual LP of the header comment) and an optimal point (x, y): the
-// dual LP's multipliers are (−x, −y, s).
-inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star, double& x, double& y) noexcept {
+// dual LP's multipliers are (−x, −y, s). unique: the basis proves (x, y) the only optimum.
+inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star, double& x, double& y,
+                           bool& unique) noexcept {
     detail::Simplex lp;
     lp.rows = 3;
     lp.cols = 2 * red.m;
@@ -176,32 +199,47 @@ inline Status plane_margin(const ouyang_shang::Reduced& red, double& s_star, dou
     for (int k = 0; k < lp.cols; ++k) s_star += lp.cost[k] * lambda[k];
     x = -lp.dual(0);
     y = -lp.dual(1);
+    unique = lp.nondegenerate(detail::kUniqueTolerance);
     return Status::OPTIMAL;
 }
 
-// r = 2: the max-margin point on the plane (tie rule of the header comment); s_star receives s*.
-inline ouyang_shang::PlanePoint plane_max_margin(const ouyang_shang::Reduced& red, const Problem& p,
-                                                 double& s_star) noexcept {
-    s_star = NAN;
-    double vx, vy;
-    const Status s = plane_margin(red, s_star, vx, vy);
-    if (!succeeded(s)) return {s, NAN, NAN};
-    if (s_star < -polygon::kRelaxation * red.tolerance) return {Status::INFEASIBLE, NAN, NAN};
-    FeasiblePolygon optimal_set;
-    polygon::build(red, optimal_set, s_star);
-    double mid[kMaxCables];
-    for (int j = 0; j < red.m; ++j) mid[j] = 0.5 * (p.t_min[j] + p.t_max[j]);
-    ouyang_shang::PlanePoint pt = polygon::min_norm_point(red, optimal_set, nullptr, mid);
-    if (pt.status == Status::INFEASIBLE) pt.status = Status::NUMERICAL_ERROR;  // the LP said it is not empty
-    // A unique optimum: the LP's vertex itself, whose margin is s* without the slack.
-    if (succeeded(pt.status) && std::hypot(pt.x - vx, pt.y - vy) <= red.tolerance && red.contains(vx, vy)) {
-        pt.x = vx;
-        pt.y = vy;
+namespace detail {
+
+// The tie rule: the tensions closest to mid-range among those with margin ≥ s_star, i.e. the QP of
+// qp.hpp with the limits shrunk by s_star (its tolerance absorbs the rounding of s_star).
+inline bool closest_to_mid_range(const Problem& p, double s_star, double tolerance, double* T) noexcept {
+    const int m = p.n_cables();
+    double lo[kMaxCables], hi[kMaxCables], mid[kMaxCables], ones[kMaxCables];
+    for (int j = 0; j < m; ++j) {
+        lo[j] = p.t_min[j] + s_star;
+        hi[j] = p.t_max[j] - s_star;
+        mid[j] = 0.5 * (p.t_min[j] + p.t_max[j]);
+        ones[j] = 1.0;
     }
-    return pt;
+    const qp::MinNorm q{&p.A, &p.w, lo, hi, ones, mid};
+    return qp::min_norm(q, kQpTolerance * tolerance, T).status == Status::OPTIMAL;
 }
 
-// Any r: s* and the max-margin tensions T (m values). tolerance: the feasibility tolerance (N).
+}  // namespace detail
+
+// r = 2: s* from the plane LP, and the max-margin tensions T (m values, tie rule of the header
+// comment). tolerance: the plane's (Reduced::tolerance).
+inline Status plane_max_margin(const ouyang_shang::Reduced& red, const Problem& p, double* T, double& s_star) noexcept {
+    s_star = NAN;
+    double vx, vy;
+    bool unique;
+    const Status s = plane_margin(red, s_star, vx, vy, unique);
+    if (!succeeded(s)) return s;
+    if (s_star < -polygon::kRelaxation * red.tolerance) return Status::INFEASIBLE;
+    const bool vertex_ok = red.contains(vx, vy);
+    if (!(unique && vertex_ok) && detail::closest_to_mid_range(p, s_star, red.tolerance, T)) return Status::OPTIMAL;
+    if (!vertex_ok) return Status::NUMERICAL_ERROR;
+    for (int j = 0; j < red.m; ++j) T[j] = red.tension(j, vx, vy);
+    return Status::OPTIMAL;
+}
+
+// Any r: s* from the general LP and the max-margin tensions T (m values). tolerance: the
+// feasibility tolerance (N).
 inline Status max_margin(const Problem& p, double tolerance, double* T, double& s_star) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     s_star = NAN;
@@ -238,23 +276,11 @@ inline Status max_margin(const Problem& p, double tolerance, double* T, double& 
     if (!succeeded(s)) return s == Status::INFEASIBLE ? Status::NUMERICAL_ERROR : s;
     s_star = s0 + z[sigma];
     if (s_star < -polygon::kRelaxation * tolerance) return Status::INFEASIBLE;
-    // The tie rule: closest to mid-range among the tensions with margin ≥ s* − slack.
-    const double shrink = s_star - polygon::kRelaxation * tolerance;
-    double lo[kMaxCables], hi[kMaxCables], mid[kMaxCables], ones[kMaxCables];
-    for (int j = 0; j < m; ++j) {
-        lo[j] = p.t_min[j] + shrink;
-        hi[j] = p.t_max[j] - shrink;
-        mid[j] = 0.5 * (p.t_min[j] + p.t_max[j]);
-        ones[j] = 1.0;
-    }
-    const qp::MinNorm q{&p.A, &p.w, lo, hi, ones, mid};
-    const bool tie_broken = qp::min_norm(q, 0.1 * tolerance, T).status == Status::OPTIMAL;
-    // The LP's own vertex when the tie rule lands on it (a unique optimum: margin s* without the
-    // slack), or when rounding defeats the tie rule in a nearly degenerate optimal set.
-    double gap = 0.0;
-    for (int j = 0; j < m; ++j) gap = max_of(gap, std::fabs(T[j] - (p.t_min[j] + s_star + z[j])));
-    if (!tie_broken || gap <= tolerance)
-        for (int j = 0; j < m; ++j) T[j] = p.t_min[j] + s_star + z[j];
+    if (!lp.unique_optimum(detail::kUniqueTolerance) && detail::closest_to_mid_range(p, s_star, tolerance, T))
+        return Status::OPTIMAL;
+    // A unique optimum, or rounding defeated the tie rule in a nearly degenerate optimal set: the
+    // LP's own vertex, which is optimal either way.
+    for (int j = 0; j < m; ++j) T[j] = p.t_min[j] + s_star + z[j];
     return Status::OPTIMAL;
 }
 

@@ -6,9 +6,6 @@
 // half-plane (Sutherland–Hodgman) adds at most one vertex, so the polygon has at most
 // 4 + 2(m − 2) = 2m vertices and costs O(m²), on fixed arrays.
 //
-// Shrunk polygons. With shrink = s every strip becomes lo_j + s ≤ a_j·x + b_j·y ≤ hi_j − s: the
-// tensions whose margin is at least s (max-margin uses it for its optimal set).
-//
 // Kinds and tolerances (tol = Reduced::tolerance, newtons). Vertices closer than tol are one, and a
 // vertex within tol of the line through its neighbours is no corner. The polygon clipped exactly
 // is a POLYGON when it keeps an area above tol · (its bounding box's longer side), i.e. when it is
@@ -133,12 +130,11 @@ inline void clean(Ring& r, double tol) noexcept {
     }
 }
 
-// The box of the free cables clipped by every basic cable's strip, all shrunk by `shrink` and
-// widened by `relax`.
-inline void clip_strips(const ouyang_shang::Reduced& red, double shrink, double relax, Ring& out) noexcept {
+// The box of the free cables clipped by every basic cable's strip, all widened by `relax`.
+inline void clip_strips(const ouyang_shang::Reduced& red, double relax, Ring& out) noexcept {
     const int fx = red.free_cables[0], fy = red.free_cables[1];
-    const double x0 = red.lo[fx] + shrink - relax, x1 = red.hi[fx] - shrink + relax;
-    const double y0 = red.lo[fy] + shrink - relax, y1 = red.hi[fy] - shrink + relax;
+    const double x0 = red.lo[fx] - relax, x1 = red.hi[fx] + relax;
+    const double y0 = red.lo[fy] - relax, y1 = red.hi[fy] + relax;
     out.count = 0;
     if (!(x0 <= x1 && y0 <= y1)) return;
     out.push(x0, y0); out.push(x1, y0); out.push(x1, y1); out.push(x0, y1);
@@ -147,9 +143,9 @@ inline void clip_strips(const ouyang_shang::Reduced& red, double shrink, double 
     Ring* b = &other;
     for (int j = 0; j < red.m; ++j) {
         if (j == fx || j == fy) continue;
-        clip(*a, red.a[j], red.b[j], red.hi[j] - shrink + relax, *b);
+        clip(*a, red.a[j], red.b[j], red.hi[j] + relax, *b);
         clean(*b, red.tolerance);
-        clip(*b, -red.a[j], -red.b[j], -(red.lo[j] + shrink) + relax, *a);
+        clip(*b, -red.a[j], -red.b[j], -red.lo[j] + relax, *a);
         clean(*a, red.tolerance);
         if (a->count == 0) break;
     }
@@ -165,11 +161,11 @@ inline double twice_area(const Ring& r) noexcept {
 
 }  // namespace detail
 
-// Builds the feasible polygon (shrink = 0) or the set of tensions with margin ≥ shrink.
-inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out, double shrink = 0.0) noexcept {
+// Builds the feasible polygon.
+inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out) noexcept {
     const double tol = red.tolerance;
     detail::Ring ring;
-    detail::clip_strips(red, shrink, 0.0, ring);
+    detail::clip_strips(red, 0.0, ring);
     double twice = 0.0, side = 0.0;
     if (ring.count >= 3) {
         twice = detail::twice_area(ring);
@@ -203,7 +199,7 @@ inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out, double
         return;
     }
     // At most a sliver: decide with the widened strips.
-    detail::clip_strips(red, shrink, kRelaxation * tol, ring);
+    detail::clip_strips(red, kRelaxation * tol, ring);
     if (ring.count == 0) {
         out.kind = PolygonKind::EMPTY;
         out.count = 0;

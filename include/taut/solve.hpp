@@ -91,10 +91,14 @@ inline void solve_smooth(const Problem& p, Method method, Result& out) noexcept 
         out.free_cables[1] = red.free_cables[1];
         if (method == Method::MAX_MARGIN) {
             double s_star;
-            const ouyang_shang::PlanePoint pt = margin::plane_max_margin(red, p, s_star);
-            finish(p, red, pt, out);
-            if (pt.status == Status::INFEASIBLE) out.margin = s_star;
-            return;
+            out.tensions.resize(m);
+            const Status s = margin::plane_max_margin(red, p, out.tensions.data(), s_star);
+            if (!succeeded(s)) {
+                fail(s, m, out);
+                if (s == Status::INFEASIBLE) out.margin = s_star;
+                return;
+            }
+            return finish_tensions(p, red.tolerance, s, out);
         }
         FeasiblePolygon poly;
         polygon::build(red, poly);
