@@ -24,12 +24,12 @@
 // with the limits shrunk by s*, whose tolerance (kQpTolerance × the feasibility tolerance) absorbs
 // the rounding of s*. That point is unique, does not depend on the free cables and moves
 // continuously with the problem where the optimal set does. Either way the margin is s* up to
-// rounding. The problem counts as INFEASIBLE when s* < −kRelaxation·tol (tol the feasibility
-// tolerance), the feasible polygon's own rule.
+// rounding. The problem counts as INFEASIBLE when s* < −tol (tol the feasibility tolerance): some
+// tensions are then within tol of every limit, the rule of the final check in solve.hpp. For
+// −tol ≤ s* < 0 (feasible only within the tolerance) the LP's vertex is the answer, ties aside.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"
-#include "taut/polygon.hpp"  // kRelaxation
 #include "taut/qp.hpp"
 #include "taut/types.hpp"
 
@@ -230,9 +230,10 @@ inline Status plane_max_margin(const ouyang_shang::Reduced& red, const Problem& 
     bool unique;
     const Status s = plane_margin(red, s_star, vx, vy, unique);
     if (!succeeded(s)) return s;
-    if (s_star < -polygon::kRelaxation * red.tolerance) return Status::INFEASIBLE;
+    if (s_star < -red.tolerance) return Status::INFEASIBLE;
     const bool vertex_ok = red.contains(vx, vy);
-    if (!(unique && vertex_ok) && detail::closest_to_mid_range(p, s_star, red.tolerance, T)) return Status::OPTIMAL;
+    if (!(unique && vertex_ok) && s_star >= 0.0 && detail::closest_to_mid_range(p, s_star, red.tolerance, T))
+        return Status::OPTIMAL;
     if (!vertex_ok) return Status::NUMERICAL_ERROR;
     for (int j = 0; j < red.m; ++j) T[j] = red.tension(j, vx, vy);
     return Status::OPTIMAL;
@@ -275,8 +276,8 @@ inline Status max_margin(const Problem& p, double tolerance, double* T, double& 
     const Status s = lp.run(z);
     if (!succeeded(s)) return s == Status::INFEASIBLE ? Status::NUMERICAL_ERROR : s;
     s_star = s0 + z[sigma];
-    if (s_star < -polygon::kRelaxation * tolerance) return Status::INFEASIBLE;
-    if (!lp.unique_optimum(detail::kUniqueTolerance) && detail::closest_to_mid_range(p, s_star, tolerance, T))
+    if (s_star < -tolerance) return Status::INFEASIBLE;
+    if (!lp.unique_optimum(detail::kUniqueTolerance) && s_star >= 0.0 && detail::closest_to_mid_range(p, s_star, tolerance, T))
         return Status::OPTIMAL;
     // A unique optimum, or rounding defeated the tie rule in a nearly degenerate optimal set: the
     // LP's own vertex, which is optimal either way.

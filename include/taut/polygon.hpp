@@ -6,15 +6,22 @@
 // half-plane (Sutherland–Hodgman) adds at most one vertex, so the polygon has at most
 // 4 + 2(m − 2) = 2m vertices and costs O(m²), on fixed arrays.
 //
-// Kinds and tolerances (tol = Reduced::tolerance, newtons). Vertices closer than tol are one, and a
-// vertex within tol of the line through its neighbours is no corner. The polygon clipped exactly
-// is a POLYGON when it keeps an area above tol · (its bounding box's longer side), i.e. when it is
-// wider than about tol. Otherwise the set is at most a sliver, and it is clipped again with every
-// half-plane widened by kRelaxation · tol: empty then means EMPTY (the limits miss by more than
-// that); else its two vertices farthest apart are a SEGMENT, or one POINT (their midpoint) when
-// they are within tol. So every vertex reported satisfies every strip within the tolerance that
-// ouyang_shang::Reduced::contains accepts, and the vertices of a degenerate kind lie within
-// kRelaxation·tol of the exact ones.
+// Kinds and tolerances (tol = Reduced::tolerance, newtons). On the plane a step of length ε moves
+// cable j's tension by up to |(a_j, b_j)|·ε, so distances on the plane are judged against
+// ε_p = tol / max(1, max_j |(a_j, b_j)|): vertices closer than ε_p are one, and a vertex within ε_p
+// of the line through its neighbours is no corner. The polygon clipped exactly is a POLYGON when it
+// keeps an area above ε_p · (its bounding box's longer side), i.e. when it is wider than about ε_p. Otherwise the set is at most a sliver. Whether it exists at all is
+// decided as for the other r = 2 methods, by ouyang_shang::enumerate_vertices (a vertex of the
+// strips' lines within tol of every strip); if there is none, it is EMPTY. Its shape comes from
+// clipping again with every half-plane widened by δ = kRelaxation·tol and by 2δ. Widening a point
+// by δ gives a small polygon v + δ·K around it (K set by the lines through v), so its size doubles
+// from δ to 2δ, while a segment keeps its length: when the diameter grows by more than half it is a
+// POINT, located at v = 2·c(δ) − c(2δ) from the vertex means c (exact for that homothety; c(δ)
+// itself if v falls outside the tolerance), else a SEGMENT between the two vertices of the δ-clip
+// farthest apart. When even the δ-clip is empty (the set exists only within the tolerance) it is
+// the POINT the enumeration found. So every vertex reported satisfies every strip within the
+// tolerance that ouyang_shang::Reduced::contains accepts; a segment's ends lie within about δ of
+// the exact ones.
 //
 // Area and centroid. The shoelace sums, taken about the first vertex against cancellation:
 //     area = ½ Σ_i c_i,   centroid = Σ_i (v_i + v_{i+1}) c_i / (6·area),   c_i = v_i × v_{i+1}.
@@ -27,7 +34,8 @@
 // is q(p) = ½ pᵀH p + fᵀp + const,  H = Σ_j d_j² (a_j, b_j)ᵀ(a_j, b_j),  f = Σ_j d_j² (g_j − T_ref,j)(a_j, b_j)ᵀ,
 // and H is positive definite (the free cables alone give diag(d_f0², d_f1²)). Its minimiser over a
 // convex polygon is −H⁻¹f when that lies inside; otherwise it lies on the boundary and is the best
-// of the minimisers of q on the edges, each a clamped 1-D quadratic. Exact, O(m + vertices).
+// of the minimisers of q on the edges, each a clamped 1-D quadratic. Exact, O(m + vertices), for a
+// POLYGON; a POINT or SEGMENT is only as exact as its widening, and solve() gives those to qp.hpp.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"
@@ -68,7 +76,8 @@ struct FeasiblePolygon {
 
 namespace polygon {
 
-constexpr double kRelaxation = 0.25;  // see "Kinds and tolerances"
+constexpr double kRelaxation = 0.5;  // see "Kinds and tolerances"
+constexpr double kPointGrowth = 1.5;  // diameter(2δ) / diameter(δ) above this: a point
 
 namespace detail {
 
@@ -102,6 +111,13 @@ inline void clip(const Ring& in, double a, double b, double c, Ring& out) noexce
 
 inline double distance(double x0, double y0, double x1, double y1) noexcept { return std::hypot(x1 - x0, y1 - y0); }
 
+// ε_p of "Kinds and tolerances": a distance on the plane that moves no tension by more than tol.
+inline double plane_tolerance(const ouyang_shang::Reduced& red) noexcept {
+    double steepest = 1.0;
+    for (int j = 0; j < red.m; ++j) steepest = max_of(steepest, std::hypot(red.a[j], red.b[j]));
+    return red.tolerance / steepest;
+}
+
 // Removes vertices within tol of their predecessor and vertices within tol of the line through
 // their neighbours (no corner).
 inline void clean(Ring& r, double tol) noexcept {
@@ -130,8 +146,9 @@ inline void clean(Ring& r, double tol) noexcept {
     }
 }
 
-// The box of the free cables clipped by every basic cable's strip, all widened by `relax`.
-inline void clip_strips(const ouyang_shang::Reduced& red, double relax, Ring& out) noexcept {
+// The box of the free cables clipped by every basic cable's strip, all widened by `relax`;
+// vertices closer than `merge` are one.
+inline void clip_strips(const ouyang_shang::Reduced& red, double relax, double merge, Ring& out) noexcept {
     const int fx = red.free_cables[0], fy = red.free_cables[1];
     const double x0 = red.lo[fx] - relax, x1 = red.hi[fx] + relax;
     const double y0 = red.lo[fy] - relax, y1 = red.hi[fy] + relax;
@@ -144,11 +161,30 @@ inline void clip_strips(const ouyang_shang::Reduced& red, double relax, Ring& ou
     for (int j = 0; j < red.m; ++j) {
         if (j == fx || j == fy) continue;
         clip(*a, red.a[j], red.b[j], red.hi[j] + relax, *b);
-        clean(*b, red.tolerance);
+        clean(*b, merge);
         clip(*b, -red.a[j], -red.b[j], -red.lo[j] + relax, *a);
-        clean(*a, red.tolerance);
+        clean(*a, merge);
         if (a->count == 0) break;
     }
+}
+
+// The largest distance between two vertices, and which.
+inline double diameter(const Ring& r, int& i0, int& i1) noexcept {
+    double longest = 0.0;
+    i0 = i1 = 0;
+    for (int i = 0; i < r.count; ++i)
+        for (int j = i + 1; j < r.count; ++j) {
+            const double d = distance(r.x[i], r.y[i], r.x[j], r.y[j]);
+            if (d > longest) { longest = d; i0 = i; i1 = j; }
+        }
+    return longest;
+}
+
+inline void vertex_mean(const Ring& r, double& x, double& y) noexcept {
+    x = y = 0.0;
+    for (int i = 0; i < r.count; ++i) { x += r.x[i]; y += r.y[i]; }
+    x /= r.count;
+    y /= r.count;
 }
 
 // Twice the signed area, taken about the first vertex.
@@ -163,9 +199,9 @@ inline double twice_area(const Ring& r) noexcept {
 
 // Builds the feasible polygon.
 inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out) noexcept {
-    const double tol = red.tolerance;
+    const double tol = red.tolerance, plane_tol = detail::plane_tolerance(red);
     detail::Ring ring;
-    detail::clip_strips(red, 0.0, ring);
+    detail::clip_strips(red, 0.0, plane_tol, ring);
     double twice = 0.0, side = 0.0;
     if (ring.count >= 3) {
         twice = detail::twice_area(ring);
@@ -178,7 +214,7 @@ inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out) noexce
     }
     out.area = 0.0;
     out.centroid[0] = out.centroid[1] = NAN;
-    if (ring.count >= 3 && 0.5 * twice > tol * side && ring.count <= kMaxPolygonVertices) {
+    if (ring.count >= 3 && 0.5 * twice > plane_tol * side && ring.count <= kMaxPolygonVertices) {
         out.kind = PolygonKind::POLYGON;
         out.count = ring.count;
         double cx = 0.0, cy = 0.0;
@@ -198,27 +234,37 @@ inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out) noexce
         out.centroid[1] = ring.y[0] + cy / (3.0 * twice);
         return;
     }
-    // At most a sliver: decide with the widened strips.
-    detail::clip_strips(red, kRelaxation * tol, ring);
-    if (ring.count == 0) {
+    // At most a sliver: the plane methods' verdict, then the shape from the widened strips.
+    const ouyang_shang::PlanePoint any = ouyang_shang::enumerate_vertices(red, true);
+    if (!succeeded(any.status)) {
         out.kind = PolygonKind::EMPTY;
         out.count = 0;
         return;
     }
-    int i0 = 0, i1 = 0;
-    double longest = 0.0;
-    for (int i = 0; i < ring.count; ++i)
-        for (int j = i + 1; j < ring.count; ++j) {
-            const double d = detail::distance(ring.x[i], ring.y[i], ring.x[j], ring.y[j]);
-            if (d > longest) { longest = d; i0 = i; i1 = j; }
-        }
-    if (longest <= tol) {
+    // Widened clips keep their small vertices apart, so that their shapes scale with the widening.
+    detail::clip_strips(red, kRelaxation * tol, 1e-3 * plane_tol, ring);
+    if (ring.count == 0) {
         out.kind = PolygonKind::POINT;
         out.count = 1;
-        out.x[0] = 0.5 * (ring.x[i0] + ring.x[i1]);
-        out.y[0] = 0.5 * (ring.y[i0] + ring.y[i1]);
-        out.centroid[0] = out.x[0];
-        out.centroid[1] = out.y[0];
+        out.x[0] = out.centroid[0] = any.x;
+        out.y[0] = out.centroid[1] = any.y;
+        return;
+    }
+    detail::Ring wider;
+    detail::clip_strips(red, 2.0 * kRelaxation * tol, 1e-3 * plane_tol, wider);
+    int i0 = 0, i1 = 0;
+    const double longest = detail::diameter(ring, i0, i1);
+    int j0, j1;
+    if (detail::diameter(wider, j0, j1) > kPointGrowth * longest) {
+        double cx, cy, wx, wy;
+        detail::vertex_mean(ring, cx, cy);
+        detail::vertex_mean(wider, wx, wy);
+        const double vx = 2.0 * cx - wx, vy = 2.0 * cy - wy;
+        const bool extrapolated = red.contains(vx, vy);
+        out.kind = PolygonKind::POINT;
+        out.count = 1;
+        out.x[0] = out.centroid[0] = extrapolated ? vx : cx;
+        out.y[0] = out.centroid[1] = extrapolated ? vy : cy;
         return;
     }
     // The segment from its lower-left end (smaller x, then smaller y).
@@ -253,6 +299,7 @@ inline ouyang_shang::PlanePoint min_norm_point(const ouyang_shang::Reduced& red,
         fx += d * e * red.a[j];
         fy += d * e * red.b[j];
     }
+    const double plane_tol = detail::plane_tolerance(red);
     const auto q = [&](double x, double y) { return 0.5 * (hxx * x * x + 2.0 * hxy * x * y + hyy * y * y) + fx * x + fy * y; };
     if (poly.kind == PolygonKind::POLYGON) {
         const double det = hxx * hyy - hxy * hxy;
@@ -261,7 +308,7 @@ inline ouyang_shang::PlanePoint min_norm_point(const ouyang_shang::Reduced& red,
         for (int i = 0; i < poly.count && inside; ++i) {
             const int j = i + 1 == poly.count ? 0 : i + 1;
             const double ex = poly.x[j] - poly.x[i], ey = poly.y[j] - poly.y[i];
-            inside = ex * (uy - poly.y[i]) - ey * (ux - poly.x[i]) >= -red.tolerance * std::hypot(ex, ey);
+            inside = ex * (uy - poly.y[i]) - ey * (ux - poly.x[i]) >= -plane_tol * std::hypot(ex, ey);
         }
         if (inside) return {Status::OPTIMAL, ux, uy};
     }

@@ -15,8 +15,9 @@
 //     primal direction  z_j = (σ[j = p] − a_j·r) / d_j (j ∈ F),  z_j = 0 (j ∈ W)
 //     dual direction    r_j = −σ_j a_j·r (j ∈ W)
 // The full step t₂ = violation_p / (σ z_p) makes p active; the partial step t₁ = min u_j / r_j over
-// r_j > 0 is where a multiplier of W reaches zero first, and that cable is freed. When z = 0 (a_p
-// depends on the other free columns) and no r_j > 0 the bound cannot be met: INFEASIBLE. Every full
+// r_j > 0 is where a multiplier of W reaches zero first, and that cable is freed. When z = 0 (the
+// other free columns alone have rank < n, so p's bound depends on the active ones; decided by
+// whether M of the larger active set factors) and no r_j > 0, the bound cannot be met: INFEASIBLE. Every full
 // step raises the dual objective strictly, so no active set repeats and the method ends in finitely
 // many steps at the exact optimum (up to rounding). After each full step T, μ and u are recomputed
 // from W, so rounding does not accumulate.
@@ -35,7 +36,7 @@ namespace taut {
 namespace qp {
 
 constexpr double kRankTolerance = 1e-14;       // Cholesky pivot of M relative to its largest diagonal
-constexpr double kDependentTolerance = 1e-12;  // σ z_p d_p below this: a_p depends on the free columns
+constexpr double kDependentTolerance = 1e-12;  // σ z_p d_p below this: p's bound depends on the active ones
 
 enum Bound : signed char { FREE = 0, AT_LOWER = 1, AT_UPPER = -1 };
 
@@ -213,10 +214,19 @@ inline Outcome min_norm(const MinNorm& q, double tolerance, double* T, ActiveSet
             int k = -1;
             for (int j = 0; j < m; ++j)
                 if (bound[j] != FREE && dual[j] > 0.0 && u[j] / dual[j] < t1) { t1 = u[j] / dual[j]; k = j; }
-            // Full step: p reaches its bound.
+            // Full step: p reaches its bound, unless its bound depends on the active ones (z = 0):
+            // decided as rank is everywhere, by whether M of the new active set factors, since
+            // z itself carries rounding of the order of cond(M)·ε.
             const double rise = side * z[p];
             const double gap = side == AT_LOWER ? q.lo[p] - T[p] : T[p] - q.hi[p];
-            const double t2 = rise * q.d[p] > kDependentTolerance ? gap / rise : INFINITY;
+            bool independent = rise * q.d[p] > kDependentTolerance;
+            if (independent) {
+                double L_next[kMaxDof][kMaxDof];
+                bound[p] = side;
+                independent = detail::factor_free(q, bound, L_next);
+                bound[p] = FREE;
+            }
+            const double t2 = independent ? gap / rise : INFINITY;
             const double t = min_of(t1, t2);
             if (!(t < INFINITY)) {
                 out.status = Status::INFEASIBLE;

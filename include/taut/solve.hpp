@@ -102,10 +102,19 @@ inline void solve_smooth(const Problem& p, Method method, Result& out) noexcept 
         }
         FeasiblePolygon poly;
         polygon::build(red, poly);
-        return finish(p, red,
-                      method == Method::CENTROID ? polygon::centroid_point(poly)
-                                                 : polygon::min_norm_point(red, poly, d2, ref),
-                      out);
+        if (method == Method::CENTROID) return finish(p, red, polygon::centroid_point(poly), out);
+        // A point or a segment is known only to within the polygon's widening (polygon.hpp), which
+        // can move a steep cable by more than the tolerance: the QP is exact there. The polygon's
+        // own point remains the answer if the QP cannot give one, so the verdict stays the plane's.
+        if (poly.kind == PolygonKind::POINT || poly.kind == PolygonKind::SEGMENT) {
+            const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
+            out.tensions.resize(m);
+            if (qp::min_norm(q, red.tolerance, out.tensions.data()).status == Status::OPTIMAL) {
+                finish_tensions(p, red.tolerance, Status::OPTIMAL, out);
+                if (succeeded(out.status)) return;
+            }
+        }
+        return finish(p, red, polygon::min_norm_point(red, poly, d2, ref), out);
     }
     if (method == Method::CENTROID) return fail(Status::INVALID_INPUT, m, out);
     const double tolerance = tension_tolerance(p);
@@ -121,7 +130,7 @@ inline void solve_smooth(const Problem& p, Method method, Result& out) noexcept 
         return finish_tensions(p, tolerance, s, out);
     }
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
-    const qp::Outcome r = qp::min_norm(q, 0.1 * tolerance, out.tensions.data());
+    const qp::Outcome r = qp::min_norm(q, tolerance, out.tensions.data());
     if (!succeeded(r.status)) return fail(r.status, m, out);
     finish_tensions(p, tolerance, r.status, out);
 }

@@ -72,7 +72,7 @@ inline void solve_sample(const Problem& p, Method method, qp::ActiveSet& warm, R
     const double tolerance = tension_tolerance(p);
     r.tensions.resize(m);
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
-    const qp::Outcome o = qp::min_norm(q, 0.1 * tolerance, r.tensions.data(), &warm);
+    const qp::Outcome o = qp::min_norm(q, tolerance, r.tensions.data(), &warm);
     if (!succeeded(o.status)) {
         warm.m = 0;
         return fail(o.status, m, r);

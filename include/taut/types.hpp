@@ -93,7 +93,7 @@ enum class Method : int {
     INTERVAL = 4,         // r = 1: the feasible set is an interval of the null-space line (Fang et al. 2004)
     CLOSED_FORM = 5,      // Pott's closed form T = T_m + A⁺(w − A·T_m); not optimising
     IMPROVED_CLOSED_FORM = 6,  // Pott 2013: clamp the worst cable and repeat; not optimising
-    MIN_NORM = 7,         // min ½‖D(T − T_ref)‖²: on the feasible polygon for r = 2, an active-set QP for any r
+    MIN_NORM = 7,         // min ½‖D(T − T_ref)‖²: on the feasible polygon for r = 2, a dual active-set QP otherwise
     CENTROID = 8,         // r = 2: area centroid of the feasible polygon (a feasible point, not an optimum)
     MAX_MARGIN = 9,       // max the smallest distance to a limit, exact LP; any r
 };

@@ -819,3 +819,81 @@ def generate(name: str, seed: int, scale: float = 1.0) -> list[Problem]:
     for p in problems:
         p.family = name
     return problems
+
+
+# --------------------------------------------------------------------------------------------------
+# Other redundancies and other objectives: the smooth methods (min-norm, max-margin, centroid).
+
+
+def any_redundancy_problem(rng, n: int, m: int) -> Problem:
+    """A dense n × m problem (any r = m − n ≥ 0) with the limits and wrenches of the families above
+    (feasible through a T0, on a limit, or out of reach)."""
+    A, _ = random_dense(rng, n)
+    A = np.hstack([A, rng.normal(size=(n, max(0, m - n - 2)))])[:, :m]
+    t_min, t_max, lname = random_limits(rng, m)
+    w, T0, expect, wname = _wrench(rng, A, t_min, t_max)
+    return Problem(A, w, t_min, t_max, np.ones(m), label=f"dense{n}x{m}/{wname}/{lname}", expect=expect, T0=T0)
+
+
+def min_norm_reference(A, w, t_min, t_max, weights=None, t_ref=None):
+    """min ½ Σ (d_j (T_j − ref_j))² s.t. A·T = w, t_min ≤ T ≤ t_max by quadprog (Goldfarb–Idnani,
+    an implementation independent of taut's); None when quadprog finds no solution."""
+    import quadprog
+
+    n, m = A.shape
+    d2 = np.ones(m) if weights is None else np.asarray(weights, dtype=float) ** 2
+    ref = np.zeros(m) if t_ref is None else np.asarray(t_ref, dtype=float)
+    C = np.hstack([A.T, np.eye(m), -np.eye(m)])
+    b = np.concatenate([w, np.broadcast_to(t_min, (m,)), -np.broadcast_to(t_max, (m,))])
+    try:
+        return quadprog.solve_qp(np.diag(d2), d2 * ref, C, b, n)[0]
+    except ValueError:  # "constraints are inconsistent, no solution"
+        return None
+
+
+def max_margin_reference(A, w, t_min, t_max) -> float:
+    """s* = max s s.t. A·T = w, t_min + s ≤ T ≤ t_max − s, by HiGHS on the variables (T, s)."""
+    n, m = A.shape
+    c = np.zeros(m + 1)
+    c[-1] = -1.0
+    ones = np.ones((m, 1))
+    A_ub = np.vstack([np.hstack([-np.eye(m), ones]), np.hstack([np.eye(m), ones])])
+    b_ub = np.concatenate([-np.broadcast_to(t_min, (m,)), np.broadcast_to(t_max, (m,))])
+    res = linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=np.hstack([A, np.zeros((n, 1))]), b_eq=w,
+                  bounds=[(None, None)] * (m + 1), method="highs", options=HIGHS_OPTIONS)
+    if res.status != 0:
+        raise AssertionError(f"max-margin reference: HiGHS status {res.status}: {res.message}")
+    return -float(res.fun)
+
+
+def shoelace(vertices: np.ndarray) -> tuple[float, np.ndarray]:
+    """Signed area and area centroid of a polygon (k ≥ 3 vertices in order)."""
+    x, y = vertices[:, 0], vertices[:, 1]
+    xs, ys = np.roll(x, -1), np.roll(y, -1)
+    cross = x * ys - xs * y
+    area = cross.sum() / 2.0
+    return area, np.array([((x + xs) * cross).sum(), ((y + ys) * cross).sum()]) / (6.0 * area)
+
+
+def min_norm_kkt_residual(A, T, t_min, t_max, weights=None, t_ref=None, rel_tol: float = 1e-9) -> float:
+    """How far T is from optimal for min ½ Σ (d_j (T_j − ref_j))² (T assumed feasible): the least
+    ‖d²(T − ref) − Aᵀμ − u‖∞ over μ free and bound multipliers u_j ≥ 0 at a lower limit, ≤ 0 at an
+    upper one (either sign when both), 0 strictly inside (scipy's bounded least squares), relative
+    to ‖d²(T − ref)‖∞. Zero exactly at the optimum (KKT); independent of any QP solver."""
+    from scipy.optimize import lsq_linear
+
+    n, m = A.shape
+    d2 = np.ones(m) if weights is None else np.asarray(weights, dtype=float) ** 2
+    ref = np.zeros(m) if t_ref is None else np.asarray(t_ref, dtype=float)
+    lo, hi = np.broadcast_to(t_min, (m,)), np.broadcast_to(t_max, (m,))
+    gradient = d2 * (T - ref)
+    near = rel_tol * (1.0 + max(np.max(np.abs(lo)), np.max(np.abs(hi))))
+    at_lo, at_hi = T <= lo + near, T >= hi - near
+    active = np.flatnonzero(at_lo | at_hi)
+    M = np.hstack([A.T, np.eye(m)[:, active]])
+    lower = np.concatenate([np.full(n, -np.inf), np.where(at_lo[active], 0.0, -np.inf)])
+    upper = np.concatenate([np.full(n, np.inf), np.where(at_hi[active], 0.0, np.inf)])
+    both = at_lo[active] & at_hi[active]
+    lower[n:][both], upper[n:][both] = -np.inf, np.inf
+    fit = lsq_linear(M, gradient, bounds=(lower, upper), method="bvls", tol=1e-14)
+    return float(np.max(np.abs(M @ fit.x - gradient)) / (1.0 + np.max(np.abs(gradient))))

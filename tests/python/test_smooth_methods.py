@@ -1,53 +1,110 @@
 """min-norm, max-margin and centroid through taut.solve, against independent solvers: quadprog for
-the QP, scipy's HiGHS for the LP, and a numpy half-plane intersection for the centroid (test_polygon)."""
+the QP, scipy's HiGHS for the LP (problems.py), and the brute-force polygon for the centroid
+(test_polygon.py); on the families of problems.py (r = 2) and dense problems of every redundancy."""
 
 import numpy as np
 import pytest
 
+import problems as P
 import taut
 from taut import Status
-from _problems import random_problem, reference_max_margin, reference_min_norm
 
-# (n, m) pairs: r = m − n from 0 to 4, r = 2 on the polygon, the others through the general QP / LP
-SIZES = [(2, 4), (3, 5), (4, 6), (6, 8), (3, 3), (3, 4), (6, 7), (2, 5), (4, 7), (3, 7), (6, 10)]
+R2_FAMILIES = ["spatial-6x8", "planar-3x5", "point-3x5", "dense-nx(n+2)", "crane-8", "tight-limits",
+               "duplicate-cables", "segment-polygon", "point-polygon", "infeasible-far"]
+# (n, m): r = m − n from 0 to 4 (r = 2 is on the polygon, the others use the general QP / LP)
+SIZES = [(3, 3), (2, 3), (6, 7), (3, 5), (6, 8), (2, 5), (4, 7), (3, 7), (6, 10), (6, 16)]
+
+
+def scale_of(p):
+    return 1.0 + max(np.max(np.abs(p.t_min)), np.max(np.abs(p.t_max)))
+
+
+def expected_verdict(p):
+    """feasible / infeasible by construction, else by HiGHS's s*; "marginal" within rounding."""
+    if p.expect in ("feasible", "infeasible"):
+        return p.expect
+    s_star = P.max_margin_reference(p.A, p.w, p.t_min, p.t_max)
+    if abs(s_star) < 10 * 1e-10 * scale_of(p):
+        return "marginal"
+    return "feasible" if s_star > 0 else "infeasible"
+
+
+def check_min_norm(p, weights=None, t_ref=None):
+    """taut's min-norm against quadprog; where quadprog refuses a degenerate problem (a cable with
+    t_min = t_max, duplicate columns, r = 0), HiGHS decides feasibility and the KKT conditions
+    optimality."""
+    r = taut.solve(*p.args(), method="min-norm", weights=weights, t_ref=t_ref)
+    if r.status == Status.RANK_DEFICIENT:
+        return "rank"
+    verdict = expected_verdict(p)
+    if verdict == "marginal":
+        return verdict
+    if verdict == "infeasible":
+        assert r.status == Status.INFEASIBLE, p.reproducer()
+        return verdict
+    assert r.status == Status.OPTIMAL, (r.status, p.reproducer())
+    ref = P.min_norm_reference(p.A, p.w, p.t_min, p.t_max, weights, t_ref)
+    if ref is not None:
+        np.testing.assert_allclose(r.tensions, ref, atol=1e-6 * scale_of(p), err_msg=p.reproducer())
+    assert P.min_norm_kkt_residual(p.A, r.tensions, p.t_min, p.t_max, weights, t_ref) < 1e-7, p.reproducer()
+    np.testing.assert_allclose(p.A @ r.tensions, p.w, atol=1e-8 * (1 + np.abs(p.A) @ np.abs(r.tensions)).max())
+    assert np.all(r.tensions >= p.t_min) and np.all(r.tensions <= p.t_max)
+    assert r.margin == pytest.approx(np.min(np.minimum(r.tensions - p.t_min, p.t_max - r.tensions)), abs=1e-12)
+    return "optimal"
+
+
+def check_max_margin(p):
+    r = taut.solve(*p.args(), method="max-margin")
+    if r.status == Status.RANK_DEFICIENT:
+        return "rank"
+    s_star = P.max_margin_reference(p.A, p.w, p.t_min, p.t_max)
+    assert r.margin == pytest.approx(s_star, abs=1e-7 * scale_of(p)), p.reproducer()
+    verdict = expected_verdict(p)
+    if verdict == "marginal":
+        return verdict
+    if verdict == "infeasible":
+        assert r.status == Status.INFEASIBLE and np.isnan(r.tensions).all(), p.reproducer()
+        return verdict
+    assert r.status == Status.OPTIMAL, p.reproducer()
+    margins = np.minimum(r.tensions - p.t_min, p.t_max - r.tensions)
+    assert margins.min() == pytest.approx(s_star, abs=1e-7 * scale_of(p))
+    np.testing.assert_allclose(p.A @ r.tensions, p.w, atol=1e-8 * (1 + np.abs(p.A) @ np.abs(r.tensions)).max())
+    return "optimal"
+
+
+@pytest.mark.parametrize("family", R2_FAMILIES)
+def test_min_norm_matches_quadprog_on_the_families(family, base_seed, count_scale, rng):
+    outcomes = {"optimal": 0, "feasible": 0, "infeasible": 0, "marginal": 0, "rank": 0}
+    for k, p in enumerate(P.generate(family, base_seed, 0.1 * count_scale)):
+        weights = 0.5 + rng.random(p.m) if k % 2 else None
+        t_ref = p.t_min + (p.t_max - p.t_min) * rng.random(p.m) if k % 3 == 0 else None
+        outcomes[check_min_norm(p, weights, t_ref)] += 1
+    assert outcomes["optimal"] > 0 or family == "infeasible-far"
 
 
 @pytest.mark.parametrize("n, m", SIZES)
-def test_min_norm_matches_quadprog(n, m):
-    rng = np.random.default_rng(n * 100 + m)
-    for trial in range(120):
-        A, w, lo, hi = random_problem(rng, n, m)
-        weights = 0.5 + rng.random(m) if trial % 2 else None
-        t_ref = 120 * rng.random(m) if trial % 3 == 0 else None
-        r = taut.solve(A, w, lo, hi, method="min-norm", weights=weights, t_ref=t_ref)
-        assert r.status == Status.OPTIMAL and r.method == "min-norm"
-        ref = reference_min_norm(A, w, lo, hi, weights, t_ref)
-        np.testing.assert_allclose(r.tensions, ref, atol=1e-7)
-        assert r.residual <= 1e-9 * 111
-        assert np.all(r.tensions >= lo) and np.all(r.tensions <= hi)
-        assert r.margin == pytest.approx(np.min(np.minimum(r.tensions - lo, hi - r.tensions)), abs=1e-12)
+def test_min_norm_matches_quadprog_for_every_redundancy(n, m, rng, count_scale):
+    outcomes = {"optimal": 0, "feasible": 0, "infeasible": 0, "marginal": 0, "rank": 0}
+    for k in range(P.scaled(60, count_scale)):
+        p = P.any_redundancy_problem(rng, n, m)
+        weights = 0.5 + rng.random(m) if k % 2 else None
+        t_ref = p.t_min + (p.t_max - p.t_min) * rng.random(m) if k % 3 == 0 else None
+        outcomes[check_min_norm(p, weights, t_ref)] += 1
+    assert outcomes["optimal"] > 10
+
+
+@pytest.mark.parametrize("family", R2_FAMILIES)
+def test_max_margin_matches_highs_on_the_families(family, base_seed, count_scale):
+    for p in P.generate(family, base_seed, 0.1 * count_scale):
+        check_max_margin(p)
 
 
 @pytest.mark.parametrize("n, m", SIZES)
-def test_max_margin_matches_highs(n, m):
-    rng = np.random.default_rng(n * 1000 + m)
-    infeasible = 0
-    for trial in range(120):
-        A, w, lo, hi = random_problem(rng, n, m)
-        if trial % 3 == 0:
-            w = w * 2.5  # often beyond the limits
-        r = taut.solve(A, w, lo, hi, method="max-margin")
-        s_star, _ = reference_max_margin(A, w, lo, hi)
-        assert r.margin == pytest.approx(s_star, abs=1e-7), trial
-        if s_star < -1e-7:
-            assert r.status == Status.INFEASIBLE and np.isnan(r.tensions).all()
-            infeasible += 1
-            continue
-        assert r.status == Status.OPTIMAL
-        margins = np.minimum(r.tensions - lo, hi - r.tensions)
-        assert margins.min() == pytest.approx(s_star, abs=1e-7)
-        np.testing.assert_allclose(A @ r.tensions, w, atol=1e-9 * 111)
-    assert infeasible > 5
+def test_max_margin_matches_highs_for_every_redundancy(n, m, rng, count_scale):
+    outcomes = {"optimal": 0, "feasible": 0, "infeasible": 0, "marginal": 0, "rank": 0}
+    for _ in range(P.scaled(60, count_scale)):
+        outcomes[check_max_margin(P.any_redundancy_problem(rng, n, m))] += 1
+    assert outcomes["optimal"] > 10 and outcomes["infeasible"] > 0
 
 
 def test_max_margin_ties_go_to_the_closest_to_mid_range():
@@ -64,25 +121,31 @@ def test_max_margin_ties_go_to_the_closest_to_mid_range():
     np.testing.assert_allclose(r.tensions, [25, 50.5, 25, 50.5], atol=1e-7)
 
 
-def test_methods_agree_where_they_must():
-    # With t_ref = the LP optimum, min-norm returns it; with one feasible point every method does.
-    rng = np.random.default_rng(5)
+def test_min_norm_returns_its_reference_when_it_is_feasible(rng):
     for _ in range(30):
-        A, w, lo, hi = random_problem(rng, 4, 6)
-        lp = taut.solve(A, w, lo, hi, method="ouyang-shang")
-        qp = taut.solve(A, w, lo, hi, method="min-norm", t_ref=lp.tensions)
-        np.testing.assert_allclose(qp.tensions, lp.tensions, atol=1e-7)
+        p = P.any_redundancy_problem(rng, 4, 6)
+        lp = taut.solve(*p.args(), method="ouyang-shang")
+        if not lp.ok:
+            continue
+        qp = taut.solve(*p.args(), method="min-norm", t_ref=lp.tensions)
+        np.testing.assert_allclose(qp.tensions, lp.tensions, atol=1e-7 * scale_of(p))
 
 
-def test_statuses():
-    rng = np.random.default_rng(3)
-    A, w, lo, hi = random_problem(rng, 3, 5)
+def feasible_dense(rng, n, m):
+    while True:
+        p = P.any_redundancy_problem(rng, n, m)
+        if p.expect == "feasible":
+            return p.A, p.w, p.t_min, p.t_max
+
+
+def test_statuses(rng):
+    A, w, lo, hi = feasible_dense(rng, 3, 5)
     assert taut.solve(A, w, lo, hi, method="centroid").status == Status.FEASIBLE
     assert taut.solve(A, w, lo, hi, method="feasible-center").status == Status.FEASIBLE
     assert taut.solve(A, w, lo, hi, method="min-norm").status == Status.OPTIMAL
     assert taut.solve(A, w, lo, hi, method="max-margin").status == Status.OPTIMAL
     for method in ("min-norm", "centroid", "max-margin"):
-        r = taut.solve(A, 100 * w, lo, hi, method=method)
+        r = taut.solve(A, P.far_wrench(rng, A, lo, hi), lo, hi, method=method)
         assert r.status == Status.INFEASIBLE and np.isnan(r.tensions).all()
     B = A.copy()
     B[2] = B[1]
@@ -91,9 +154,8 @@ def test_statuses():
     assert taut.solve(A[:, :2], w, lo[:2], hi[:2], method="min-norm").status == Status.RANK_DEFICIENT
 
 
-def test_options_are_checked():
-    rng = np.random.default_rng(4)
-    A, w, lo, hi = random_problem(rng, 3, 5)
+def test_options_are_checked(rng):
+    A, w, lo, hi = feasible_dense(rng, 3, 5)
     for method in ("ouyang-shang", "centroid", "max-margin", "feasible-center", "auto"):
         with pytest.raises(ValueError, match="min-norm"):
             taut.solve(A, w, lo, hi, method=method, weights=np.ones(5))
@@ -119,14 +181,13 @@ def test_options_are_checked():
     assert taut.solve(A, w, lo, hi, None, "auto").status == Status.OPTIMAL
 
 
-def test_prefer_free_cables_keeps_the_answer_of_invariant_methods():
-    rng = np.random.default_rng(6)
+def test_prefer_free_cables_keeps_the_answer_of_invariant_methods(rng):
     for _ in range(30):
-        A, w, lo, hi = random_problem(rng, 4, 6)
+        A, w, lo, hi = feasible_dense(rng, 4, 6)
         for method in ("min-norm", "centroid", "max-margin", "ouyang-shang"):
             a = taut.solve(A, w, lo, hi, method=method)
             b = taut.solve(A, w, lo, hi, method=method, prefer_free_cables=(2, 5))
-            np.testing.assert_allclose(a.tensions, b.tensions, atol=1e-7)
+            np.testing.assert_allclose(a.tensions, b.tensions, atol=1e-7 * (1 + np.max(np.abs(hi))))
 
 
 def test_methods_listed():

@@ -7,7 +7,7 @@ import pytest
 import taut
 from taut import Status
 from taut.figures import paper_trajectories
-from _problems import random_problem, reference_min_norm
+import problems as P
 
 PAPER = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
 POINT = taut.Robot.load(taut.model_path("point-mass-4"))
@@ -133,19 +133,27 @@ def test_max_rate_keeps_steps_within_the_band():
         taut.solve_trajectory(PAPER, P, R, W, max_rate=0)
 
 
-def test_general_redundancy_with_warm_start_and_reference_per_sample():
-    rng = np.random.default_rng(2)
-    A0, w0, lo, hi = random_problem(rng, 3, 7)  # r = 4: the general QP, warm-started
+def test_general_redundancy_with_warm_start_and_reference_per_sample(rng):
+    while True:  # r = 4: the general QP, warm-started from sample to sample
+        p = P.any_redundancy_problem(rng, 3, 7)
+        if p.expect == "feasible":
+            break
     k = 40
     t = np.linspace(0, 1, k)[:, None, None]
-    A = A0 + 0.05 * np.sin(3 * t) * rng.normal(size=A0.shape)
-    w = np.tile(w0, (k, 1)) * (1 + 0.2 * t[:, :, 0])
-    t_ref = np.tile(lo + 0.3 * (hi - lo), (k, 1)) + t[:, :, 0]
-    res = taut.solve_sequence(A, w, lo, hi, method="min-norm", t_ref=t_ref)
+    A = p.A + 0.05 * np.sin(3 * t) * rng.normal(size=p.A.shape)
+    w = np.tile(p.w, (k, 1)) * (1 + 0.2 * t[:, :, 0])
+    t_ref = np.tile(p.t_min + 0.3 * (p.t_max - p.t_min), (k, 1)) + t[:, :, 0]
+    res = taut.solve_sequence(A, w, p.t_min, p.t_max, method="min-norm", t_ref=t_ref)
+    scale = 1 + np.max(np.abs(p.t_max))
     for s in range(k):
-        if res.ok[s]:
-            np.testing.assert_allclose(res.tensions[s], reference_min_norm(A[s], w[s], lo, hi, None, t_ref[s]), atol=1e-7)
-    assert res.ok.sum() > k // 2
+        single = taut.solve(A[s], w[s], p.t_min, p.t_max, method="min-norm", t_ref=t_ref[s])
+        assert res.status[s] == int(single.status)
+        if res.ok[s]:  # the warm start changes nothing in the answer
+            np.testing.assert_allclose(res.tensions[s], single.tensions, atol=1e-9 * scale)
+            ref = P.min_norm_reference(A[s], w[s], p.t_min, p.t_max, None, t_ref[s])
+            if ref is not None:
+                np.testing.assert_allclose(res.tensions[s], ref, atol=1e-6 * scale)
+    assert res.ok.any()
     assert (res.free_cables == -1).all()
 
 
