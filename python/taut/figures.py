@@ -84,12 +84,12 @@ def _draw_tensions(plt, x, tensions, xlabel, title, note, verdict, path, t_min):
     m = tensions.shape[1]
     fig, ax = plt.subplots(figsize=(7.5, 4.6), dpi=110)
     colors = plt.get_cmap("tab10").colors
-    styles = ["-", "--"]
-    for j in range(m):
+    for j in range(m):  # the second half dashed: cables whose tensions coincide stay visible
         label = f"$t_{{{j + 1}}}$"
         if np.all(np.abs(tensions[:, j] - t_min) <= 1e-9 * (1.0 + abs(t_min))):
             label += f" = {t_min:g} N"  # on the lower limit throughout: the lines overlap there
-        ax.plot(x, tensions[:, j], styles[(j // 10) % 2], color=colors[j % 10], lw=1.6, label=label)
+        style = "-" if j < (m + 1) // 2 else (0, (5, 2.5))
+        ax.plot(x, tensions[:, j], linestyle=style, color=colors[j % 10], lw=1.7, label=label)
     ax.axhline(t_min, color="0.5", lw=0.8, ls=":")
     ax.set_xlabel(xlabel)
     ax.set_ylabel("cable tension [N]")
