@@ -11,13 +11,13 @@
 // λ = (c_f0, c_f1) + Σ_basic c_j (a_j, b_j), h = Σ_basic c_j g_j.
 //
 // Choice of free cables. The paper takes the last two cables and assumes the first n columns
-// invertible. taut runs LU elimination on [A | w] with complete pivoting: each step takes the
-// largest remaining entry as pivot, so the n pivot columns form a well-conditioned A₁ and the two
-// columns never chosen are the free cables (ties go to the first entry found, scanning rows, then
-// columns, in the current order). A pivot below kRankTolerance · max|A| means rank(A) < n.
+// invertible. taut runs LU elimination on [A | w] with complete pivoting (tableau.hpp, shared with
+// the other methods): each step takes the largest remaining entry as pivot, so the n pivot columns
+// form a well-conditioned A₁ and the two columns never chosen are the free cables. A pivot below
+// kRankTolerance · max|A| means rank(A) < n.
 // Along a trajectory a caller may prefer two free cables (e.g. the previous sample's) so that the
 // plane coordinates do not change without reason: reduce(p, red, preferred) keeps them while the
-// smallest pivot of their A₁ (complete pivoting over the other n columns) is at least
+// smallest pivot of their A₁ (the other n columns, partial pivoting) is at least
 // kPreferredPivotRatio times the smallest pivot of the default choice, i.e. while their A₁ is not
 // much worse conditioned than the best; otherwise it answers the default. reduce(p, red) is the
 // default alone.
@@ -38,6 +38,11 @@
 // certificate). When it does not — the polygon is empty, λ is parallel to an edge (a tie), lines
 // are (nearly) parallel, or the polygon is a segment or a point — every vertex (pairwise
 // intersection of the 2m lines) is enumerated and checked, which is exact and decides emptiness.
+//
+// Feasible means: some point violates no strip by more than the tolerance (kFeasibilityTolerance
+// times the tension scale), i.e. the polygon with its strips widened by the tolerance is non-empty.
+// Every method on the plane decides it the same way (decide()), so that they agree on feasibility
+// even for a polygon that is empty, or a point, within rounding.
 // Ties are broken towards the centre of the optimal set: the midpoint of an optimal edge, and the
 // Theorem 1 point when λ = 0 (every feasible point is optimal).
 //
@@ -45,16 +50,14 @@
 // is non-empty (it may lie on the boundary).
 #pragma once
 
+#include "taut/tableau.hpp"
 #include "taut/types.hpp"
 
 #include <cmath>
-#include <utility>
 
 namespace taut {
 namespace ouyang_shang {
 
-constexpr double kRankTolerance = 1e-11;      // relative pivot size below which rank(A) < n
-constexpr double kFeasibilityTolerance = 1e-10;  // relative to the tension scale
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
 constexpr double kPreferredPivotRatio = 0.125;  // see "Choice of free cables"
@@ -90,92 +93,27 @@ struct Reduced {
 
 namespace detail {
 
-// The reduction with the pivot search kept off the columns of cables keep0 and keep1 (when ≥ 0),
-// which then are the free cables; smallest_pivot receives the smallest |pivot|.
-inline Status reduce_keeping(const Problem& p, Reduced& red, int keep0, int keep1, double& smallest_pivot) noexcept {
+// The plane of a tableau whose two nonbasic cables are the free ones.
+inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    // LU with complete pivoting of [A | w], row-major; columns are swapped physically and
-    // cable[c] remembers which cable sits in column c.
-    double M[kMaxDof][kMaxCables + 1];
-    int cable[kMaxCables];
-    double a_max = 0.0;
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < m; ++j) {
-            M[i][j] = p.A(i, j);
-            a_max = max_of(a_max, std::fabs(M[i][j]));
-        }
-        M[i][m] = p.w[i];
-    }
-    for (int j = 0; j < m; ++j) cable[j] = j;
-    if (!(a_max > 0.0)) return Status::RANK_DEFICIENT;
-    int search_end = m;  // the pivot search covers columns [k, search_end)
-    if (keep0 >= 0) {
-        const int keep[2] = {keep0, keep1};
-        for (int t = 0; t < 2; ++t) {  // move the kept cables to columns n and n + 1
-            int c = 0;
-            while (cable[c] != keep[t]) ++c;
-            const int target = n + t;
-            if (c == target) continue;
-            for (int i = 0; i < n; ++i) std::swap(M[i][c], M[i][target]);
-            std::swap(cable[c], cable[target]);
-        }
-        search_end = n;
-    }
-    smallest_pivot = INFINITY;
-    for (int k = 0; k < n; ++k) {
-        int best_row = k, best_col = k;
-        double best = -1.0;
-        for (int i = k; i < n; ++i)
-            for (int c = k; c < search_end; ++c) {
-                const double v = std::fabs(M[i][c]);
-                if (v > best) { best = v; best_row = i; best_col = c; }
-            }
-        if (!(best > kRankTolerance * a_max)) return Status::RANK_DEFICIENT;
-        smallest_pivot = min_of(smallest_pivot, best);
-        if (best_row != k)
-            for (int c = 0; c <= m; ++c) std::swap(M[k][c], M[best_row][c]);
-        if (best_col != k) {
-            for (int i = 0; i < n; ++i) std::swap(M[i][k], M[i][best_col]);
-            std::swap(cable[k], cable[best_col]);
-        }
-        const double inv_pivot = 1.0 / M[k][k];
-        for (int i = k + 1; i < n; ++i) {
-            const double f = M[i][k] * inv_pivot;
-            if (f == 0.0) continue;
-            for (int c = k + 1; c <= m; ++c) M[i][c] -= f * M[k][c];
-        }
-    }
-    // Back substitution for the free columns n, n + 1 and for w (column m): A₁⁻¹B and A₁⁻¹w.
-    double X[kMaxDof][3];
-    const int rhs[3] = {n, n + 1, m};
-    for (int i = n - 1; i >= 0; --i) {
-        const double inv_pivot = 1.0 / M[i][i];
-        for (int r = 0; r < 3; ++r) {
-            double v = M[i][rhs[r]];
-            for (int c = i + 1; c < n; ++c) v -= M[i][c] * X[c][r];
-            X[i][r] = v * inv_pivot;
-        }
-    }
     // x is the lower-numbered free cable, y the other.
-    const bool swap_xy = cable[n] > cable[n + 1];
-    const int fx = swap_xy ? cable[n + 1] : cable[n], fy = swap_xy ? cable[n] : cable[n + 1];
+    int f = 0;
+    for (int j = 0; j < m && f < 2; ++j)
+        if (!t.is_basic(j)) red.free_cables[f++] = j;
+    const int fx = red.free_cables[0], fy = red.free_cables[1];
     red.m = m;
-    red.free_cables[0] = fx;
-    red.free_cables[1] = fy;
     red.g[fx] = 0.0; red.a[fx] = 1.0; red.b[fx] = 0.0;
     red.g[fy] = 0.0; red.a[fy] = 0.0; red.b[fy] = 1.0;
     for (int i = 0; i < n; ++i) {
-        const int j = cable[i];
-        red.g[j] = X[i][2];
-        red.a[j] = -X[i][swap_xy ? 1 : 0];
-        red.b[j] = -X[i][swap_xy ? 0 : 1];
+        const int j = t.basic_of_row[i];
+        red.g[j] = t.rhs(i);
+        red.a[j] = -t.M[i][fx];
+        red.b[j] = -t.M[i][fy];
     }
-    double scale = 1.0, lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
+    double lx = p.cost[fx], ly = p.cost[fy], h = 0.0;
     for (int j = 0; j < m; ++j) {
         red.lo[j] = p.t_min[j] - red.g[j];
         red.hi[j] = p.t_max[j] - red.g[j];
-        scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-        scale = max_of(scale, std::fabs(red.g[j]));
         if (j != fx && j != fy) {
             lx += p.cost[j] * red.a[j];
             ly += p.cost[j] * red.b[j];
@@ -185,32 +123,41 @@ inline Status reduce_keeping(const Problem& p, Reduced& red, int keep0, int keep
     red.lambda[0] = lx;
     red.lambda[1] = ly;
     red.h = h;
-    red.tolerance = kFeasibilityTolerance * scale;
-    return Status::OPTIMAL;
+    red.tolerance = feasibility_tolerance(p, t);
 }
 
 }  // namespace detail
 
-// Reduction (eqs. 4–7). Returns RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
+// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
+// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
 inline Status reduce(const Problem& p, Reduced& red) noexcept {
-    double smallest_pivot;
-    return detail::reduce_keeping(p, red, -1, -1, smallest_pivot);
+    Tableau t;
+    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
+    detail::reduce_from(p, t, red);
+    return Status::OPTIMAL;
 }
 
 // The same, keeping the cables preferred[0], preferred[1] free while their A₁ is well conditioned
 // (see "Choice of free cables"); preferred = {-1, -1} is the default choice.
 inline Status reduce(const Problem& p, Reduced& red, const int preferred[2]) noexcept {
+    Tableau t;
     double best_pivot;
-    const Status status = detail::reduce_keeping(p, red, -1, -1, best_pivot);
-    if (!succeeded(status) || preferred[0] < 0 || preferred[1] < 0) return status;
-    const bool in_order = preferred[0] < preferred[1];
-    const int f0 = in_order ? preferred[0] : preferred[1], f1 = in_order ? preferred[1] : preferred[0];
-    if (red.free_cables[0] == f0 && red.free_cables[1] == f1) return status;
-    Reduced kept;
-    double kept_pivot;
-    if (succeeded(detail::reduce_keeping(p, kept, f0, f1, kept_pivot)) && kept_pivot >= kPreferredPivotRatio * best_pivot)
-        red = kept;
-    return status;
+    if (!eliminate(p.A, p.w, t, nullptr, &best_pivot)) return Status::RANK_DEFICIENT;
+    const int f0 = preferred[0], f1 = preferred[1];
+    if (f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
+        int columns[kMaxDof];
+        int k = 0;
+        for (int j = 0; j < p.n_cables(); ++j)
+            if (j != f0 && j != f1) columns[k++] = j;
+        Tableau kept;
+        double kept_pivot;
+        if (eliminate(p.A, p.w, kept, columns, &kept_pivot) && kept_pivot >= kPreferredPivotRatio * best_pivot) {
+            detail::reduce_from(p, kept, red);
+            return Status::OPTIMAL;
+        }
+    }
+    detail::reduce_from(p, t, red);
+    return Status::OPTIMAL;
 }
 
 // The result of projecting the polygon on one direction: min d·p and the lines that attain it.
@@ -226,8 +173,9 @@ struct Extreme {
     }
 };
 
-// Fourier–Motzkin projection along d: see the header comment.
-inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
+// Fourier–Motzkin projection along d: see the header comment. With slack > 0, of the polygon whose
+// strips are widened by slack on both sides.
+inline Extreme project(const Reduced& red, double dx, double dy, double slack = 0.0) noexcept {
     Extreme e;
     const int m = red.m;
     for (int i = 0; i < m; ++i) {
@@ -240,8 +188,8 @@ inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
             const double inv_D = 1.0 / D;
             const double alpha = (dy * aj - dx * bj) * inv_D;
             const double beta = (dx * bi - dy * ai) * inv_D;
-            const double si = alpha >= 0.0 ? red.hi[i] : red.lo[i];
-            const double sj = beta >= 0.0 ? red.hi[j] : red.lo[j];
+            const double si = alpha >= 0.0 ? red.hi[i] + slack : red.lo[i] - slack;
+            const double sj = beta >= 0.0 ? red.hi[j] + slack : red.lo[j] - slack;
             const double bound = -(alpha * si + beta * sj);
             if (bound > e.value) {
                 e.value = bound;
@@ -281,11 +229,17 @@ struct PlanePoint {
 // Exact fallback: every vertex of the polygon is the intersection of two lines of different strips.
 // Enumerates them all (O(m³)) and returns the optimum of λ·p (centre of the optimal set on ties),
 // or, with theorem1 set, the centre of the bounding box; INFEASIBLE when there is no vertex.
-inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept {
+// With slack > 0 the strips are widened by slack (and points within slack of a strip accepted).
+inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double slack = 0.0) noexcept {
     const int m = red.m;
     const double l0 = red.lambda[0], l1 = red.lambda[1];
     constexpr int kMaxVertices = 2 * kMaxCables * (kMaxCables - 1);  // 4 per pair of strips
     double vx[kMaxVertices], vy[kMaxVertices], vobj[kMaxVertices];
+    // A vertex of the widened strips violates the true ones by slack: accept that, and rounding.
+    const double accept = slack > 0.0 ? slack * (1.0 + 1e-4) : red.tolerance;
+    auto inside = [&](double x, double y) {
+        return std::isfinite(x) && std::isfinite(y) && red.violation(x, y) <= accept;
+    };
     int count = 0;
     double best = INFINITY;
     for (int i = 0; i < m; ++i) {
@@ -296,11 +250,11 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
             const double D = ai * bj - bi * aj;
             if (!(std::fabs(D) > kParallelTolerance * ni * (std::fabs(aj) + std::fabs(bj)))) continue;
             for (int side = 0; side < 4; ++side) {
-                const double si = (side & 1) ? red.hi[i] : red.lo[i];
-                const double sj = (side & 2) ? red.hi[j] : red.lo[j];
+                const double si = (side & 1) ? red.hi[i] + slack : red.lo[i] - slack;
+                const double sj = (side & 2) ? red.hi[j] + slack : red.lo[j] - slack;
                 const double x = (si * bj - bi * sj) / D;
                 const double y = (ai * sj - si * aj) / D;
-                if (!red.contains(x, y)) continue;
+                if (!inside(x, y)) continue;
                 vx[count] = x; vy[count] = y; vobj[count] = l0 * x + l1 * y;
                 best = min_of(best, vobj[count]);
                 ++count;
@@ -332,26 +286,29 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1) noexcept
         out.x = 0.5 * (vx[lo_k] + vx[hi_k]);
         out.y = 0.5 * (vy[lo_k] + vy[hi_k]);
     }
-    out.status = red.contains(out.x, out.y) ? Status::OPTIMAL : Status::NUMERICAL_ERROR;
+    out.status = inside(out.x, out.y) ? Status::OPTIMAL : Status::NUMERICAL_ERROR;
     return out;
+}
+
+// The slow path every method on the plane shares, so that all of them decide feasibility alike:
+// a problem is feasible when some point violates no strip by more than red.tolerance, i.e. when
+// the polygon with its strips widened by the tolerance is non-empty.
+inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
+    const double slack = red.tolerance;
+    // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
+    const double y_min = project(red, 0.0, 1.0, slack).value, y_max = -project(red, 0.0, -1.0, slack).value;
+    if (y_min > y_max + 1e-3 * slack) return {Status::INFEASIBLE, NAN, NAN};
+    const PlanePoint exact = enumerate_vertices(red, theorem1);
+    if (exact.status != Status::INFEASIBLE) return exact;
+    // Empty, or non-empty only within the tolerance: a point of the widened polygon, if any.
+    return enumerate_vertices(red, theorem1, slack);
 }
 
 // λ below this (relative to the cost's size) is zero: every feasible point is optimal.
 inline bool objective_is_flat(const Reduced& red, const Problem& p) noexcept {
     double c_size = 0.0;
     for (int j = 0; j < red.m; ++j) c_size += std::fabs(p.cost[j]) * (1.0 + std::fabs(red.a[j]) + std::fabs(red.b[j]));
-    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= 1e-13 * c_size;
-}
-
-// The LP optimum on the plane.
-inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
-    if (objective_is_flat(red, p)) return enumerate_vertices(red, true);
-    const Extreme e = project(red, red.lambda[0], red.lambda[1]);
-    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
-    // The y-range of §4.1 proves emptiness cheaply (y_min > y_max is a Fourier–Motzkin certificate).
-    const double y_min = project(red, 0.0, 1.0).value, y_max = -project(red, 0.0, -1.0).value;
-    if (y_min > y_max + red.tolerance) return {Status::INFEASIBLE, NAN, NAN};
-    return enumerate_vertices(red, false);
+    return std::fabs(red.lambda[0]) + std::fabs(red.lambda[1]) <= kFlatObjectiveTolerance * c_size;
 }
 
 // The paper's Theorem 1 point: the centre of the bounding box found by the projection.
@@ -359,13 +316,23 @@ inline PlanePoint theorem1_point(const Reduced& red) noexcept {
     const Projection pr = project_axes(red);
     const double x = 0.5 * (pr.x_min.value + pr.x_max.value);
     const double y = 0.5 * (pr.y_min.value + pr.y_max.value);
-    if (pr.y_min.value <= pr.y_max.value + red.tolerance && pr.x_min.value <= pr.x_max.value + red.tolerance &&
-        red.contains(x, y))
-        return {Status::FEASIBLE, x, y};
+    if (red.contains(x, y)) return {Status::FEASIBLE, x, y};
     // Empty, or a box edge came from nearly parallel lines: decide exactly.
-    PlanePoint v = enumerate_vertices(red, true);
+    PlanePoint v = decide(red, true);
     if (v.status == Status::OPTIMAL) v.status = Status::FEASIBLE;
     return v;
+}
+
+// The LP optimum on the plane.
+inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
+    if (objective_is_flat(red, p)) {  // every feasible point is optimal: the Theorem 1 point
+        PlanePoint v = theorem1_point(red);
+        if (v.status == Status::FEASIBLE) v.status = Status::OPTIMAL;
+        return v;
+    }
+    const Extreme e = project(red, red.lambda[0], red.lambda[1]);
+    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
+    return decide(red, false);
 }
 
 }  // namespace ouyang_shang

@@ -6,8 +6,8 @@
 //     stay the same while that choice stays well conditioned (ouyang_shang::reduce), so a method
 //     that depends on them (feasible-center) does not jump because the reduction changed its mind.
 //     The coordinates are those cables' own tensions, so there is no basis whose sign could flip;
-//   * its active set, as a warm start of the QP (min-norm with r ≠ 2; the polygon methods of r = 2
-//     do not iterate);
+//   * its active set or basis, as a warm start: of the QP (min-norm with r ≠ 2) and of the simplex
+//     (r ≥ 3; the polygon methods of r = 2 do not iterate);
 //   * with max_rate < ∞, its tensions T_prev: the limits become
 //       max(t_min, T_prev − max_rate) ≤ T ≤ min(t_max, T_prev + max_rate),
 //     a band that contains T_prev, so it is never inverted. When that problem has no solution the
@@ -21,6 +21,7 @@
 #pragma once
 
 #include "taut/qp.hpp"
+#include "taut/simplex.hpp"
 #include "taut/solve.hpp"
 #include "taut/types.hpp"
 
@@ -54,11 +55,18 @@ struct TrajectoryOutput {
 
 namespace detail {
 
-// One sample: solve_untimed, except min-norm with r ≠ 2, which runs the QP from `warm`.
-inline void solve_sample(const Problem& p, Method method, qp::ActiveSet& warm, Result& r) noexcept {
+// The warm starts one sample hands to the next.
+struct WarmStart {
+    qp::ActiveSet active_set;
+    simplex::Basis basis;
+};
+
+// One sample: solve_untimed (the simplex from warm.basis), except min-norm with r ≠ 2, which runs
+// the QP from warm.active_set.
+inline void solve_sample(const Problem& p, Method method, WarmStart& warm, Result& r) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     if (resolve_method(method, n, m) != Method::MIN_NORM || m == n + 2 || check_problem(p).error != InputError::NONE) {
-        solve_untimed(p, method, r);
+        solve_untimed(p, method, r, &warm.basis);
         return;
     }
     r.method = Method::MIN_NORM;
@@ -69,15 +77,13 @@ inline void solve_sample(const Problem& p, Method method, qp::ActiveSet& warm, R
         d2[j] = d * d;
         ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
     }
-    const double tolerance = tension_tolerance(p);
+    Answer answer;
+    answer.tolerance = tension_tolerance(p);
     r.tensions.resize(m);
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
-    const qp::Outcome o = qp::min_norm(q, tolerance, r.tensions.data(), &warm);
-    if (!succeeded(o.status)) {
-        warm.m = 0;
-        return fail(o.status, m, r);
-    }
-    finish_tensions(p, tolerance, o.status, r);
+    answer.status = qp::min_norm(q, answer.tolerance, r.tensions.data(), &warm.active_set).status;
+    if (!succeeded(answer.status)) warm.active_set.m = 0;
+    finish(p, answer, r);
 }
 
 }  // namespace detail
@@ -97,7 +103,7 @@ inline void solve_trajectory(const TrajectoryInput& in, TrajectoryOutput out) no
     const bool rate_limited = in.max_rate < INFINITY;
     Tensions previous;
     bool have_previous = false;
-    qp::ActiveSet warm;
+    detail::WarmStart warm;
     Result r;
     for (std::ptrdiff_t s = 0; s < in.k; ++s) {
         const double* As = in.A + s * n * m;
@@ -133,7 +139,7 @@ inline void solve_trajectory(const TrajectoryInput& in, TrajectoryOutput out) no
             p.preferred_free_cables[1] = r.free_cables[1];
         } else {
             p.preferred_free_cables[0] = p.preferred_free_cables[1] = -1;
-            warm.m = 0;
+            warm = detail::WarmStart();
         }
     }
 }

@@ -13,6 +13,7 @@ template <typename... Shape>
 using In = nb::ndarray<const double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
 template <typename... Shape>
 using Out = nb::ndarray<double, nb::numpy, nb::c_contig, nb::device::cpu, Shape...>;
+using Ints = nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>>;
 using Vec = Eigen::Map<const Eigen::VectorXd>;
 
 static Problem make_problem(In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
@@ -81,6 +82,10 @@ NB_MODULE(_core, mod) {
     mod.def("status_message", [](Status s) { return status_message(s); });
     mod.def("method_name", [](Method m) { return method_name(m); });
     mod.def("resolve_method", [](Method m, int n, int cables) { return resolve_method(m, n, cables); });
+    mod.def("redundancy_range", [](Method m) {
+        const RedundancyRange r = redundancy_range(m);
+        return nb::make_tuple(r.min, r.max);
+    });
 
     mod.def("rotation_zyx", [](double alpha, double beta, double gamma, Out<nb::shape<3, 3>> out) {
         const Eigen::Matrix3d R = rotation_zyx(alpha, beta, gamma);
@@ -120,26 +125,42 @@ NB_MODULE(_core, mod) {
                 return nb::none();
             });
 
-    // weights and t_ref: (m,) or empty for the default; preferred: two cables or (-1, -1).
+    // basis holds n + m ints: the simplex's basic cables, then 1 for each nonbasic cable on t_max.
+    // In: the warm start when warm is set. Out: the simplex's final basis; the tuple entry after the
+    // free cables says whether one was written. weights and t_ref: (m,) or empty for the default;
+    // preferred: two cables or (-1, -1).
     mod.def(
         "solve",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
-           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, In<nb::ndim<1>> weights,
-           In<nb::ndim<1>> t_ref, int preferred0, int preferred1) {
+           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm,
+           In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref, int preferred0, int preferred1) {
             Problem p = make_problem(A, w, t_min, t_max, cost);
-            const std::size_t m = static_cast<std::size_t>(p.n_cables());
-            if (tensions.shape(0) != m || (weights.shape(0) != 0 && weights.shape(0) != m) ||
-                (t_ref.shape(0) != 0 && t_ref.shape(0) != m))
+            const int n = p.n_dof(), m = p.n_cables();
+            const std::size_t ms = static_cast<std::size_t>(m);
+            if (tensions.shape(0) != ms || basis.shape(0) != static_cast<std::size_t>(n + m) ||
+                (weights.shape(0) != 0 && weights.shape(0) != ms) || (t_ref.shape(0) != 0 && t_ref.shape(0) != ms))
                 throw nb::value_error("solve: inconsistent array shapes");
             if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
             if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(t_ref.shape(0)));
             p.preferred_free_cables[0] = preferred0;
             p.preferred_free_cables[1] = preferred1;
+            simplex::Basis b;
+            if (warm) {
+                b.n = n;
+                b.m = m;
+                for (int k = 0; k < n; ++k) b.basic[k] = basis(k);
+                for (int j = 0; j < m; ++j) b.at_upper[j] = basis(n + j) != 0;
+            }
             Result r;
-            solve(p, method, r);
-            for (int j = 0; j < p.n_cables(); ++j) tensions(j) = r.tensions[j];
+            solve(p, method, r, &b);
+            for (int j = 0; j < m; ++j) tensions(j) = r.tensions[j];
+            const bool has_basis = r.method == Method::SIMPLEX && b.fits(n, m);
+            if (has_basis) {
+                for (int k = 0; k < n; ++k) basis(k) = b.basic[k];
+                for (int j = 0; j < m; ++j) basis(n + j) = b.at_upper[j] ? 1 : 0;
+            }
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
-                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), r.margin);
+                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis, r.margin);
         });
 
     // Fills xy (capacity, 2), vertex tensions (capacity, m) and the centroid's tensions (m); returns

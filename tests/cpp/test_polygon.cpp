@@ -158,11 +158,10 @@ TEST(Polygon, CentroidTensionsDoNotDependOnTheFreeCables) {
         // Another pair of free cables whose A₁ is invertible.
         for (int f0 = 0; f0 < 5; ++f0)
             for (int f1 = f0 + 1; f1 < 5; ++f1) {
+                const int preferred[2] = {f0, f1};
                 ouyang_shang::Reduced red;
-                double pivot;
-                if (!succeeded(ouyang_shang::detail::reduce_keeping(p, red, f0, f1, pivot)) || pivot < 1e-3) continue;
-                ASSERT_EQ(red.free_cables[0], f0);
-                ASSERT_EQ(red.free_cables[1], f1);
+                ASSERT_EQ(ouyang_shang::reduce(p, red, preferred), Status::OPTIMAL);
+                if (red.free_cables[0] != f0 || red.free_cables[1] != f1) continue;  // kept the default
                 FeasiblePolygon poly;
                 polygon::build(red, poly);
                 for (int j = 0; j < 5; ++j)

@@ -137,8 +137,8 @@ TEST(MinNorm, InfeasibleAndRankDeficientAreStatuses) {
     p.A.row(2) = p.A.row(1);
     EXPECT_EQ(solve(p, Method::MIN_NORM).status, Status::RANK_DEFICIENT);
     EXPECT_EQ(solve(p, Method::MAX_MARGIN).status, Status::RANK_DEFICIENT);
-    p = taut_test::random_problem(rng, 4, 3);  // fewer cables than DOF
-    EXPECT_EQ(solve(p, Method::MIN_NORM).status, Status::RANK_DEFICIENT);
+    p = taut_test::random_problem(rng, 4, 3);  // fewer cables than DOF: outside every method's range
+    EXPECT_EQ(solve(p, Method::MIN_NORM).status, Status::INVALID_INPUT);
 }
 
 TEST(MaxMargin, PlaneAndGeneralLpAgree) {
