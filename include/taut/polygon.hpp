@@ -11,8 +11,8 @@
 // ε_p = tol / max(1, max_j |(a_j, b_j)|): vertices closer than ε_p are one, and a vertex within ε_p
 // of the line through its neighbours is no corner. The polygon clipped exactly is a POLYGON when it
 // keeps an area above ε_p · (its bounding box's longer side), i.e. when it is wider than about ε_p. Otherwise the set is at most a sliver. Whether it exists at all is
-// decided as for the other r = 2 methods, by ouyang_shang::enumerate_vertices (a vertex of the
-// strips' lines within tol of every strip); if there is none, it is EMPTY. Its shape comes from
+// decided as for the other r = 2 methods, by ouyang_shang::decide (the polygon with its strips
+// widened by tol is non-empty); if not, it is EMPTY. Its shape comes from
 // clipping again with every half-plane widened by δ = kRelaxation·tol and by 2δ. Widening a point
 // by δ gives a small polygon v + δ·K around it (K set by the lines through v), so its size doubles
 // from δ to 2δ, while a segment keeps its length: when the diameter grows by more than half it is a
@@ -235,7 +235,7 @@ inline void build(const ouyang_shang::Reduced& red, FeasiblePolygon& out) noexce
         return;
     }
     // At most a sliver: the plane methods' verdict, then the shape from the widened strips.
-    const ouyang_shang::PlanePoint any = ouyang_shang::enumerate_vertices(red, true);
+    const ouyang_shang::PlanePoint any = ouyang_shang::decide(red, true);
     if (!succeeded(any.status)) {
         out.kind = PolygonKind::EMPTY;
         out.count = 0;

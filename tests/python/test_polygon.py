@@ -42,9 +42,8 @@ def test_polygons_match_the_brute_force_one(family, base_seed, count_scale):
         if lp.status == Status.RANK_DEFICIENT:
             assert poly.status == Status.RANK_DEFICIENT
             continue
-        # the same verdict as the plane methods' exact vertex test (feasible-center's)
-        fc = taut.solve(*p.args(), method="feasible-center")
-        assert poly.empty == (fc.status == Status.INFEASIBLE), p.reproducer()
+        # the same verdict as the other plane methods (ouyang_shang::decide)
+        assert poly.empty == (lp.status == Status.INFEASIBLE), p.reproducer()
         if poly.kind == PolygonKind.POLYGON:
             matches_brute_force(p, poly)
             assert np.all(poly.vertices >= p.t_min) and np.all(poly.vertices <= p.t_max)
@@ -123,12 +122,13 @@ def test_degenerate_kinds_by_hand():
 def test_one_verdict_just_outside_a_single_point():
     """The case of test_solve_vs_highs: w a wrench δ beyond the single point (540, 1, 540) of
     A = [−2, 1, −0.01], infeasible by δ/3.01 N, within the tolerance (1e-10 × 542 N) up to
-    δ = 1e-7: the polygon and every method built on it give the verdict of feasible-center's exact
-    vertex test, feasible while within the tolerance."""
+    δ = 1e-7: the polygon and every method on the plane give one verdict (ouyang_shang::decide),
+    feasible while within the tolerance."""
     A = np.array([[-2.0, 1.0, -0.01]])
     for delta in (0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5):
         w = np.array([-1084.4 - delta])
-        ok = {m: taut.solve(A, w, 1.0, 540.0, method=m).ok for m in ("feasible-center", "centroid", "min-norm", "max-margin")}
+        ok = {m: taut.solve(A, w, 1.0, 540.0, method=m).ok
+              for m in ("ouyang-shang", "feasible-center", "centroid", "min-norm", "max-margin")}
         poly = taut.feasible_polygon(A, w, 1.0, 540.0)
         assert len(set(ok.values())) == 1 and ok["centroid"] == (not poly.empty), (delta, ok, poly)
         assert ok["centroid"] == (delta <= 1e-7)
