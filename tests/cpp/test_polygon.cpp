@@ -7,26 +7,14 @@
 #include <random>
 #include <vector>
 
-#include "random_problems.hpp"
+#include "problems.hpp"
 #include "taut/taut.hpp"
 
 using namespace taut;
 
 namespace {
 
-Problem square_point_mass(double wx, double wy) {
-    Problem p;
-    const double s = std::sqrt(0.5);
-    p.A.resize(2, 4);
-    p.A << -s, s, s, -s,
-           -s, -s, s, s;
-    p.w.resize(2);
-    p.w << wx, wy;
-    p.t_min.setConstant(4, 1.0);
-    p.t_max.setConstant(4, 100.0);
-    p.cost.setOnes(4);
-    return p;
-}
+using taut_test::square_point_mass;
 
 FeasiblePolygon polygon_of(const Problem& p, ouyang_shang::Reduced& red) {
     EXPECT_EQ(ouyang_shang::reduce(p, red), Status::OPTIMAL);

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "random_problems.hpp"
+#include "problems.hpp"
 #include "taut/taut.hpp"
 
 namespace {
