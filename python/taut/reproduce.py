@@ -853,6 +853,23 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         plot_file = None
         info["skipped"].append(("plot", "matplotlib is not installed (pip install matplotlib)"))
 
+    # Figs. 9-11 and the same trajectories with the smooth methods, with their continuity.
+    figures = {}
+    if plot:
+        try:
+            from .figures import paper_figures
+        except ImportError as exc:  # matplotlib missing
+            info["skipped"].append(("figures", f"{exc}"))
+        else:
+            prog.stage("the paper's Figs. 9-11 and the smooth methods' trajectories")
+            figures = paper_figures(out / "figures")
+            prog.done()
+            print("", file=stream)
+            print("Figures (along x = y = z, and the wrench sweep of Fig. 11), continuity from the trajectory "
+                  "diagnostics:", file=stream)
+            for f in figures.values():
+                print(f"  {'figures/' + f['file']:<36} {f['summary']}", file=stream)
+
     elapsed = time.perf_counter() - wall
     # Files.
     data = {
@@ -878,6 +895,7 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         "skipped": [{"what": a, "reason": b} for a, b in info["skipped"]],
         "cpp_benchmark": bench,
         "plot": plot_file,
+        "figures": {k: {kk: v for kk, v in f.items() if kk != "path"} for k, f in figures.items()},
     }
     (out / "results.json").write_text(json.dumps(_jsonable(data), indent=1, ensure_ascii=False) + "\n")
     with open(out / "per_solve.csv", "w") as f:
@@ -920,9 +938,13 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         summary += ["### Skipped", ""] + [f"- {a}: {b}" for a, b in info["skipped"]] + [""]
     if plot_file:
         summary += [f"![time per solve by method]({plot_file})", ""]
+    if figures:
+        summary += ["## The paper's figures", ""] + [f"- [{f['file']}](figures/{f['file']}): {f['summary']}"
+                                                    for f in figures.values()] + [""]
     (out / "summary.md").write_text("\n".join(summary))
     if info["skipped"]:
         print("Skipped: " + "; ".join(f"{a} ({b})" for a, b in info["skipped"]), file=stream)
     print(f"Results in {out}/ (summary.md, results.json, per_solve.csv, objectives.csv"
-          + (", per_solve_time.png" if plot_file else "") + f"); {elapsed:.1f} s in all.", file=stream)
+          + (", per_solve_time.png" if plot_file else "") + (", figures/" if figures else "")
+          + f"); {elapsed:.1f} s in all.", file=stream)
     return data
