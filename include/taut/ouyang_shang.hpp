@@ -15,6 +15,12 @@
 // the other methods): each step takes the largest remaining entry as pivot, so the n pivot columns
 // form a well-conditioned A₁ and the two columns never chosen are the free cables. A pivot below
 // kRankTolerance · max|A| means rank(A) < n.
+// Along a trajectory a caller may prefer two free cables (e.g. the previous sample's) so that the
+// plane coordinates do not change without reason: reduce(p, red, preferred) keeps them while the
+// smallest pivot of their A₁ (the other n columns, partial pivoting) is at least
+// kPreferredPivotRatio times the smallest pivot of the default choice, i.e. while their A₁ is not
+// much worse conditioned than the best; otherwise it answers the default. reduce(p, red) is the
+// default alone.
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -54,6 +60,7 @@ namespace ouyang_shang {
 
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
+constexpr double kPreferredPivotRatio = 0.125;  // see "Choice of free cables"
 
 // The problem on the plane of the two free cables.
 struct Reduced {
@@ -84,12 +91,11 @@ struct Reduced {
     }
 };
 
-// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
-// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
-inline Status reduce(const Problem& p, Reduced& red) noexcept {
+namespace detail {
+
+// The plane of a tableau whose two nonbasic cables are the free ones.
+inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    Tableau t;
-    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
     // x is the lower-numbered free cable, y the other.
     int f = 0;
     for (int j = 0; j < m && f < 2; ++j)
@@ -118,6 +124,39 @@ inline Status reduce(const Problem& p, Reduced& red) noexcept {
     red.lambda[1] = ly;
     red.h = h;
     red.tolerance = feasibility_tolerance(p, t);
+}
+
+}  // namespace detail
+
+// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
+// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
+inline Status reduce(const Problem& p, Reduced& red) noexcept {
+    Tableau t;
+    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
+    detail::reduce_from(p, t, red);
+    return Status::OPTIMAL;
+}
+
+// The same, keeping the cables preferred[0], preferred[1] free while their A₁ is well conditioned
+// (see "Choice of free cables"); preferred = {-1, -1} is the default choice.
+inline Status reduce(const Problem& p, Reduced& red, const int preferred[2]) noexcept {
+    Tableau t;
+    double best_pivot;
+    if (!eliminate(p.A, p.w, t, nullptr, &best_pivot)) return Status::RANK_DEFICIENT;
+    const int f0 = preferred[0], f1 = preferred[1];
+    if (f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
+        int columns[kMaxDof];
+        int k = 0;
+        for (int j = 0; j < p.n_cables(); ++j)
+            if (j != f0 && j != f1) columns[k++] = j;
+        Tableau kept;
+        double kept_pivot;
+        if (eliminate(p.A, p.w, kept, columns, &kept_pivot) && kept_pivot >= kPreferredPivotRatio * best_pivot) {
+            detail::reduce_from(p, kept, red);
+            return Status::OPTIMAL;
+        }
+    }
+    detail::reduce_from(p, t, red);
     return Status::OPTIMAL;
 }
 

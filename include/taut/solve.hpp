@@ -3,12 +3,16 @@
 // Every answer is checked before it is called a success: the tensions must lie within the limits
 // (entries off by no more than the feasibility tolerance, i.e. rounding, are set onto the limit)
 // and balance the wrench, ‖A·T − w‖∞ ≤ kResidualTolerance · max(1 + ‖w‖∞, max_i Σ_j |A_ij T_j|);
-// otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN.
+// otherwise the status is NUMERICAL_ERROR. On failure the tensions are NaN. The check also sets
+// Result::margin.
 #pragma once
 
 #include "taut/closed_form.hpp"
 #include "taut/interval.hpp"
+#include "taut/margin.hpp"
 #include "taut/ouyang_shang.hpp"
+#include "taut/polygon.hpp"
+#include "taut/qp.hpp"
 #include "taut/simplex.hpp"
 #include "taut/tableau.hpp"
 #include "taut/types.hpp"
@@ -33,7 +37,10 @@ inline RedundancyRange redundancy_range(Method method) noexcept {
         case Method::AUTO:
         case Method::SIMPLEX: return {1, kMaxCables - 1};
         case Method::CLOSED_FORM:
-        case Method::IMPROVED_CLOSED_FORM: return {0, kMaxCables - 1};
+        case Method::IMPROVED_CLOSED_FORM:
+        case Method::MIN_NORM:
+        case Method::MAX_MARGIN: return {0, kMaxCables - 1};
+        case Method::CENTROID: return {2, 2};
     }
     return {1, 0};  // handles nothing
 }
@@ -56,6 +63,7 @@ inline void fail(Status s, int m, Result& out) noexcept {
     out.tensions.setConstant(m, NAN);
     out.objective = NAN;
     out.residual = NAN;
+    out.margin = NAN;
 }
 
 // The final check every method shares (see the header comment), on the tensions the method left in
@@ -65,35 +73,94 @@ inline void finish(const Problem& p, const Answer& answer, Result& out) noexcept
     if (!succeeded(answer.status)) return fail(answer.status, m, out);
     // Snap what is off by the method's tolerance (and the rounding of a point found on limits
     // widened by it, see ouyang_shang::decide) onto the limit.
-    const double snap = 1.001 * answer.tolerance;
-    for (int j = 0; j < m; ++j) {
-        double t = out.tensions[j];
-        if (t < p.t_min[j] && t >= p.t_min[j] - snap) t = p.t_min[j];
-        if (t > p.t_max[j] && t <= p.t_max[j] + snap) t = p.t_max[j];
-        if (!(t >= p.t_min[j] && t <= p.t_max[j])) return fail(Status::NUMERICAL_ERROR, m, out);
-        out.tensions[j] = t;
-    }
+    if (!snap_to_limits(p, 1.001 * answer.tolerance, out.tensions)) return fail(Status::NUMERICAL_ERROR, m, out);
     const Balance b = balance(p, out.tensions.data());
     if (!(b.residual <= kResidualTolerance * b.size)) return fail(Status::NUMERICAL_ERROR, m, out);
     out.status = answer.status;
     out.residual = b.residual;
     out.objective = p.cost.head(m).dot(out.tensions);
+    out.margin = tension_margin(p, out.tensions);
+}
+
+// The tensions of a plane point, handed to finish() with the plane's tolerance.
+inline Answer plane_answer(const Problem& p, const ouyang_shang::Reduced& red, const ouyang_shang::PlanePoint& pt,
+                           Result& out) noexcept {
+    Answer answer;
+    answer.status = pt.status;
+    answer.tolerance = red.tolerance;
+    if (!succeeded(pt.status)) return answer;
+    out.tensions.resize(p.n_cables());
+    for (int j = 0; j < p.n_cables(); ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
+    return answer;
 }
 
 // Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions.
 inline Answer plane_method(const Problem& p, bool optimum, Result& out) noexcept {
     Answer answer;
     ouyang_shang::Reduced red;
-    answer.status = ouyang_shang::reduce(p, red);
+    answer.status = ouyang_shang::reduce(p, red, p.preferred_free_cables);
     if (!succeeded(answer.status)) return answer;
     out.free_cables[0] = red.free_cables[0];
     out.free_cables[1] = red.free_cables[1];
     const ouyang_shang::PlanePoint pt = optimum ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
-    answer.status = pt.status;
-    answer.tolerance = red.tolerance;
-    if (!succeeded(pt.status)) return answer;
-    out.tensions.resize(p.n_cables());
-    for (int j = 0; j < p.n_cables(); ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
+    return plane_answer(p, red, pt, out);
+}
+
+// The feasibility tolerance of the methods that work on T itself: kFeasibilityTolerance times the
+// largest of 1 N and the limits.
+inline double tension_tolerance(const Problem& p) noexcept {
+    double scale = 1.0;
+    for (int j = 0; j < p.n_cables(); ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    return kFeasibilityTolerance * scale;
+}
+
+// min-norm, centroid and max-margin (polygon.hpp, qp.hpp, margin.hpp). s_star receives max-margin's
+// s*, which the result keeps as its margin even when the problem is infeasible.
+inline Answer smooth_method(const Problem& p, Method method, Result& out, double& s_star) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    double d2[kMaxCables], ref[kMaxCables];
+    for (int j = 0; j < m; ++j) {
+        const double d = p.weights.size() ? p.weights[j] : 1.0;
+        d2[j] = d * d;
+        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
+    }
+    Answer answer;
+    out.tensions.resize(m);
+    const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
+    if (m == n + 2) {
+        ouyang_shang::Reduced red;
+        answer.status = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+        if (!succeeded(answer.status)) return answer;
+        out.free_cables[0] = red.free_cables[0];
+        out.free_cables[1] = red.free_cables[1];
+        answer.tolerance = red.tolerance;
+        if (method == Method::MAX_MARGIN) {
+            answer.status = margin::plane_max_margin(red, p, out.tensions.data(), s_star);
+            return answer;
+        }
+        FeasiblePolygon poly;
+        polygon::build(red, poly);
+        if (method == Method::CENTROID) return plane_answer(p, red, polygon::centroid_point(poly), out);
+        // A point or a segment is known only to within the polygon's widening (polygon.hpp), which
+        // can move a steep cable by more than the tolerance: the QP is exact there. The polygon's
+        // own point remains the answer if the QP cannot give one, so the verdict stays the plane's.
+        if (poly.kind == PolygonKind::POINT || poly.kind == PolygonKind::SEGMENT) {
+            const qp::Outcome o = qp::min_norm(q, red.tolerance, out.tensions.data());
+            if (o.status == Status::OPTIMAL) {
+                answer.status = Status::OPTIMAL;
+                return answer;
+            }
+        }
+        return plane_answer(p, red, polygon::min_norm_point(red, poly, d2, ref), out);
+    }
+    answer.tolerance = tension_tolerance(p);
+    if (method == Method::MAX_MARGIN) {
+        answer.status = margin::max_margin(p, answer.tolerance, out.tensions.data(), s_star);
+        return answer;
+    }
+    const qp::Outcome o = qp::min_norm(q, answer.tolerance, out.tensions.data());
+    answer.status = o.status;
+    answer.iterations = o.iterations;
     return answer;
 }
 
@@ -109,6 +176,7 @@ inline void solve_untimed(const Problem& p, Method method, Result& out, simplex:
     if (check_problem(p).error != InputError::NONE || chosen == Method::AUTO || !redundancy_range(chosen).contains(m - n))
         return detail::fail(Status::INVALID_INPUT, m > 0 && m <= kMaxCables ? m : 0, out);
     Answer answer;
+    double s_star = NAN;
     switch (chosen) {
         case Method::OUYANG_SHANG: answer = detail::plane_method(p, true, out); break;
         case Method::FEASIBLE_CENTER: answer = detail::plane_method(p, false, out); break;
@@ -116,9 +184,13 @@ inline void solve_untimed(const Problem& p, Method method, Result& out, simplex:
         case Method::INTERVAL: answer = interval::solve(p, out.tensions); break;
         case Method::CLOSED_FORM: answer = closed_form::solve(p, out.tensions); break;
         case Method::IMPROVED_CLOSED_FORM: answer = closed_form::solve_improved(p, out.tensions); break;
+        case Method::MIN_NORM:
+        case Method::CENTROID:
+        case Method::MAX_MARGIN: answer = detail::smooth_method(p, chosen, out, s_star); break;
         case Method::AUTO: break;
     }
     detail::finish(p, answer, out);
+    if (chosen == Method::MAX_MARGIN && out.status == Status::INFEASIBLE) out.margin = s_star;
 }
 
 inline void solve(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr) noexcept {

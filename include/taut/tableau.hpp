@@ -78,13 +78,15 @@ struct Tableau {
 
 // Eliminates [A | w] into t: with complete pivoting (columns == nullptr), or on the n given
 // columns in that order. Returns false when a pivot is below kRankTolerance·max|A| (t is then
-// unspecified), when a given column is out of range or repeated, or when m < n.
+// unspecified), when a given column is out of range or repeated, or when m < n. smallest_pivot,
+// when given, receives the smallest |pivot| (a measure of how well conditioned B is).
 //
 // LU factorisation with the pivoting of the header comment, row-major, columns swapped physically
 // (cable[c] is the cable in column c), then back substitution of the m − n free columns and of w
 // through the triangular factor: the tableau's entries for the free cables and its right-hand side.
 // Its basic columns are the identity and are not written (fill_basic_columns() does, for pivot()).
-inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr) noexcept {
+inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr,
+                      double* smallest_pivot = nullptr) noexcept {
     const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
     t.n = n;
     t.m = m;
@@ -122,6 +124,7 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
                 }
         }
         if (!(best > threshold)) return false;
+        if (smallest_pivot) *smallest_pivot = k == 0 ? best : min_of(*smallest_pivot, best);
         if (best_row != k)
             for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
         if (best_col != k) {

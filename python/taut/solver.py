@@ -4,7 +4,8 @@ The problem (the maths is written once, in ``include/taut/types.hpp``)::
 
     minimise cᵀT  subject to  A·T = w,  t_min ≤ T ≤ t_max
 
-with A of shape (n, m), n ≤ 6 platform DOF and m ≤ 16 cables. Malformed input raises
+with A of shape (n, m), n ≤ 6 platform DOF and m ≤ 16 cables; other objectives by method
+("min-norm": ½‖D(T − T_ref)‖², "max-margin": the largest distance to the limits). Malformed input raises
 ``ValueError`` / ``TypeError`` naming the argument; a problem without a solution is a status
 (``Status.INFEASIBLE``, ``Status.RANK_DEFICIENT``, ...), and its tensions are NaN.
 """
@@ -30,7 +31,13 @@ _METHODS = {
     "interval": _core.Method.INTERVAL,
     "closed-form": _core.Method.CLOSED_FORM,
     "improved-closed-form": _core.Method.IMPROVED_CLOSED_FORM,
+    "min-norm": _core.Method.MIN_NORM,
+    "centroid": _core.Method.CENTROID,
+    "max-margin": _core.Method.MAX_MARGIN,
 }
+
+#: The methods that take weights and t_ref.
+_WEIGHTED = {"min-norm"}
 
 #: name: (objective, exact, description); the redundancies each handles come from the core.
 _METHOD_INFO = {
@@ -41,6 +48,9 @@ _METHOD_INFO = {
     "interval": ("min cᵀT (LP)", True, "Fang et al. 2004: the feasible set is an interval of the null-space line"),
     "closed-form": ("min ‖T − T_m‖₂ without limits (a heuristic)", False, "Pott's closed form T = T_m + A⁺(w − A·T_m); may miss feasible poses"),
     "improved-closed-form": ("none (a feasible point)", False, "Pott 2013: clamp the most violating cable, repeat on the rest; may miss feasible poses"),
+    "min-norm": ("min ½‖D(T − T_ref)‖² (QP)", True, "closest to a reference tension: on the feasible polygon for r = 2, a dual active-set QP otherwise"),
+    "centroid": ("none (a feasible point)", False, "area centroid of the feasible polygon (Mikelsons et al. 2008; Lamaury & Gouttefarde 2013)"),
+    "max-margin": ("max min distance to a limit (LP)", True, "Borgstrom et al. 2009, optimally safe: exact LP; ties go to the closest to mid-range"),
 }
 
 
@@ -81,6 +91,8 @@ class Result:
     free_cables: tuple[int, int] = field(default=(-1, -1))  # r = 2: the cables of the plane coordinates
     #: simplex only: (basic cables, on-t_max flag per cable), the warm start for the next solve
     basis: tuple[tuple[int, ...], tuple[bool, ...]] | None = field(default=None, repr=False)
+    # min_j min(T_j − t_min_j, t_max_j − T_j); for max-margin s*, negative when INFEASIBLE
+    margin: float = float("nan")
 
     @property
     def ok(self) -> bool:
@@ -134,6 +146,44 @@ def _method(method: str, n: int, m: int):
     return chosen
 
 
+def _objective_options(method: str, chosen, weights, t_ref, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """weights and t_ref as arrays of length m, or empty for the defaults; only min-norm takes them."""
+    name = _core.method_name(chosen)
+    if (weights is not None or t_ref is not None) and name not in _WEIGHTED:
+        given = " and ".join(a for a, v in (("weights", weights), ("t_ref", t_ref)) if v is not None)
+        raise ValueError(f"{given} apply to method 'min-norm' only, not {method!r}")
+    empty = np.empty(0)
+    if weights is None:
+        d = empty
+    else:
+        scalar = np.ndim(weights) == 0
+        d = real_array("weights", weights)
+        if scalar:
+            d = np.full(m, float(d.reshape(-1)[0]))
+        elif d.shape != (m,):
+            raise ValueError(f"weights must be a scalar or have shape ({m},), got {d.shape}")
+        bad = np.flatnonzero(d <= 0)
+        if bad.size:
+            raise ValueError(f"weights[{int(bad[0])}] = {d[bad[0]]}: weights must be positive")
+    ref = empty if t_ref is None else real_array("t_ref", t_ref, shape=(m,))
+    return d, ref
+
+
+def _preferred_free_cables(prefer, n: int, m: int) -> tuple[int, int]:
+    """Two distinct cable indices (0-based) for an r = 2 method, or (-1, -1)."""
+    if prefer is None:
+        return (-1, -1)
+    if m != n + 2:
+        raise ValueError(f"prefer_free_cables applies to m = n + 2 cables only, got n = {n}, m = {m}")
+    try:
+        pair = [int(c) for c in prefer]
+    except (TypeError, ValueError):
+        raise TypeError(f"prefer_free_cables must be two cable indices, got {prefer!r}") from None
+    if len(pair) != 2 or pair[0] == pair[1] or not all(0 <= c < m for c in pair):
+        raise ValueError(f"prefer_free_cables must be two different cable indices in 0 … {m - 1}, got {prefer!r}")
+    return pair[0], pair[1]
+
+
 def _warm_basis(warm_start, n: int, m: int) -> tuple[np.ndarray, bool]:
     """The core's basis array (n basic cables, then m on-t_max flags) and whether it is a warm start."""
     basis = np.zeros(n + m, dtype=np.int32)
@@ -168,7 +218,8 @@ def _cost(cost, m: int) -> np.ndarray:
     return real_array("cost", cost, shape=(m,))
 
 
-def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Result | None = None) -> Result:
+def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Result | None = None, *,
+          weights=None, t_ref=None, prefer_free_cables=None) -> Result:
     """Cable tensions T with A·T = w and t_min ≤ T ≤ t_max, optimal for ``cost`` (default: sum).
 
     A: (n, m) structure matrix. w: (n,) wrench the cables supply. t_min, t_max: scalars or (m,).
@@ -176,6 +227,11 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     warm_start: the Result of a previous solve of the same robot (e.g. the previous pose of a
     trajectory); the simplex starts from its basis (a basis that does not fit the new problem is
     repaired or dropped, never trusted). Other methods ignore it.
+    weights, t_ref: for "min-norm" only, min ½ Σ (weights_j (T_j − t_ref_j))²; weights (m,) or a
+    scalar, > 0 (default 1), t_ref (m,) in N (default 0).
+    prefer_free_cables: for m = n + 2, two cable indices (0-based) to keep as the plane coordinates
+    while they are well conditioned (see ``feasible_polygon``); None lets taut choose.
+    ``objective`` is cᵀT whatever the method; ``margin`` is the smallest distance to a limit.
     """
     A = real_array("A", A, ndim=2)
     n, m = _sizes(A)
@@ -183,13 +239,16 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     lo, hi = limits(t_min, t_max, m)
     c = _cost(cost, m)
     chosen = _method(method, n, m)
+    d, ref = _objective_options(method, chosen, weights, t_ref, m)
+    preferred = _preferred_free_cables(prefer_free_cables, n, m)
     basis, warm = _warm_basis(warm_start, n, m)
     tensions = np.empty(m)
-    status, ran, objective, residual, seconds, free, has_basis = _core.solve(
-        A, w, lo, hi, c, chosen, tensions, basis, warm
+    status, ran, objective, residual, seconds, free, has_basis, margin = _core.solve(
+        A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred
     )
     kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
-    return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept)
+    return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
+                  margin)
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None) -> BatchResult:

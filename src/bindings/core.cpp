@@ -65,7 +65,15 @@ NB_MODULE(_core, mod) {
         .value("SIMPLEX", Method::SIMPLEX)
         .value("INTERVAL", Method::INTERVAL)
         .value("CLOSED_FORM", Method::CLOSED_FORM)
-        .value("IMPROVED_CLOSED_FORM", Method::IMPROVED_CLOSED_FORM);
+        .value("IMPROVED_CLOSED_FORM", Method::IMPROVED_CLOSED_FORM)
+        .value("MIN_NORM", Method::MIN_NORM)
+        .value("CENTROID", Method::CENTROID)
+        .value("MAX_MARGIN", Method::MAX_MARGIN);
+    nb::enum_<PolygonKind>(mod, "PolygonKind", "What the feasible set of two redundant cables is.")
+        .value("EMPTY", PolygonKind::EMPTY)
+        .value("POINT", PolygonKind::POINT)
+        .value("SEGMENT", PolygonKind::SEGMENT)
+        .value("POLYGON", PolygonKind::POLYGON);
     nb::enum_<PlatformKind>(mod, "PlatformKind")
         .value("POINT_2D", PlatformKind::POINT_2D)
         .value("POINT_3D", PlatformKind::POINT_3D)
@@ -119,16 +127,24 @@ NB_MODULE(_core, mod) {
             });
 
     // basis holds n + m ints: the simplex's basic cables, then 1 for each nonbasic cable on t_max.
-    // In: the warm start when warm is set. Out: the simplex's final basis; the last tuple entry
-    // says whether one was written.
+    // In: the warm start when warm is set. Out: the simplex's final basis; the tuple entry after the
+    // free cables says whether one was written. weights and t_ref: (m,) or empty for the default;
+    // preferred: two cables or (-1, -1).
     mod.def(
         "solve",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
-           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm) {
-            const Problem p = make_problem(A, w, t_min, t_max, cost);
+           In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm,
+           In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref, int preferred0, int preferred1) {
+            Problem p = make_problem(A, w, t_min, t_max, cost);
             const int n = p.n_dof(), m = p.n_cables();
-            if (tensions.shape(0) != static_cast<std::size_t>(m) || basis.shape(0) != static_cast<std::size_t>(n + m))
+            const std::size_t ms = static_cast<std::size_t>(m);
+            if (tensions.shape(0) != ms || basis.shape(0) != static_cast<std::size_t>(n + m) ||
+                (weights.shape(0) != 0 && weights.shape(0) != ms) || (t_ref.shape(0) != 0 && t_ref.shape(0) != ms))
                 throw nb::value_error("solve: inconsistent array shapes");
+            if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
+            if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(t_ref.shape(0)));
+            p.preferred_free_cables[0] = preferred0;
+            p.preferred_free_cables[1] = preferred1;
             simplex::Basis b;
             if (warm) {
                 b.n = n;
@@ -145,7 +161,86 @@ NB_MODULE(_core, mod) {
                 for (int j = 0; j < m; ++j) basis(n + j) = b.at_upper[j] ? 1 : 0;
             }
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
-                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis);
+                                  nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis, r.margin);
+        });
+
+    // Fills xy (capacity, 2), vertex tensions (capacity, m) and the centroid's tensions (m); returns
+    // (status, kind, count, area, centroid x, centroid y, free cable 0, free cable 1).
+    mod.def("max_polygon_vertices", [] { return kMaxPolygonVertices; });
+    mod.def(
+        "feasible_polygon",
+        [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost,
+           int preferred0, int preferred1, Out<nb::ndim<2>> xy, Out<nb::ndim<2>> vertex_tensions,
+           Out<nb::ndim<1>> centroid_tensions) {
+            Problem p = make_problem(A, w, t_min, t_max, cost);
+            const std::size_t m = A.shape(1);
+            if (xy.shape(0) < static_cast<std::size_t>(kMaxPolygonVertices) || xy.shape(1) != 2 ||
+                vertex_tensions.shape(0) < static_cast<std::size_t>(kMaxPolygonVertices) || vertex_tensions.shape(1) != m ||
+                centroid_tensions.shape(0) != m)
+                throw nb::value_error("feasible_polygon: inconsistent array shapes");
+            p.preferred_free_cables[0] = preferred0;
+            p.preferred_free_cables[1] = preferred1;
+            ouyang_shang::Reduced red;
+            const Status reduced = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+            FeasiblePolygon poly;
+            if (succeeded(reduced)) polygon::build(red, poly);
+            Tensions T(static_cast<Eigen::Index>(m));
+            const auto tensions_at = [&](double x, double y) {  // on the limits where rounding left them
+                for (std::size_t j = 0; j < m; ++j) T[j] = red.tension(static_cast<int>(j), x, y);
+                snap_to_limits(p, red.tolerance, T);
+            };
+            for (int k = 0; k < poly.count; ++k) {
+                xy(k, 0) = poly.x[k];
+                xy(k, 1) = poly.y[k];
+                tensions_at(poly.x[k], poly.y[k]);
+                for (std::size_t j = 0; j < m; ++j) vertex_tensions(k, j) = T[j];
+            }
+            if (poly.kind != PolygonKind::EMPTY) tensions_at(poly.centroid[0], poly.centroid[1]);
+            for (std::size_t j = 0; j < m; ++j) centroid_tensions(j) = poly.kind != PolygonKind::EMPTY ? T[j] : NAN;
+            const Status status = !succeeded(reduced) ? reduced
+                                  : poly.kind == PolygonKind::EMPTY ? Status::INFEASIBLE
+                                                                    : Status::FEASIBLE;
+            return nb::make_tuple(status, poly.kind, poly.count, poly.area, poly.centroid[0], poly.centroid[1],
+                                  red.free_cables[0], red.free_cables[1]);
+        });
+
+    // k samples in order (trajectory.hpp). weights (m,) or empty; t_ref (k, m), (1, m) or (0, m).
+    mod.def(
+        "solve_trajectory",
+        [](In<nb::ndim<3>> A, In<nb::ndim<2>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost,
+           In<nb::ndim<1>> weights, In<nb::ndim<2>> t_ref, Method method, double max_rate, int first0, int first1,
+           nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status, Out<nb::ndim<2>> tensions,
+           nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<2>> free_cables,
+           Out<nb::ndim<1>> margin,
+           nb::ndarray<unsigned char, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> rate_exceeded) {
+            const std::size_t k = A.shape(0), n = A.shape(1), m = A.shape(2);
+            if (n < 1 || n > static_cast<std::size_t>(kMaxDof) || m < 1 || m > static_cast<std::size_t>(kMaxCables) ||
+                w.shape(0) != k || w.shape(1) != n || t_min.shape(0) != m || t_max.shape(0) != m || cost.shape(0) != m ||
+                (weights.shape(0) != 0 && weights.shape(0) != m) || t_ref.shape(1) != m ||
+                (t_ref.shape(0) > 1 && t_ref.shape(0) != k) || status.shape(0) != k || tensions.shape(0) != k ||
+                tensions.shape(1) != m || free_cables.shape(0) != k || free_cables.shape(1) != 2 ||
+                margin.shape(0) != k || rate_exceeded.shape(0) != k)
+                throw nb::value_error("solve_trajectory: inconsistent array shapes");
+            TrajectoryInput in;
+            in.k = static_cast<std::ptrdiff_t>(k);
+            in.n = static_cast<int>(n);
+            in.m = static_cast<int>(m);
+            in.A = A.data();
+            in.w = w.data();
+            in.t_min = t_min.data();
+            in.t_max = t_max.data();
+            in.cost = cost.data();
+            in.weights = weights.shape(0) ? weights.data() : nullptr;
+            in.t_ref = t_ref.shape(0) ? t_ref.data() : nullptr;
+            in.t_ref_stride = t_ref.shape(0) > 1 ? in.m : 0;
+            in.method = method;
+            in.max_rate = max_rate;
+            in.first_free_cables[0] = first0;
+            in.first_free_cables[1] = first1;
+            const TrajectoryOutput out{status.data(), tensions.data(), free_cables.data(), margin.data(),
+                                       rate_exceeded.data()};
+            nb::gil_scoped_release release;
+            solve_trajectory(in, out);
         });
 
     // Workspace sweep (workspace.hpp) over k positions; rotations (q, 3, 3), wrenches (q, s, n).

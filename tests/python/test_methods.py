@@ -201,7 +201,7 @@ def test_regressions():
 def test_batch_accepts_every_method():
     rng = np.random.default_rng(9)
     for name in (m["name"] for m in taut.methods()):
-        r = 1 if name == "interval" else 2 if name in ("ouyang-shang", "feasible-center") else 4
+        r = 1 if name == "interval" else 2 if name in ("ouyang-shang", "feasible-center", "centroid") else 4
         n, m, k = 3, 3 + r, 40
         A = rng.standard_normal((k, n, m))
         T0 = rng.uniform(10.0, 90.0, (k, m))
@@ -218,12 +218,16 @@ def test_batch_accepts_every_method():
 
 def test_methods_lists_every_method():
     listed = {m["name"]: m for m in taut.methods()}
-    assert set(listed) == {"auto", "ouyang-shang", "feasible-center", "simplex", "interval", "closed-form", "improved-closed-form"}
-    assert {name for name, m in listed.items() if m["exact"]} == {"auto", "ouyang-shang", "simplex", "interval"}
+    assert set(listed) == {"auto", "ouyang-shang", "feasible-center", "simplex", "interval", "closed-form", "improved-closed-form",
+                           "min-norm", "centroid", "max-margin"}
+    assert {name for name, m in listed.items() if m["exact"]} == {"auto", "ouyang-shang", "simplex", "interval", "min-norm",
+                                                                 "max-margin"}
     assert listed["interval"]["redundancy"] == "r = 1"
     assert listed["ouyang-shang"]["redundancy"] == "r = 2"
     assert listed["simplex"]["redundancy"] == "r ≥ 1"
     assert listed["closed-form"]["redundancy"] == "r ≥ 0"
+    assert listed["min-norm"]["redundancy"] == listed["max-margin"]["redundancy"] == "r ≥ 0"
+    assert listed["centroid"]["redundancy"] == "r = 2"
     for m in listed.values():
         assert m["objective"] and m["description"]
 
