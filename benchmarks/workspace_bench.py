@@ -9,7 +9,8 @@ at the paper's orientation (α, β, γ) = (2°, 3°, 1°) with the fixed wrench 
 spans the positions where the 0.3 × 0.2 × 0.1 m platform fits inside the unit-cube frame:
 x 0.15 … 0.85, y 0.10 … 0.90, z 0.05 … 0.95 m. Each pose is one call chain structure matrix →
 exact solve (method auto: Ouyang–Shang), in C++ on the threads, one C++ call per chunk of 65,536
-positions. Times are wall-clock for the whole taut.workspace() call, building the grid's positions
+positions: the flags alone (the headline run), then with the margin (a second LP per pose, the
+max-margin value) and with wrench-closure. Times are wall-clock for the whole taut.workspace() call, building the grid's positions
 included; the machine is shared, so the worst run is reported beside the best and the mean.
 """
 
@@ -33,15 +34,16 @@ ORIENTATION_DEG = (2.0, 3.0, 1.0)
 WRENCH = (5.0, 5.5, 5.0, 0.5, 0.4, 0.5)
 
 
-def run(robot, grid, R, threads, repeat, closure=False):
+def run(robot, grid, R, threads, repeat, margin=False, closure=False):
     times, result = [], None
     for _ in range(repeat):
         start = time.perf_counter()
-        result = workspace(robot, grid, R, WRENCH, closure=closure, threads=threads)
+        result = workspace(robot, grid, R, WRENCH, margin=margin, closure=closure, threads=threads)
         times.append(time.perf_counter() - start)
     poses = grid.size
     return {
         "threads": result.threads,
+        "margin": margin,
         "closure": closure,
         "runs": repeat,
         "best_s": min(times),
@@ -69,6 +71,7 @@ def main(argv=None) -> int:
     rows = [run(robot, grid, R, args.threads, args.repeat)]
     if args.threads != 1:
         rows.append(run(robot, grid, R, 1, args.repeat))
+    rows.append(run(robot, grid, R, args.threads, args.repeat, margin=True))
     rows.append(run(robot, grid, R, args.threads, args.repeat, closure=True))
     report = {
         "taut": taut.__version__,
@@ -88,10 +91,10 @@ def main(argv=None) -> int:
     print(f"grid x {LOWER[0]} … {UPPER[0]}, y {LOWER[1]} … {UPPER[1]}, z {LOWER[2]} … {UPPER[2]} m: "
           f"{' × '.join(map(str, grid.count))} = {grid.size:,} poses; {os.cpu_count()} CPUs")
     print()
-    print(f"{'threads':>7}  {'closure':>7}  {'best [s]':>9}  {'mean [s]':>9}  {'worst [s]':>9}  "
+    print(f"{'threads':>7}  {'margin':>6}  {'closure':>7}  {'best [s]':>9}  {'mean [s]':>9}  {'worst [s]':>9}  "
           f"{'poses/s (best)':>15}  {'poses/s (worst)':>15}  feasible")
     for r in rows:
-        print(f"{r['threads']:>7}  {'yes' if r['closure'] else 'no':>7}  {r['best_s']:9.3f}  {r['mean_s']:9.3f}  "
+        print(f"{r['threads']:>7}  {'yes' if r['margin'] else 'no':>6}  {'yes' if r['closure'] else 'no':>7}  {r['best_s']:9.3f}  {r['mean_s']:9.3f}  "
               f"{r['worst_s']:9.3f}  {r['poses_per_s_best']:15,.0f}  {r['poses_per_s_worst']:15,.0f}  "
               f"{100 * r['feasible_fraction']:.2f} %")
     return 0

@@ -12,6 +12,14 @@
 // vertices, which is exact: the wrenches the cables can supply at one pose, {A·T : t_min ≤ T ≤ t_max},
 // form a convex set (a zonotope), which holds the box iff it holds every vertex.
 //
+// Margin (optional). For one wrench, the max-margin value (margin.hpp)
+//     s*(p, R, w) = max { s : A(p, R)·T = w,  t_min + s ≤ T ≤ t_max − s },
+// the largest distance from its limits that some balancing tensions keep: s* ≥ 0 exactly where the
+// wrench is feasible, and −s* is how much wider the limits would have to be where it is not. The
+// position's margin is the smallest s* over the set, so it is ≥ 0 exactly where the position is
+// wrench-feasible (up to the solvers' tolerance of about 1e-10 of the tension scale). It is solved by
+// the max-margin LP (margin.hpp), a second exact LP per wrench beside the feasibility solve.
+//
 // Wrench-closure. p is wrench-closure for the orientations when, for every R_o, the cables can
 // balance every wrench with positive tensions and no upper limit. For A of rank n that holds iff
 // some T > 0 has A·T = 0: then a particular solution T₀ of A·T = w plus λ·T is positive for λ large
@@ -27,14 +35,17 @@
 // min_j T_j(t) and max_j T_j(t) are piecewise linear with breakpoints where two lines T_i, T_j
 // cross; between breakpoints their ratio is linear-fractional, hence monotone, so the best ratio is
 // attained at t = 0, t = 1 or a crossing in (0, 1): O(m²) candidates, each evaluated exactly, and
-// ρ = max(0, best ratio). The tests check ρ against HiGHS on the LP above. Closure is implemented
-// for r = 2 (every shipped robot).
+// ρ = max(0, best ratio). For any other r the same ρ comes from one max-margin solve: with w = 0
+// and limits [0, 2], the largest s with s ≤ T ≤ 2 − s is s₂ = 2ρ/(1 + ρ) (scale the best T so that
+// λ·min T = 2 − λ·max T), so ρ = s₂ / (2 − s₂), and s₂ = 0 without closure. The tests check ρ against
+// HiGHS on the LP above.
 //
 // Every position is evaluated by evaluate_pose() without touching the heap; workspace() runs the
 // positions on several threads (parallel_for) with one scratch per thread.
 #pragma once
 
 #include "taut/kinematics.hpp"
+#include "taut/margin.hpp"
 #include "taut/ouyang_shang.hpp"
 #include "taut/parallel.hpp"
 #include "taut/solve.hpp"
@@ -61,6 +72,7 @@ struct WorkspaceQuery {
     int n_wrenches = 0;                 // s ≥ 0 per orientation; 0 skips the feasibility check
     const double* wrenches = nullptr;   // q × s × n: wrench j of orientation o starts at (o·s + j)·n
     Method method = Method::AUTO;       // the feasibility method; keep it exact for an exact workspace
+    bool margin = false;                // compute the margin as well (the max-margin LP)
     bool closure = false;               // compute ρ as well
 };
 
@@ -68,6 +80,8 @@ struct WorkspaceQuery {
 struct PoseVerdict {
     Status status = Status::NOT_RUN;  // the first failing solve over the set, else the last success;
                                       // INVALID_INPUT when a cable has zero length at this position
+    double margin = NAN;              // min over the set of s*; NaN when a solve had no s* (rank A < n,
+                                      // a cable of zero length) or the margin was not asked
     double closure_ratio = NAN;       // min over orientations of ρ ∈ [0, 1]; NaN if rank A < n for one
                                       // of them (or a cable has zero length), or closure was not asked
     bool feasible() const noexcept { return succeeded(status); }
@@ -76,8 +90,10 @@ struct PoseVerdict {
 
 // Per-thread working memory, so that evaluate_pose() never allocates.
 struct WorkspaceScratch {
-    Problem problem;
+    Problem problem;          // A, w and the robot's limits
+    Problem closure_problem;  // A, w = 0 and limits [0, 2]: ρ for r ≠ 2
     Result result;
+    Result margin_result;
 };
 
 // ρ of the header comment from the reduction of A·T = 0 (red.g = 0), r = 2.
@@ -114,50 +130,97 @@ inline void prepare_scratch(const WorkspaceQuery& query, WorkspaceScratch& scrat
     p.t_min = query.t_min;
     p.t_max = query.t_max;
     p.cost.setOnes(m);
+    Problem& c = scratch.closure_problem;
+    c.w.setZero(n);
+    c.t_min.setZero(m);
+    c.t_max.setConstant(m, 2.0);
+    c.cost.setOnes(m);
+}
+
+// s* of the header comment for the problem in scratch.problem; NaN when rank A < n. For r = 2 the
+// plane's LP alone (margin::plane_margin): the value, without the tie-broken tensions of a full solve.
+inline double max_margin_value(WorkspaceScratch& scratch) noexcept {
+    const Problem& p = scratch.problem;
+    if (p.n_cables() != p.n_dof() + 2) {
+        solve_untimed(p, Method::MAX_MARGIN, scratch.margin_result);
+        return scratch.margin_result.margin;
+    }
+    ouyang_shang::Reduced red;
+    double s_star = NAN, x, y;
+    if (!succeeded(ouyang_shang::reduce(p, red)) || !succeeded(margin::plane_margin(red, s_star, x, y))) return NAN;
+    return s_star;
+}
+
+// ρ of the header comment by one max-margin solve (any r), at the structure matrix A; NaN when
+// rank A < n.
+inline double closure_ratio_by_max_margin(const StructureMatrix& A, WorkspaceScratch& scratch) noexcept {
+    Problem& c = scratch.closure_problem;
+    c.A = A;
+    solve_untimed(c, Method::MAX_MARGIN, scratch.margin_result);
+    if (!succeeded(scratch.margin_result.status)) return NAN;
+    const double s2 = max_of(scratch.margin_result.margin, 0.0);
+    return s2 / (2.0 - s2);
+}
+
+// ρ at the structure matrix in scratch.problem.A (its w is overwritten); NaN when rank A < n.
+inline double closure_ratio_at(WorkspaceScratch& scratch) noexcept {
+    Problem& p = scratch.problem;
+    if (p.n_cables() != p.n_dof() + 2) return closure_ratio_by_max_margin(p.A, scratch);
+    p.w.setZero();
+    ouyang_shang::Reduced red;
+    return succeeded(ouyang_shang::reduce(p, red)) ? closure_ratio(red) : NAN;
 }
 
 // The verdict on position (x, y, z); the scratch must have been prepared for this query.
 inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vector3d& position,
                                  WorkspaceScratch& scratch) noexcept {
     using RowMajor3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
-    const int n = query.geometry.n_dof(), m = query.geometry.n_cables();
+    const int n = query.geometry.n_dof();
     Problem& p = scratch.problem;
     PoseVerdict verdict;
     bool closure_lost = false;  // some orientation had rank A < n: ρ stays NaN
-    double ratio = INFINITY;
+    bool margin_lost = false;   // some solve had no s*: the margin stays NaN
+    double ratio = INFINITY, margin = INFINITY;
     for (int o = 0; o < query.n_orientations; ++o) {
         const bool still_feasible = verdict.status == Status::NOT_RUN || succeeded(verdict.status);
-        if (!still_feasible && !query.closure) break;  // decided, and nothing else is asked
+        if (!still_feasible && !query.closure && !query.margin) break;  // decided, nothing else asked
         const Eigen::Matrix3d R = RowMajor3(query.rotations + 9 * o);
         if (structure_matrix(query.geometry, position, R, p.A) >= 0) {
             verdict.status = Status::INVALID_INPUT;
             return verdict;
         }
         if (query.closure && !closure_lost) {
-            p.w.setZero();
-            ouyang_shang::Reduced red;
-            if (m == n + 2 && succeeded(ouyang_shang::reduce(p, red)))
-                ratio = min_of(ratio, closure_ratio(red));
-            else
-                closure_lost = true;
+            const double rho = closure_ratio_at(scratch);
+            if (std::isnan(rho)) closure_lost = true;
+            ratio = min_of(ratio, rho);
         }
-        if (!still_feasible) continue;
+        if (!still_feasible && !query.margin) continue;
         const double* w = query.wrenches + static_cast<std::ptrdiff_t>(o) * query.n_wrenches * n;
         for (int j = 0; j < query.n_wrenches; ++j, w += n) {
             for (int i = 0; i < n; ++i) p.w[i] = w[i];
-            solve_untimed(p, query.method, scratch.result);
-            verdict.status = scratch.result.status;
-            if (!succeeded(verdict.status)) break;
+            if (verdict.status == Status::NOT_RUN || succeeded(verdict.status)) {
+                solve_untimed(p, query.method, scratch.result);
+                verdict.status = scratch.result.status;
+            }
+            if (query.margin && !margin_lost) {
+                const double s = max_margin_value(scratch);
+                if (std::isnan(s)) margin_lost = true;
+                margin = min_of(margin, s);
+            } else if (!succeeded(verdict.status)) {
+                break;
+            }
         }
     }
+    if (query.margin && !margin_lost && query.n_wrenches > 0) verdict.margin = margin;
     if (query.closure && !closure_lost) verdict.closure_ratio = ratio;
     return verdict;
 }
 
-// Where workspace() writes: k entries each; closure_ratio may be null when the query has no closure.
+// Where workspace() writes: k entries each.
 struct WorkspaceOutput {
     int* status;
-    double* closure_ratio;
+    double* margin;         // may be null when the query has no margin
+    double* closure_ratio;  // may be null when the query has no closure
 };
 
 // Evaluates positions[3·i … 3·i + 2] for i < k. threads ≤ 0 means one per hardware thread.
@@ -170,6 +233,7 @@ inline void workspace(const WorkspaceQuery& query, std::ptrdiff_t k, const doubl
             const Eigen::Vector3d position(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
             const PoseVerdict v = evaluate_pose(query, position, scratch);
             out.status[i] = static_cast<int>(v.status);
+            if (out.margin) out.margin[i] = v.margin;
             if (out.closure_ratio) out.closure_ratio[i] = v.closure_ratio;
         }
     });

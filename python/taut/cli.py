@@ -235,7 +235,7 @@ def _cmd_workspace(args) -> int:
     show = args.progress if args.progress is not None else (sys.stderr.isatty() and grid.size > CHUNK)
     progress = Progress(show)
     progress.stage(f"workspace of {robot.name}: {grid.size:,} positions")
-    result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, closure=args.closure,
+    result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, margin=args.margin, closure=args.closure,
                        method=args.method, threads=args.threads, progress=progress.update if show else None)
     progress.done()
     written = []
@@ -245,6 +245,10 @@ def _cmd_workspace(args) -> int:
         written.append(str(plot_workspace(result, args.plot, robot=robot)))
 
     unit = {3: "m³", 2: "m²", 1: "m"}.get(grid.dimension, "")
+    margin = None
+    if result.margin is not None:
+        held = result.margin[result.feasible & np.isfinite(result.margin)]
+        margin = {"min": float(held.min()), "median": float(np.median(held)), "max": float(held.max())} if held.size else {}
     not_feasible = {k: v for k, v in result.status_counts().items() if k not in ("OPTIMAL", "FEASIBLE")}
     if args.json:
         out = {
@@ -260,6 +264,7 @@ def _cmd_workspace(args) -> int:
             "volume": result.volume,
             "volume_unit": unit,
             "not_feasible": not_feasible,
+            "margin": margin,
             "closure": None if result.closure is None else int(result.closure.sum()),
             "closure_fraction": result.closure_fraction,
             "closure_volume": result.closure_volume,
@@ -293,6 +298,9 @@ def _cmd_workspace(args) -> int:
     if not_feasible:
         why = {"INVALID_INPUT": " (a cable of zero length: the position is on an anchor)", "NOT_RUN": " (not checked)"}
         print("not feasible     " + ", ".join(f"{k} {v:,}{why.get(k, '')}" for k, v in not_feasible.items()))
+    if margin:
+        print(f"margin           {margin['min']:.4g} … {margin['max']:.4g} N over the feasible positions "
+              f"(median {margin['median']:.4g} N)")
     if result.closure is not None:
         print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
               f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")
@@ -495,6 +503,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--wrench-box", type=float, nargs="+", metavar="W",
                    help="a box of wrenches: n lower bounds then n upper bounds; its 2^n vertices join the set")
     p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out")
+    p.add_argument("--no-margin", dest="margin", action="store_false",
+                   help="flags only: skip the margin (the max-margin value, a second LP per pose)")
     p.add_argument("--closure", action="store_true", help="wrench-closure as well")
     p.add_argument("--method", default="auto", help="feasibility method (default auto: exact for the robot's redundancy)")
     p.add_argument("--threads", type=int, help="worker threads (default: every core)")

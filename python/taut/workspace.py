@@ -5,6 +5,9 @@ of positions or a ``Grid``), whether the robot is
 
 * **wrench-feasible**: for every orientation and every wrench of the set, some tensions within the
   robot's limits balance it (``A(p, R)·T = w``, ``t_min ≤ T ≤ t_max``), decided by an exact solver;
+* with a **margin** (``margin=True``, the default): the smallest over the set of the max-margin
+  value, the largest distance from the limits that some balancing tensions keep (N; negative where
+  infeasible: how much the limits lack);
 * **wrench-closure** (``closure=True``): for every orientation, the cables can balance every wrench
   with positive tensions and no upper limit: rank A = n and some T > 0 has A·T = 0. The test is the
   closure ratio ρ = max{s : A·T = 0, s ≤ T ≤ 1}, computed exactly, and closure is ρ > 1e-9
@@ -20,7 +23,7 @@ import itertools
 import math
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
@@ -163,6 +166,7 @@ class WorkspaceResult:
 
     positions: np.ndarray  # (k, dim): dim = robot.dim, 2 for a robot in a plane
     status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status
+    margin: np.ndarray | None  # (k,) N: min over the set of the max-margin value s*; None unless asked
     closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
     rotations: np.ndarray  # (q, 3, 3)
     wrenches: np.ndarray  # (q, s, n): the wrenches checked, gravity included
@@ -171,7 +175,6 @@ class WorkspaceResult:
     threads: int
     grid: Grid | None = None
     robot_name: str = ""
-    margin: np.ndarray | None = field(default=None)  # not computed yet: no max-margin method
 
     def __len__(self) -> int:
         return len(self.status)
@@ -343,6 +346,7 @@ def workspace(
     wrenches=None,
     *,
     gravity: bool = True,
+    margin: bool = True,
     closure: bool = False,
     feasibility: bool = True,
     method: str = "auto",
@@ -356,7 +360,9 @@ def workspace(
     wrenches: the set the cables must supply at every orientation, shape (n,) or (s, n), in the
     convention of ``solve`` (w = −(F; M), the external wrench with its sign turned); ``wrench_box``
     gives a box's vertices; None is the zero wrench. gravity: add the weight of ``robot.mass`` at
-    each orientation. closure: compute the closure ratio too. feasibility: False skips the wrench
+    each orientation. margin: compute the margin too, the smallest over the set of the max-margin
+    value s* = max{s : A·T = w, t_min + s ≤ T ≤ t_max − s} (≥ 0 exactly where feasible; a second LP
+    per wrench). closure: compute the closure ratio too. feasibility: False skips the wrench
     set (closure only; ``status`` is then NOT_RUN). method: the feasibility solver ("auto": the exact
     method for the robot's redundancy). progress: called as progress(done, total) after each chunk.
     """
@@ -366,12 +372,7 @@ def workspace(
     if not feasibility:
         w = w[:, :0, :]
     n, m = robot.n_dof, robot.n_cables
-    chosen = _method(method, n, m)
-    if closure and m != n + 2:
-        raise ValueError(
-            f"wrench-closure is implemented for two redundant cables (m = n + 2); {robot.name} has "
-            f"n = {n}, m = {m}"
-        )
+    chosen = _method(method, n, m) if feasibility else _core.Method.AUTO  # no feasibility solve: no method
     threads = _threads(threads)
     pad = (0, 3 - robot.dim)
     anchors = np.ascontiguousarray(np.pad(robot.anchors, ((0, 0), pad)))
@@ -380,18 +381,18 @@ def workspace(
     t_min, t_max = robot.t_min, robot.t_max
     k = len(positions)
     status = np.empty(k, dtype=np.int32)
-    ratio = np.empty(k) if closure else None
-    no_ratio = np.empty(0)
+    margins = np.empty(k if margin else 0)
+    ratio = np.empty(k if closure else 0)
     start = time.perf_counter()
     for begin in range(0, k, CHUNK):
         end = min(k, begin + CHUNK)
         _core.workspace(_CORE_KIND[robot.kind], anchors, attachments, t_min, t_max, positions3[begin:end], rotations, w,
-                        chosen, closure, threads, status[begin:end], ratio[begin:end] if closure else no_ratio)
+                        chosen, margin, closure, threads, status[begin:end], margins[begin:end], ratio[begin:end])
         if progress is not None:
             progress(end, k)
     elapsed = time.perf_counter() - start
-    return WorkspaceResult(positions, status, ratio, rotations, w, _core.method_name(chosen), elapsed, threads,
-                           grid, robot.name)
+    return WorkspaceResult(positions, status, margins if margin else None, ratio if closure else None, rotations, w,
+                           _core.method_name(chosen), elapsed, threads, grid, robot.name)
 
 
 def _boundary(inside: np.ndarray) -> np.ndarray:
@@ -417,7 +418,8 @@ def _slice_levels(categories: np.ndarray, slices: int) -> list[int]:
 def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -> Path:
     """A PNG of the result: slices of a grid at evenly spaced z (or the plane of a 2-D grid),
     coloured by margin where one was computed and by feasibility otherwise, beside a 3-D scatter of
-    the feasible set's boundary. ``robot`` adds its frame anchors to the scatter."""
+    the feasible set's boundary coloured by height (of the feasible positions, coloured by margin,
+    when there is no grid). ``robot`` adds its frame anchors."""
     try:
         import matplotlib
 
@@ -446,7 +448,7 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
         aspect = (grid.upper[1] - grid.lower[1]) / max(grid.upper[0] - grid.lower[0], 1e-12)
         size = (10, float(np.clip(1.3 + 7.5 * aspect, 4, 11)))
     else:
-        size = (17, 7.5)
+        size = (17, 7.5) if grid is not None else (10, 8)
     fig = plt.figure(figsize=size, layout="constrained")
     fig.suptitle(title, fontsize=13)
     image = None
@@ -500,36 +502,44 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     else:
         scatter_fig = fig
     if scatter_fig is not None:
-        ax = scatter_fig.add_subplot(projection="3d")
-        if grid is not None:
+        from matplotlib.lines import Line2D
+
+        space = result.positions.shape[1] == 3
+        ax = scatter_fig.add_subplot(projection="3d" if space else None)
+        if grid is not None:  # the shape of the set; the slices show the margin
             shown = _boundary(feasible.reshape(grid.shape)).ravel()
-            label = "boundary of the wrench-feasible set"
+            label, colours, colour_label = "boundary of the wrench-feasible set", None, "z [m]"
         else:
             shown = feasible
             label = "wrench-feasible positions"
+            colours, colour_label = (None, "z [m]") if quantity is None else (quantity[shown], "margin [N]")
         points = result.positions[shown]
-        colours = None if quantity is None else quantity[shown]
         limit = 40_000
         if len(points) > limit:
             pick = np.random.default_rng(0).choice(len(points), limit, replace=False)
             points = points[pick]
             colours = None if colours is None else colours[pick]
-        if colours is None:
-            ax.scatter(points[:, 0], points[:, 1], points[:, 2], s=2, c=points[:, 2], cmap="viridis",
-                       depthshade=True, label=label)
-        else:
-            dots = ax.scatter(points[:, 0], points[:, 1], points[:, 2], s=2, c=colours, cmap="viridis", label=label)
-            scatter_fig.colorbar(dots, ax=ax, shrink=0.6, label="margin [N]")
+        if not space and colours is None:
+            colours, colour_label = np.zeros(len(points)), "feasible"
+        coordinates = points.T if space else points.T[:2]
+        dots = ax.scatter(*coordinates, s=2 if space else 6, c=points[:, 2] if colours is None else colours,
+                          cmap="viridis")
+        scatter_fig.colorbar(dots, ax=ax, shrink=0.6, label=colour_label)
+        handles = [Line2D([], [], ls="", marker="o", markersize=5, color=dots.cmap(0.6), label=label)]
         if robot is not None:
             anchors = np.asarray(robot.anchors)
-            ax.scatter(anchors[:, 0], anchors[:, 1], anchors[:, 2], s=40, c="k", marker="s", label="frame anchors")
+            ax.scatter(*anchors.T, s=40, c="k", marker="s")
+            handles.append(Line2D([], [], ls="", marker="s", markersize=6, color="k", label="frame anchors"))
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-        ax.set_zlabel("z [m]")
-        ax.set_title(label + ("" if colours is not None else " (colour: z)"), fontsize=11)
-        ax.legend(loc="upper left", fontsize=9, markerscale=3)
-        ax.set_box_aspect(np.ptp(np.vstack([result.positions] + ([np.asarray(robot.anchors)] if robot is not None else [])),
-                                 axis=0) + 1e-9)
+        ax.set_title(f"{label} (colour: {colour_label.split()[0]})", fontsize=11)
+        ax.legend(handles=handles, loc="upper left" if space else "best", fontsize=9)
+        extent = np.ptp(np.vstack([result.positions] + ([np.asarray(robot.anchors)] if robot is not None else [])), axis=0)
+        if space:
+            ax.set_zlabel("z [m]")
+            ax.set_box_aspect(extent + 1e-9)
+        else:
+            ax.set_aspect("equal")
     path = Path(path)
     fig.savefig(path, dpi=110)
     plt.close(fig)

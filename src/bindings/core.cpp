@@ -244,21 +244,21 @@ NB_MODULE(_core, mod) {
         });
 
     // Workspace sweep (workspace.hpp) over k positions; rotations (q, 3, 3), wrenches (q, s, n).
-    // closure_ratio has k entries, or none when closure is not asked.
+    // margin_out and closure_ratio have k entries when asked for, none otherwise.
     mod.def("workspace",
             [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<1>> t_min,
                In<nb::ndim<1>> t_max, In<nb::ndim<2>> positions, In<nb::ndim<3>> rotations, In<nb::ndim<3>> wrenches,
-               Method method, bool closure, int threads,
+               Method method, bool margin, bool closure, int threads,
                nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status,
-               Out<nb::ndim<1>> closure_ratio) {
+               Out<nb::ndim<1>> margin_out, Out<nb::ndim<1>> closure_ratio) {
                 const std::size_t m = anchors.shape(0), n = static_cast<std::size_t>(dof_of(kind));
                 const std::size_t k = positions.shape(0), q = rotations.shape(0);
                 if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 ||
                     attachments.shape(0) != m || attachments.shape(1) != 3 || t_min.shape(0) != m ||
                     t_max.shape(0) != m || positions.shape(1) != 3 || q < 1 || rotations.shape(1) != 3 ||
                     rotations.shape(2) != 3 || wrenches.shape(0) != q || wrenches.shape(2) != n ||
-                    status.shape(0) != k || (closure_ratio.shape(0) != k && closure_ratio.shape(0) != 0) ||
-                    (closure && closure_ratio.shape(0) != k))
+                    status.shape(0) != k || margin_out.shape(0) != (margin ? k : 0) ||
+                    closure_ratio.shape(0) != (closure ? k : 0))
                     throw nb::value_error("workspace: inconsistent array shapes");
                 WorkspaceQuery query;
                 query.geometry = make_geometry(kind, anchors, attachments);
@@ -269,8 +269,10 @@ NB_MODULE(_core, mod) {
                 query.n_wrenches = static_cast<int>(wrenches.shape(1));
                 query.wrenches = wrenches.data();
                 query.method = method;
+                query.margin = margin;
                 query.closure = closure;
-                const WorkspaceOutput out{status.data(), closure_ratio.shape(0) ? closure_ratio.data() : nullptr};
+                const WorkspaceOutput out{status.data(), margin ? margin_out.data() : nullptr,
+                                          closure ? closure_ratio.data() : nullptr};
                 nb::gil_scoped_release release;
                 workspace(query, static_cast<std::ptrdiff_t>(k), positions.data(), threads, out);
             });

@@ -138,8 +138,8 @@ TEST(Workspace, ThreadsDoNotChangeTheAnswer) {
     const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(positions.size() / 3);
     std::vector<int> status1(k), status3(k);
     std::vector<double> ratio1(k), ratio3(k);
-    workspace(robot.query, k, positions.data(), 1, {status1.data(), ratio1.data()});
-    workspace(robot.query, k, positions.data(), 3, {status3.data(), ratio3.data()});
+    workspace(robot.query, k, positions.data(), 1, {status1.data(), nullptr, ratio1.data()});
+    workspace(robot.query, k, positions.data(), 3, {status3.data(), nullptr, ratio3.data()});
     int feasible = 0, closure = 0;
     for (std::ptrdiff_t i = 0; i < k; ++i) {
         EXPECT_EQ(status1[i], status3[i]) << i;
@@ -151,14 +151,107 @@ TEST(Workspace, ThreadsDoNotChangeTheAnswer) {
     EXPECT_LT(feasible, k);
     EXPECT_GT(closure, 0);
     EXPECT_LT(closure, k);
-    WorkspaceOutput no_ratio{status3.data(), nullptr};
+    WorkspaceOutput no_ratio{status3.data(), nullptr, nullptr};
     workspace(robot.query, k, positions.data(), 2, no_ratio);
     for (std::ptrdiff_t i = 0; i < k; ++i) EXPECT_EQ(status1[i], status3[i]) << i;
+}
+
+TEST(Workspace, TheMarginIsTheSmallestMaxMarginValueOverTheSet) {
+    const std::vector<double> w = {0.0, 10.0, 30.0, -20.0, 0.0, 60.0};  // three wrenches
+    SquareRobot robot(1, w);
+    robot.query.margin = true;
+    int feasible = 0, infeasible = 0;
+    for (double x : {-0.2, 0.1, 0.3, 0.5, 0.8, 1.3})
+        for (double y : {0.05, 0.4, 0.6, 0.9, 1.2}) {
+            const PoseVerdict v = robot.at(x, y);
+            // Against one max-margin solve per wrench at the same pose.
+            Problem p;
+            p.A.resize(2, 4);
+            ASSERT_LT(structure_matrix(robot.query.geometry, Eigen::Vector3d(x, y, 0), Eigen::Matrix3d::Identity(), p.A), 0);
+            p.t_min = robot.query.t_min;
+            p.t_max = robot.query.t_max;
+            p.cost.setOnes(4);
+            double smallest = INFINITY;
+            for (int j = 0; j < 3; ++j) {
+                p.w.resize(2);
+                p.w << w[2 * j], w[2 * j + 1];
+                smallest = std::min(smallest, solve(p, Method::MAX_MARGIN).margin);
+            }
+            // A full solve returns tie-broken tensions whose margin may be s* less a slack of
+            // about 1e-10 of the tension scale (margin.hpp); the sweep reports s* itself.
+            EXPECT_GE(v.margin, smallest - 1e-12) << x << ", " << y;
+            EXPECT_NEAR(v.margin, smallest, 1e-8) << x << ", " << y;
+            EXPECT_EQ(v.feasible(), v.margin >= -1e-9) << x << ", " << y << ": margin " << v.margin;
+            feasible += v.feasible();
+            infeasible += !v.feasible();
+        }
+    EXPECT_GT(feasible, 0);
+    EXPECT_GT(infeasible, 0);
+}
+
+TEST(Workspace, ClosureForAnyRedundancyIsTheInsideOfTheAnchorsHull) {
+    // A point mass: 3 cables in a triangle (r = 1), 8 cables at the corners of a cube (r = 5).
+    WorkspaceQuery triangle;
+    triangle.geometry.kind = PlatformKind::POINT_2D;
+    triangle.geometry.anchors.resize(3, 3);
+    triangle.geometry.anchors << 0, 2, 0,
+                                 0, 0, 2,
+                                 0, 0, 0;
+    triangle.geometry.attachments.setZero(3, 3);
+    WorkspaceQuery cube;
+    cube.geometry.kind = PlatformKind::POINT_3D;
+    cube.geometry.anchors.resize(3, 8);
+    for (int c = 0; c < 8; ++c) cube.geometry.anchors.col(c) << (c & 1), (c >> 1) & 1, (c >> 2) & 1;
+    cube.geometry.attachments.setZero(3, 8);
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> identity = Eigen::Matrix3d::Identity();
+    for (WorkspaceQuery* q : {&triangle, &cube}) {
+        const int m = q->geometry.n_cables();
+        q->t_min.setZero(m);
+        q->t_max.setConstant(m, 1.0);
+        q->rotations = identity.data();
+        q->closure = true;
+    }
+    const auto rho = [](const WorkspaceQuery& q, double x, double y, double z) {
+        WorkspaceScratch scratch;
+        prepare_scratch(q, scratch);
+        Eigen::internal::set_is_malloc_allowed(false);  // the max-margin path is heap-free too
+        const double value = evaluate_pose(q, Eigen::Vector3d(x, y, z), scratch).closure_ratio;
+        Eigen::internal::set_is_malloc_allowed(true);
+        return value;
+    };
+    EXPECT_GT(rho(triangle, 0.5, 0.5, 0), kClosureTolerance);
+    EXPECT_GT(rho(triangle, 0.1, 1.8, 0), kClosureTolerance);
+    EXPECT_LE(rho(triangle, 1.2, 1.2, 0), kClosureTolerance);  // beyond the hypotenuse
+    EXPECT_LE(rho(triangle, -0.1, 0.5, 0), kClosureTolerance);
+    EXPECT_NEAR(rho(cube, 0.5, 0.5, 0.5), 1.0, 1e-9);  // equal tensions balance at the centre
+    EXPECT_GT(rho(cube, 0.1, 0.8, 0.3), kClosureTolerance);
+    EXPECT_LE(rho(cube, 1.1, 0.5, 0.5), kClosureTolerance);
+    EXPECT_LE(rho(cube, 0.5, 0.5, -0.3), kClosureTolerance);
+}
+
+TEST(Workspace, BothClosureTestsAgreeForTwoRedundantCables) {
+    // r = 2: the direct 1-D test against the max-margin formula ρ = s₂ / (2 − s₂).
+    SquareRobot robot(1, {});
+    robot.query.closure = true;
+    WorkspaceScratch scratch;
+    prepare_scratch(robot.query, scratch);
+    int closure = 0;
+    for (double x = -0.3; x < 1.35; x += 0.1)
+        for (double y = -0.25; y < 1.3; y += 0.1) {
+            ASSERT_LT(structure_matrix(robot.query.geometry, Eigen::Vector3d(x, y, 0), Eigen::Matrix3d::Identity(),
+                                       scratch.problem.A), 0);
+            const double direct = closure_ratio_at(scratch);
+            const double by_lp = closure_ratio_by_max_margin(scratch.problem.A, scratch);
+            EXPECT_NEAR(direct, by_lp, 1e-9) << x << ", " << y;
+            closure += direct > kClosureTolerance;
+        }
+    EXPECT_GT(closure, 20);
 }
 
 TEST(Workspace, EvaluatePoseDoesNotAllocate) {
     SquareRobot robot(2, {0.0, 10.0, 3.0, 4.0, 0.0, 150.0, 1.0, 1.0});
     robot.query.closure = true;
+    robot.query.margin = true;
     WorkspaceScratch scratch;
     prepare_scratch(robot.query, scratch);
     Eigen::internal::set_is_malloc_allowed(false);
@@ -166,6 +259,7 @@ TEST(Workspace, EvaluatePoseDoesNotAllocate) {
     const PoseVerdict outside = evaluate_pose(robot.query, Eigen::Vector3d(1.4, 0.6, 0.0), scratch);
     Eigen::internal::set_is_malloc_allowed(true);
     EXPECT_EQ(inside.status, Status::INFEASIBLE);  // orientation 1 asks for 150 N
+    EXPECT_LT(inside.margin, 0.0);
     EXPECT_TRUE(inside.closure());
     EXPECT_FALSE(outside.closure());
 }

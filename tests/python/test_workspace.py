@@ -95,7 +95,6 @@ def test_flags_agree_with_highs_on_every_shipped_robot(name, rng, count_scale):
     r = robot_or_test_robot(name)
     P, orientations, objects, wrenches = random_sets(r, rng, int(round(120 * count_scale)))
     result = workspace(r, P, orientations, wrenches)
-    assert result.margin is None  # no max-margin method yet: no margin is made up
     agree = ambiguous = 0
     feasible_seen = infeasible_seen = 0
     tol = 1e-7 * r.t_max.max()
@@ -106,6 +105,7 @@ def test_flags_agree_with_highs_on_every_shipped_robot(name, rng, count_scale):
             gravity = r.wrench(gravity=True, orientation=orientation)
             margins += [margin_lp(A, w + gravity, r.t_min, r.t_max) for w in wrenches]
         worst = min(margins)
+        assert result.margin[i] == pytest.approx(worst, abs=tol), (name, i, p)
         if abs(worst) <= tol:
             ambiguous += 1  # on the boundary, to rounding: either answer is right
             continue
@@ -232,9 +232,10 @@ def test_fraction_volume_and_files(tmp_path):
     np.testing.assert_array_equal(data["closure_ratio"], result.closure_ratio)
     np.testing.assert_array_equal(np.column_stack([data["x"], data["y"], data["z"]]), result.positions)
     np.testing.assert_array_equal(data["grid_count"], [9, 9, 9])
-    assert "margin" not in data.files
+    np.testing.assert_array_equal(data["margin"], result.margin)
     table = np.genfromtxt(result.save(tmp_path / "ws.csv"), delimiter=",", names=True)
-    assert table.dtype.names == ("x", "y", "z", "status", "feasible", "closure", "closure_ratio")
+    assert table.dtype.names == ("x", "y", "z", "status", "feasible", "margin", "closure", "closure_ratio")
+    np.testing.assert_allclose(table["margin"], result.margin, rtol=1e-9)
     np.testing.assert_allclose(table["x"], result.positions[:, 0], rtol=1e-9)
     np.testing.assert_array_equal(table["feasible"], result.feasible)
     with pytest.raises(ValueError, match=".npz or .csv"):
