@@ -146,6 +146,29 @@ def test_closure_agrees_with_an_independent_lp(name, rng, count_scale):
           f"({seen[True]} closure, {ambiguous} on the boundary)")
 
 
+@pytest.mark.parametrize("kind, anchors", [
+    ("point2", [[0, 0], [2, 0], [0, 2]]),                                          # r = 1
+    ("point3", [[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]),      # r = 5
+])
+def test_closure_for_other_redundancies_agrees_with_highs(kind, anchors, rng):
+    r = taut.Robot.from_dict({"name": f"test-{kind}", "kind": kind, "frame_anchors": anchors,
+                              "tension_limits": {"min": 0.0, "max": 10.0}})
+    lo, hi = r.anchors.min(axis=0), r.anchors.max(axis=0)
+    P = rng.uniform(lo - 0.2 * (hi - lo), hi + 0.2 * (hi - lo), (80, r.dim))
+    result = workspace(r, P, feasibility=False, closure=True)
+    seen = {True: 0, False: 0}
+    for i, p in enumerate(P):
+        rho, rank = closure_lp(r.structure_matrix(p))
+        if rank == r.n_dof and 1e-9 < rho <= 1e-6:
+            continue
+        expected = rank == r.n_dof and rho > 1e-6
+        assert result.closure[i] == expected, (kind, p, rho, result.closure_ratio[i])
+        if expected:
+            assert result.closure_ratio[i] == pytest.approx(rho, abs=1e-7)
+        seen[expected] += 1
+    assert seen[True] >= 5 and seen[False] >= 5, seen
+
+
 def test_point_mass_closure_is_the_inside_of_the_anchors_hull():
     # A point mass has wrench closure exactly strictly inside the convex hull of its anchors.
     r = robot("point-mass-4")
@@ -314,6 +337,10 @@ def test_cli_json_and_csv(capsys, tmp_path):
     table = np.genfromtxt(csv, delimiter=",", names=True)
     assert len(table) == 121 and int(table["feasible"].sum()) == data["feasible"]
     assert data["fraction"] == pytest.approx(data["feasible"] / 121)
+    held = table["margin"][table["feasible"] == 1]
+    assert data["margin"]["min"] == pytest.approx(held.min()) and (held >= 0).all()
+    code, out, _ = run(capsys, "workspace", "--robot", "point-mass-4", "--count", "11", "--no-margin", "--json")
+    assert code == 0 and json.loads(out)["margin"] is None
 
 
 @pytest.mark.parametrize(
