@@ -147,7 +147,9 @@ inline double max_margin_value(WorkspaceScratch& scratch) noexcept {
     }
     ouyang_shang::Reduced red;
     double s_star = NAN, x, y;
-    if (!succeeded(ouyang_shang::reduce(p, red)) || !succeeded(margin::plane_margin(red, s_star, x, y))) return NAN;
+    bool unique;
+    if (!succeeded(ouyang_shang::reduce(p, red)) || !succeeded(margin::plane_margin(red, s_star, x, y, unique)))
+        return NAN;
     return s_star;
 }
 
