@@ -12,8 +12,31 @@ import numbers
 import numpy as np
 
 
-def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None = None) -> np.ndarray:
-    """``value`` as a C-contiguous float64 array, checked for dtype, shape and finiteness."""
+def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None = None,
+               finite: bool = True) -> np.ndarray:
+    """``value`` as a C-contiguous float64 array, checked for dtype, shape and (unless finite is
+    False, for a caller whose C++ core checks it) finiteness."""
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.flags.c_contiguous:
+        arr = value  # the common case, already what the core takes
+    else:
+        arr = _converted(name, value)
+    if ndim is not None and arr.ndim != ndim:
+        raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
+    if shape is not None and (
+        arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
+    ):
+        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+    if finite:
+        is_finite = np.isfinite(arr)
+        if not is_finite.all():
+            index = tuple(int(i) for i in np.argwhere(~is_finite)[0])
+            where = "[" + ", ".join(map(str, index)) + "]" if index else ""
+            raise ValueError(f"{name}{where} is {arr[index]}: values must be finite")
+    return arr
+
+
+def _converted(name: str, value) -> np.ndarray:
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name} must be an array of real numbers, got a string: {value!r}")
     try:
@@ -24,20 +47,7 @@ def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None
         raise TypeError(f"{name} must be an array of real numbers, got {value!r}")
     if arr.dtype.kind == "b" or arr.dtype.kind not in "iuf":
         raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
-    arr = np.asarray(arr, dtype=np.float64, order="C")  # keeps 0-d values 0-d
-    if ndim is not None and arr.ndim != ndim:
-        raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
-    if shape is not None and (
-        arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
-    ):
-        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
-        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
-    finite = np.isfinite(arr)
-    if not finite.all():
-        index = tuple(int(i) for i in np.argwhere(~finite)[0])
-        where = "[" + ", ".join(map(str, index)) + "]" if index else ""
-        raise ValueError(f"{name}{where} is {arr[index]}: values must be finite")
-    return arr
+    return np.asarray(arr, dtype=np.float64, order="C")  # keeps 0-d values 0-d
 
 
 def real_scalar(name: str, value) -> float:
@@ -49,10 +59,11 @@ def real_scalar(name: str, value) -> float:
     return value
 
 
-def limits(t_min, t_max, m: int) -> tuple[np.ndarray, np.ndarray]:
-    """Tension limits as two arrays of length m (a scalar applies to every cable)."""
+def limits(t_min, t_max, m: int, *, checked: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Tension limits as two arrays of length m (a scalar applies to every cable). With checked
+    False, finiteness and order are left to the C++ core (which reports them as INVALID_INPUT)."""
     def one(name, value):
-        arr = real_array(name, value)
+        arr = real_array(name, value, finite=checked)
         if arr.ndim == 0:
             return np.full(m, float(arr))
         if arr.shape != (m,):
@@ -60,6 +71,8 @@ def limits(t_min, t_max, m: int) -> tuple[np.ndarray, np.ndarray]:
         return arr
 
     lo, hi = one("t_min", t_min), one("t_max", t_max)
+    if not checked:
+        return lo, hi
     bad = np.flatnonzero(lo > hi)
     if bad.size:
         i = int(bad[0])

@@ -233,11 +233,14 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     while they are well conditioned (see ``feasible_polygon``); None lets taut choose.
     ``objective`` is cᵀT whatever the method; ``margin`` is the smallest distance to a limit.
     """
-    A = real_array("A", A, ndim=2)
+    # Shapes and dtypes here; finiteness and t_min ≤ t_max in the core, which answers INVALID_INPUT
+    # (the full checks below then name the argument): the fast path costs no numpy scan.
+    A_in, w_in, lo_in, hi_in, cost_in = A, w, t_min, t_max, cost
+    A = real_array("A", A, ndim=2, finite=False)
     n, m = _sizes(A)
-    w = real_array("w", w, shape=(n,))
-    lo, hi = limits(t_min, t_max, m)
-    c = _cost(cost, m)
+    w = real_array("w", w, shape=(n,), finite=False)
+    lo, hi = limits(t_min, t_max, m, checked=False)
+    c = np.ones(m) if cost is None else real_array("cost", cost, shape=(m,), finite=False)
     chosen = _method(method, n, m)
     d, ref = _objective_options(method, chosen, weights, t_ref, m)
     preferred = _preferred_free_cables(prefer_free_cables, n, m)
@@ -246,6 +249,12 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     status, ran, objective, residual, seconds, free, has_basis, margin = _core.solve(
         A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred
     )
+    if status == _core.Status.INVALID_INPUT:
+        real_array("A", A_in, ndim=2)
+        real_array("w", w_in, shape=(n,))
+        limits(lo_in, hi_in, m)
+        _cost(cost_in, m)
+        raise ValueError(f"invalid input: {_core.status_message(Status(status))}")
     kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
     return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
                   margin)
