@@ -62,8 +62,8 @@ message starts with the file name, e.g.
 - numbers are real numbers (not text, not booleans) and finite; points have the kind's number of
   coordinates; ``platform_attachments`` has as many points as ``frame_anchors``;
 - 1 ≤ m ≤ 16, and m ≥ n: fewer cables than DOF can never balance every wrench. m = n is accepted
-  (a suspended robot kept taut by gravity can work with it), but taut's solvers need m > n and
-  today exactly m = n + 2;
+  (a suspended robot kept taut by gravity can work with it); taut's exact LP methods need m > n
+  (see ``taut.methods()``), the closed forms and min-norm take m = n too;
 - a point mass's attachments are all zero and its centre of mass is zero; a spatial robot's
   attachments do not all lie on one line and a planar robot's are not all one point (the robot
   could then never resist a moment about that line or point: at every pose rank A < n; such a
@@ -271,7 +271,7 @@ def _validate(d) -> dict:
     if m < n:
         _fail(
             f"frame_anchors has {cables}: a {kind!r} robot has {n} DOF and needs at least {n} cables "
-            f"(taut's solvers need more than {n}; today exactly {n + 2})"
+            f"(taut's exact solvers need more than {n})"
         )
 
     point_mass = kind in ("point2", "point3")
