@@ -85,9 +85,13 @@ struct Tableau {
 // (cable[c] is the cable in column c), then back substitution of the m − n free columns and of w
 // through the triangular factor: the tableau's entries for the free cables and its right-hand side.
 // Its basic columns are the identity and are not written (fill_basic_columns() does, for pivot()).
-inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr,
-                      double* smallest_pivot = nullptr) noexcept {
-    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+//
+// N and M, when not 0, are the sizes known at compile time: the same code, with loops the compiler
+// can unroll; eliminate() picks them for the common robots and falls back to run-time sizes.
+template <int N, int M>
+inline bool eliminate_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
+                            double* smallest_pivot) noexcept {
+    const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
     t.n = n;
     t.m = m;
     if (m < n) return false;
@@ -154,6 +158,15 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
     }
     for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
     return true;
+}
+
+inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr,
+                      double* smallest_pivot = nullptr) noexcept {
+    const Eigen::Index n = A.rows(), m = A.cols();
+    if (n == 6 && m == 8) return eliminate_sized<6, 8>(A, w, t, columns, smallest_pivot);
+    if (n == 3 && m == 5) return eliminate_sized<3, 5>(A, w, t, columns, smallest_pivot);
+    if (n == 2 && m == 4) return eliminate_sized<2, 4>(A, w, t, columns, smallest_pivot);
+    return eliminate_sized<0, 0>(A, w, t, columns, smallest_pivot);
 }
 
 // The feasibility tolerance in newtons: kFeasibilityTolerance times the tension scale, the largest
