@@ -56,6 +56,16 @@ struct MinNorm {
     const double* ref;
 };
 
+// The squared weights d_j² and the reference tensions of a problem's min-norm objective (defaults:
+// weights 1, reference 0), into d2 and ref of m values each.
+inline void objective_of(const Problem& p, double* d2, double* ref) noexcept {
+    for (int j = 0; j < p.n_cables(); ++j) {
+        const double d = p.weights.size() ? p.weights[j] : 1.0;
+        d2[j] = d * d;
+        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
+    }
+}
+
 struct Outcome {
     Status status = Status::NOT_RUN;
     int iterations = 0;

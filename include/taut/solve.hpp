@@ -119,11 +119,7 @@ inline double tension_tolerance(const Problem& p) noexcept {
 inline Answer smooth_method(const Problem& p, Method method, Result& out, double& s_star) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     double d2[kMaxCables], ref[kMaxCables];
-    for (int j = 0; j < m; ++j) {
-        const double d = p.weights.size() ? p.weights[j] : 1.0;
-        d2[j] = d * d;
-        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
-    }
+    qp::objective_of(p, d2, ref);
     Answer answer;
     out.tensions.resize(m);
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};

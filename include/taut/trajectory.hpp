@@ -72,11 +72,7 @@ inline void solve_sample(const Problem& p, Method method, WarmStart& warm, Resul
     r.method = Method::MIN_NORM;
     r.free_cables[0] = r.free_cables[1] = -1;
     double d2[kMaxCables], ref[kMaxCables];
-    for (int j = 0; j < m; ++j) {
-        const double d = p.weights.size() ? p.weights[j] : 1.0;
-        d2[j] = d * d;
-        ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
-    }
+    qp::objective_of(p, d2, ref);
     Answer answer;
     answer.tolerance = tension_tolerance(p);
     r.tensions.resize(m);
