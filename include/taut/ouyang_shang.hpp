@@ -128,17 +128,10 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red) noexce
 
 }  // namespace detail
 
-// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp). Returns
-// RANK_DEFICIENT when rank(A) < n, else OPTIMAL (meaning: done).
-inline Status reduce(const Problem& p, Reduced& red) noexcept {
-    Tableau t;
-    if (!eliminate(p.A, p.w, t)) return Status::RANK_DEFICIENT;
-    detail::reduce_from(p, t, red);
-    return Status::OPTIMAL;
-}
-
-// The same, keeping the cables preferred[0], preferred[1] free while their A₁ is well conditioned
-// (see "Choice of free cables"); preferred = {-1, -1} is the default choice.
+// Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp), keeping the cables
+// preferred[0], preferred[1] free while their A₁ is well conditioned (see "Choice of free cables");
+// preferred = {-1, -1} is the default choice. Returns RANK_DEFICIENT when rank(A) < n, else
+// OPTIMAL (meaning: done).
 inline Status reduce(const Problem& p, Reduced& red, const int preferred[2]) noexcept {
     Tableau t;
     double best_pivot;
@@ -158,6 +151,12 @@ inline Status reduce(const Problem& p, Reduced& red, const int preferred[2]) noe
     }
     detail::reduce_from(p, t, red);
     return Status::OPTIMAL;
+}
+
+// The default choice of free cables.
+inline Status reduce(const Problem& p, Reduced& red) noexcept {
+    const int none[2] = {-1, -1};
+    return reduce(p, red, none);
 }
 
 // The result of projecting the polygon on one direction: min d·p and the lines that attain it.

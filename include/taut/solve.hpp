@@ -94,24 +94,25 @@ inline Answer plane_answer(const Problem& p, const ouyang_shang::Reduced& red, c
     return answer;
 }
 
+// The reduction to the plane for the r = 2 methods (the caller's preferred free cables kept where
+// they can be), recording the free cables in the result.
+inline Status reduce_plane(const Problem& p, ouyang_shang::Reduced& red, Result& out) noexcept {
+    const Status s = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+    if (succeeded(s)) {
+        out.free_cables[0] = red.free_cables[0];
+        out.free_cables[1] = red.free_cables[1];
+    }
+    return s;
+}
+
 // Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions.
 inline Answer plane_method(const Problem& p, bool optimum, Result& out) noexcept {
     Answer answer;
     ouyang_shang::Reduced red;
-    answer.status = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+    answer.status = reduce_plane(p, red, out);
     if (!succeeded(answer.status)) return answer;
-    out.free_cables[0] = red.free_cables[0];
-    out.free_cables[1] = red.free_cables[1];
     const ouyang_shang::PlanePoint pt = optimum ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
     return plane_answer(p, red, pt, out);
-}
-
-// The feasibility tolerance of the methods that work on T itself: kFeasibilityTolerance times the
-// largest of 1 N and the limits.
-inline double tension_tolerance(const Problem& p) noexcept {
-    double scale = 1.0;
-    for (int j = 0; j < p.n_cables(); ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-    return kFeasibilityTolerance * scale;
 }
 
 // min-norm, centroid and max-margin (polygon.hpp, qp.hpp, margin.hpp). s_star receives max-margin's
@@ -125,10 +126,8 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
     if (m == n + 2) {
         ouyang_shang::Reduced red;
-        answer.status = ouyang_shang::reduce(p, red, p.preferred_free_cables);
+        answer.status = reduce_plane(p, red, out);
         if (!succeeded(answer.status)) return answer;
-        out.free_cables[0] = red.free_cables[0];
-        out.free_cables[1] = red.free_cables[1];
         answer.tolerance = red.tolerance;
         if (method == Method::MAX_MARGIN) {
             answer.status = margin::plane_max_margin(red, p, out.tensions.data(), s_star);

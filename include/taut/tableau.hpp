@@ -169,13 +169,20 @@ inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, con
     return eliminate_sized<0, 0>(A, w, t, columns, smallest_pivot);
 }
 
-// The feasibility tolerance in newtons: kFeasibilityTolerance times the tension scale, the largest
-// of 1 N, the limits and the basic solution B⁻¹w of the tableau.
-inline double feasibility_tolerance(const Problem& p, const Tableau& t) noexcept {
+// The feasibility tolerance of the methods that work on T itself, in newtons: kFeasibilityTolerance
+// times the largest of 1 N and the limits.
+inline double tension_tolerance(const Problem& p) noexcept {
     double scale = 1.0;
-    for (int j = 0; j < t.m; ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-    for (int k = 0; k < t.n; ++k) scale = max_of(scale, std::fabs(t.rhs(k)));
+    for (int j = 0; j < p.n_cables(); ++j) scale = max_of(scale, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
     return kFeasibilityTolerance * scale;
+}
+
+// The feasibility tolerance of the methods that work on a tableau: the scale also counts the basic
+// solution B⁻¹w.
+inline double feasibility_tolerance(const Problem& p, const Tableau& t) noexcept {
+    double rhs = 0.0;
+    for (int k = 0; k < t.n; ++k) rhs = max_of(rhs, std::fabs(t.rhs(k)));
+    return max_of(tension_tolerance(p), kFeasibilityTolerance * rhs);
 }
 
 // How well tensions T (m) balance the wrench: ‖A·T − w‖∞, and the size it is measured against,

@@ -17,7 +17,7 @@ namespace {
 qp::Outcome general_min_norm(const Problem& p, const double* d2, const double* ref, Tensions& T, qp::ActiveSet* warm = nullptr) {
     T.resize(p.n_cables());
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
-    return qp::min_norm(q, detail::tension_tolerance(p), T.data(), warm);
+    return qp::min_norm(q, tension_tolerance(p), T.data(), warm);
 }
 
 // KKT for min ½Σ d2 (T − ref)²: d2_j (T_j − ref_j) = a_j·μ + u_j with u_j ≥ 0 at a lower limit, ≤ 0 at
@@ -150,7 +150,7 @@ TEST(MaxMargin, PlaneAndGeneralLpAgree) {
         const Result plane = solve(p, Method::MAX_MARGIN);
         Tensions T(m);
         double s_star;
-        const Status general = margin::max_margin(p, detail::tension_tolerance(p), T.data(), s_star);
+        const Status general = margin::max_margin(p, tension_tolerance(p), T.data(), s_star);
         ASSERT_EQ(succeeded(plane.status), succeeded(general)) << "trial " << trial;
         ASSERT_TRUE(plane.status == Status::OPTIMAL || plane.status == Status::INFEASIBLE);
         EXPECT_NEAR(plane.margin, s_star, 1e-8 * (1.0 + std::fabs(s_star))) << "trial " << trial;
