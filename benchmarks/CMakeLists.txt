@@ -5,6 +5,7 @@
 # (dlopen), built when its library is found here:
 #   GLPK     Debian's libglpk-dev                      (apt-get install libglpk-dev)
 #   qpOASES  PyPI's cmeel-qpoases, found via the cmeel prefix as Eigen is (pip install cmeel-qpoases)
+#   DAQP     always: its C sources are vendored in third_party/daqp (MIT licence; see the README there)
 # A plugin that was not built, or whose library is missing at run time, is reported as skipped.
 
 add_executable(taut_bench taut_bench.cpp)
@@ -50,6 +51,35 @@ if(qpOASES_FOUND AND qpOASES_LIBRARY)
 else()
   message(STATUS "taut_bench: qpOASES not found, its peer is skipped (pip install cmeel-qpoases)")
 endif()
+
+# DAQP from its vendored C sources, one static library linked into four plugins: LP and QP (H = I),
+# each cold (working set reset per solve) and warm (kept), as peer_daqp.cpp explains.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/third_party/daqp/VERSION" _taut_daqp_version LIMIT_COUNT 1)
+file(GLOB _taut_daqp_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/third_party/daqp/src/*.c")
+enable_language(C)
+add_library(taut_daqp STATIC ${_taut_daqp_sources})
+target_include_directories(taut_daqp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/third_party/daqp/include")
+set_target_properties(taut_daqp PROPERTIES POSITION_INDEPENDENT_CODE ON C_STANDARD 99)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(taut_daqp PRIVATE -w)  # third-party code: its warnings are not ours
+endif()
+find_library(_taut_libm m)
+if(_taut_libm)
+  target_link_libraries(taut_daqp PUBLIC "${_taut_libm}")
+endif()
+foreach(_variant IN ITEMS "lp;0;0" "lp_warm;0;1" "qp;1;0" "qp_warm;1;1")
+  list(GET _variant 0 _suffix)
+  list(GET _variant 1 _qp)
+  list(GET _variant 2 _warm)
+  add_library(taut_peer_daqp_${_suffix} MODULE peer_daqp.cpp)
+  target_link_libraries(taut_peer_daqp_${_suffix} PRIVATE taut_daqp)
+  target_compile_definitions(taut_peer_daqp_${_suffix} PRIVATE TAUT_DAQP_QP=${_qp} TAUT_DAQP_WARM=${_warm}
+    "TAUT_DAQP_VERSION=\"${_taut_daqp_version}\"")
+  list(APPEND _taut_bench_plugins taut_peer_daqp_${_suffix})
+  string(REPLACE "_" "-" _name "daqp_${_suffix}")
+  string(APPEND _taut_bench_peers "${_name},")
+endforeach()
+message(STATUS "taut_bench: DAQP ${_taut_daqp_version} peers on (vendored sources)")
 
 foreach(_plugin IN LISTS _taut_bench_plugins)
   set_target_properties(${_plugin} PROPERTIES PREFIX "" OUTPUT_NAME ${_plugin}

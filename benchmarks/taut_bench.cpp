@@ -22,16 +22,19 @@
 #include "taut/taut.hpp"
 
 #include <dlfcn.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -147,8 +150,11 @@ Robot read_robot(const std::string& path) {
 // The paper's experiments
 
 struct Case {
-    int table = 0, row = 0;
+    int table = 0, row = 0;  // the paper's table and row; 0 for the random family and the trajectories
     std::string label;
+    bool poses = true;       // positions (and the robot's R) give A: the "pose" stage can be timed
+    taut::Tensions t_min, t_max, cost;
+    std::size_t infeasible = 0;  // problems taut's ouyang-shang finds infeasible (set after the run)
     std::vector<Eigen::Vector3d> positions;  // one per problem
     std::vector<taut::Wrench> wrenches;      // one per problem
     std::vector<taut::StructureMatrix> A;    // one per problem (Table 1) or one for all (Table 2)
@@ -221,6 +227,9 @@ std::vector<Case> paper_cases(const Robot& robot, int every) {
         cases.push_back(std::move(c));
     }
     for (auto& c : cases) {
+        c.t_min = robot.t_min;
+        c.t_max = robot.t_max;
+        c.cost = robot.cost;
         const std::size_t distinct = c.table == 1 ? c.size() : 1;
         c.A.resize(distinct);
         for (std::size_t i = 0; i < distinct; ++i)
@@ -235,6 +244,7 @@ std::vector<Case> paper_cases(const Robot& robot, int every) {
 
 struct Peer {
     std::string name, file, version, settings, reason;
+    std::string objective = "lp";  // "lp" (min cᵀT, compared with ouyang-shang) or "min-norm" (with taut's min-norm)
     bool available = false;
     void* handle = nullptr;
     taut_peer_create_fn create = nullptr;
@@ -256,10 +266,13 @@ std::string executable_dir() {
 Peer load_peer(const std::string& name, const std::string& dir, bool built) {
     Peer p;
     p.name = name;
-    p.file = dir + "/taut_peer_" + name + ".so";
+    std::string file_name = name;
+    std::replace(file_name.begin(), file_name.end(), '-', '_');
+    p.file = dir + "/taut_peer_" + file_name + ".so";
     if (!built) {
-        p.reason = name == "glpk" ? "not built: GLPK was not found when taut was built (apt-get install libglpk-dev, then rebuild)"
-                                  : "not built: qpOASES was not found when taut was built (pip install cmeel-qpoases, then rebuild)";
+        p.reason = name == "glpk"      ? "not built: GLPK was not found when taut was built (apt-get install libglpk-dev, then rebuild)"
+                   : name == "qpoases" ? "not built: qpOASES was not found when taut was built (pip install cmeel-qpoases, then rebuild)"
+                                       : "not built in this build of taut_bench";
         return p;
     }
     p.handle = dlopen(p.file.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -284,6 +297,8 @@ Peer load_peer(const std::string& name, const std::string& dir, bool built) {
     }
     p.version = version_fn();
     p.settings = settings_fn();
+    // Optional: peers without it solve the LP.
+    if (auto objective_fn = reinterpret_cast<taut_peer_objective_fn>(sym("taut_peer_objective"))) p.objective = objective_fn();
     p.available = true;
     return p;
 }
@@ -292,7 +307,7 @@ Peer load_peer(const std::string& name, const std::string& dir, bool built) {
 // Timing
 
 struct Stats {
-    double median = NAN, p99 = NAN, worst = NAN, mean = NAN, best = NAN;
+    double median = NAN, p99 = NAN, p999 = NAN, worst = NAN, mean = NAN, best = NAN;
     std::size_t samples = 0;
 };
 
@@ -309,6 +324,7 @@ Stats stats_of(std::vector<double> v) {
     };
     s.median = at(0.5);
     s.p99 = at(0.99);
+    s.p999 = at(0.999);
     s.worst = v.back();
     s.best = v.front();
     double sum = 0.0;
@@ -327,13 +343,192 @@ double timer_overhead_ns() {
     return stats_of(d).median;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The random family: problems that do not come in grid order
+
+// splitmix64: a seeded generator whose output is the same with every compiler and library (the
+// standard distributions are not), so the family is the same problems everywhere.
+struct Random {
+    std::uint64_t state;
+    explicit Random(std::uint64_t seed) : state(seed) {}
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+// Limits, pose range and wrench scale of the family: with these, about half of the problems are
+// infeasible (taut_bench reports the fraction it found: 45 % of the first 4000).
+constexpr double kRandomTMin = 1.0, kRandomTMax = 100.0, kRandomForce = 20.0, kRandomReach = 0.3, kRandomAngle = 0.15;
+
+// count random 6 × 8 problems, each from its own box-in-box robot: a frame box with half-sides
+// 0.5 … 2.5 m and a winch at each vertex, a platform box with half-sides 0.05 … 0.35 of the frame's
+// smallest and a cable at each vertex (straight pairing, as the paper's robot), the platform at a
+// random position within ±kRandomReach of each half-side from the centre, with Z-Y-X Euler angles
+// within ±kRandomAngle rad, and a random wrench: forces uniform in ±kRandomForce N per axis, moments
+// the same times the platform's mean half-side. Independent draws, so the order is random: nothing carries over from one problem
+// to the next (A changes every time).
+Case random_case(std::size_t count, std::uint64_t seed) {
+    Case c;
+    c.label = "random 6x8 box-in-box robots, random order";
+    c.poses = false;
+    c.t_min.setConstant(8, kRandomTMin);
+    c.t_max.setConstant(8, kRandomTMax);
+    c.cost.setOnes(8);
+    Random rng(seed);
+    taut::Geometry g;
+    g.kind = taut::PlatformKind::SPATIAL;
+    g.anchors.resize(3, 8);
+    g.attachments.resize(3, 8);
+    auto side = [](int i, int bit) { return (i >> bit) & 1 ? 1.0 : -1.0; };
+    while (c.size() < count) {
+        const Eigen::Vector3d half(rng.uniform(0.5, 2.5), rng.uniform(0.5, 2.5), rng.uniform(0.5, 2.5));
+        const double smallest = half.minCoeff();
+        const Eigen::Vector3d platform(rng.uniform(0.05, 0.35) * smallest, rng.uniform(0.05, 0.35) * smallest,
+                                       rng.uniform(0.05, 0.35) * smallest);
+        for (int i = 0; i < 8; ++i) {
+            const Eigen::Vector3d sign(side(i, 2), side(i, 1), side(i, 0));
+            g.anchors.col(i) = sign.cwiseProduct(half);
+            g.attachments.col(i) = sign.cwiseProduct(platform);
+        }
+        const Eigen::Vector3d p(rng.uniform(-kRandomReach, kRandomReach) * half[0], rng.uniform(-kRandomReach, kRandomReach) * half[1],
+                                rng.uniform(-kRandomReach, kRandomReach) * half[2]);
+        const Eigen::Matrix3d R = taut::rotation_zyx(rng.uniform(-kRandomAngle, kRandomAngle), rng.uniform(-kRandomAngle, kRandomAngle), rng.uniform(-kRandomAngle, kRandomAngle));
+        const double arm = platform.mean();
+        taut::Wrench w(6);
+        for (int k = 0; k < 6; ++k) w[k] = rng.uniform(-kRandomForce, kRandomForce) * (k < 3 ? 1.0 : arm);
+        taut::StructureMatrix A;
+        if (taut::structure_matrix(g, p, R, A) >= 0) continue;  // a cable of zero length: draw again
+        c.positions.push_back(p);
+        c.wrenches.push_back(w);
+        c.A.push_back(A);
+    }
+    return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Trajectories (taut_bench --trajectory)
+
+// The paper's Figs. 9–11 (section 5) and a long random smooth path, all on the paper's robot with its
+// orientation R. A short path is walked back and forth until it has `steps` steps, so that every
+// step follows its neighbour, as in a control loop.
+std::vector<Case> trajectory_cases(const Robot& robot, std::size_t steps, std::size_t random_steps) {
+    std::vector<Case> out;
+    auto finish = [&](Case c, bool back_and_forth) {
+        c.t_min = robot.t_min;
+        c.t_max = robot.t_max;
+        c.cost = robot.cost;
+        if (back_and_forth && c.size() > 1) {
+            const std::size_t k = c.size();
+            std::vector<std::size_t> order;
+            for (std::size_t i = 0; order.size() < steps; ++i) {
+                const std::size_t phase = i % (2 * k - 2);
+                order.push_back(phase < k ? phase : 2 * k - 2 - phase);
+            }
+            Case walked = c;
+            walked.positions.clear();
+            walked.wrenches.clear();
+            for (std::size_t i : order) {
+                walked.positions.push_back(c.positions[i]);
+                walked.wrenches.push_back(c.wrenches[i]);
+            }
+            c = std::move(walked);
+        }
+        c.A.resize(c.size());
+        for (std::size_t i = 0; i < c.size(); ++i)
+            if (taut::structure_matrix(robot.geometry, c.positions[i], robot.R, c.A[i]) >= 0)
+                die("a cable of zero length on a trajectory");
+        out.push_back(std::move(c));
+    };
+    {  // Figs. 9 and 10: x = y = z from 0.40 to 0.65 m, step 0.002 m, w fixed
+        Case c;
+        c.label = "Figs. 9-10: x = y = z = 0.40 ... 0.65 m, step 0.002 m, w = [5.5, 5, 5.5, 0.4, 0.5, 0.4]";
+        for (int i = 0; i <= 125; ++i) {
+            const double x = 0.40 + 0.002 * i;
+            c.positions.emplace_back(x, x, x);
+            c.wrenches.push_back(wrench6(5.5, 5.0, 5.5, 0.4, 0.5, 0.4));
+        }
+        finish(std::move(c), true);
+    }
+    {  // Fig. 11: position fixed, w2 = w3 = 6 sin(phi), phi = 45 ... 90 degrees, step 0.5 degree
+        Case c;
+        c.label = "Fig. 11: p = (0.5, 0.5, 0.5), w = [5, 6 sin(phi), 6 sin(phi), 0.4, 0.4, 0.4], phi = 45 ... 90 deg";
+        for (int i = 0; i <= 90; ++i) {
+            const double phi = (45.0 + 0.5 * i) * kPi / 180.0;
+            c.positions.emplace_back(0.5, 0.5, 0.5);
+            c.wrenches.push_back(wrench6(5.0, 6.0 * std::sin(phi), 6.0 * std::sin(phi), 0.4, 0.4, 0.4));
+        }
+        finish(std::move(c), true);
+    }
+    {  // A long smooth path: 1 kHz samples of a sum of three sines per axis (periods 1.3 … 9 s),
+       // within ±0.1 m of the centre, with the wrench of Figs. 9–10 varying by ±10 % the same way.
+        Case c;
+        c.label = "random smooth path: " + std::to_string(random_steps) +
+                  " steps at 1 kHz, |p - (0.5, 0.5, 0.5)| <= 0.1 m per axis, w within 10 % of Figs. 9-10's";
+        Random rng(20161);
+        double amplitude[9][3], omega[9][3], phase[9][3];
+        for (int a = 0; a < 9; ++a)
+            for (int k = 0; k < 3; ++k) {
+                amplitude[a][k] = rng.uniform(0.2, 1.0);
+                omega[a][k] = 2 * kPi / rng.uniform(1.3, 9.0);
+                phase[a][k] = rng.uniform(0.0, 2 * kPi);
+            }
+        auto wave = [&](int a, double t) {  // in [-1, 1]
+            double v = 0.0, norm = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                v += amplitude[a][k] * std::sin(omega[a][k] * t + phase[a][k]);
+                norm += amplitude[a][k];
+            }
+            return v / norm;
+        };
+        const double w0[6] = {5.5, 5.0, 5.5, 0.4, 0.5, 0.4};
+        for (std::size_t i = 0; i < random_steps; ++i) {
+            const double t = 1e-3 * static_cast<double>(i);
+            c.positions.emplace_back(0.5 + 0.1 * wave(0, t), 0.5 + 0.1 * wave(1, t), 0.5 + 0.1 * wave(2, t));
+            taut::Wrench w(6);
+            for (int k = 0; k < 6; ++k) w[k] = w0[k] * (1.0 + 0.1 * wave(3 + k, t));
+            c.wrenches.push_back(w);
+        }
+        finish(std::move(c), false);
+    }
+    return out;
+}
+
+// Pins the calling thread to the CPU it runs on, so that a trajectory's steps do not migrate.
+// Returns the CPU, or -1 when the system refuses.
+int pin_this_thread() {
+    const int cpu = sched_getcpu();
+    if (cpu < 0) return -1;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    return sched_setaffinity(0, sizeof(set), &set) == 0 ? cpu : -1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running the methods
+
+struct TautMethod {
+    std::string name;
+    taut::Method method;
+    bool available;
+    std::string objective;  // "lp" or "min-norm", as Peer::objective
+};
+
 struct Run {  // one method, one stage, one case
-    std::string method, stage;
+    std::string method, stage, objective, reference;
     std::vector<double> ns;         // every sample of every repetition
-    std::vector<double> objective;  // per problem, from the last repetition (NaN where it failed)
-    std::size_t failures = 0;       // problems without an optimum (last repetition)
+    std::vector<double> objective_value;  // per problem, from the last repetition (NaN where it failed)
+    std::vector<double> tensions;   // per problem (m values), from the last repetition
+    std::vector<char> ok;           // per problem: an answer that passed the check below
+    std::size_t failures = 0;       // problems without an answer (last repetition)
+    std::size_t wrong = 0;          // answers the solver called optimal that fail the check (counted as failures)
+    std::size_t verdict_mismatches = 0;  // answer where the reference has none, or the reverse
     long fallbacks = 0;
-    double max_diff = NAN;          // max |objective − Ouyang–Shang objective|
+    double max_diff = NAN;          // lp: max |cᵀT − reference's|; min-norm: max |T − reference's T|∞
     int repeat = 1;
 };
 
@@ -362,49 +557,265 @@ struct Progress {
 
 struct Options {
     int repeat = 3, peer_repeat = 3, every = 1;
-    std::string robot_file, json_file, peers_dir;
-    bool peers = true, progress_lines = false, quiet = false;
+    std::size_t random = 20000, steps = 20000, random_steps = 20000, solves = 0;
+    std::string robot_file, json_file, peers_dir, count_only, family = "paper";
+    bool peers = true, progress_lines = false, quiet = false, trajectory = false;
 };
 
-Options parse(int argc, char** argv) {
-    Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) die(a + " needs a value");
-            return argv[++i];
-        };
-        auto positive = [&](const std::string& v) {
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (!end || *end || n < 1 || n > 1000000) die(a + " needs a positive integer, got '" + v + "'");
-            return static_cast<int>(n);
-        };
-        if (a == "--repeat") o.repeat = positive(value());
-        else if (a == "--peer-repeat") o.peer_repeat = positive(value());
-        else if (a == "--every") o.every = positive(value());
-        else if (a == "--robot") o.robot_file = value();
-        else if (a == "--json") o.json_file = value();
-        else if (a == "--peers-dir") o.peers_dir = value();
-        else if (a == "--no-peers") o.peers = false;
-        else if (a == "--progress-lines") o.progress_lines = true;
-        else if (a == "--quiet") o.quiet = true;
-        else if (a == "-h" || a == "--help") {
-            std::printf(
-                "taut_bench: single-solve timings on the grids of Ouyang & Shang (2016), Tables 1 and 2.\n\n"
-                "  --repeat N        passes over each grid for taut's methods (default 3)\n"
-                "  --peer-repeat N   passes over each grid for the peers (default 3)\n"
-                "  --every K         use every K-th problem of each grid (default 1: all)\n"
-                "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
-                "  --json FILE       write every figure as JSON to FILE\n"
-                "  --peers-dir DIR   where the taut_peer_*.so plugins are (default: beside this program)\n"
-                "  --no-peers        time taut only\n"
-                "  --progress-lines  progress as 'progress DONE TOTAL LABEL' lines on stderr\n"
-                "  --quiet           no summary on stdout\n");
-            std::exit(0);
-        } else die("unknown argument '" + a + "' (see --help)");
+// An answer passes when it balances w and keeps within the limits to 1e-6 relative (DAQP's and
+// GLPK's default feasibility tolerances are of that order; taut's own check is far tighter).
+bool answer_holds(const taut::StructureMatrix& A, const taut::Wrench& w, const taut::Tensions& t_min,
+                  const taut::Tensions& t_max, const double* T) {
+    const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+    double scale = 1.0 + w.cwiseAbs().maxCoeff();
+    for (int j = 0; j < m; ++j) {
+        if (!std::isfinite(T[j])) return false;
+        scale += A.col(j).cwiseAbs().maxCoeff() * std::fabs(T[j]);
+        const double limit_tol = 1e-6 * (1.0 + std::fabs(t_max[j]));
+        if (T[j] < t_min[j] - limit_tol || T[j] > t_max[j] + limit_tol) return false;
     }
-    return o;
+    for (int i = 0; i < n; ++i) {
+        double r = -w[i];
+        for (int j = 0; j < m; ++j) r += A(i, j) * T[j];
+        if (std::fabs(r) > 1e-6 * scale) return false;
+    }
+    return true;
+}
+
+// Times every method on every problem of c, one solve at a time, and checks the answers.
+// through_solver: taut's methods run through a taut::Solver (warm starts kept, as along a
+// trajectory); otherwise through solve_untimed, every problem on its own.
+std::vector<Run> time_case(const Case& c, const Robot& robot, const std::vector<TautMethod>& methods,
+                           std::vector<Peer>& peers, const Options& opt, Progress& progress, bool through_solver) {
+    const std::size_t k = c.size();
+    const int n = 6, m = static_cast<int>(c.t_min.size());
+    taut::Problem prob;
+    prob.t_min = c.t_min;
+    prob.t_max = c.t_max;
+    prob.cost = c.cost;
+    prob.A = c.A_of(0);
+    prob.w = c.wrenches[0];
+    taut::Result result;
+    // A little warm-up, so that the first samples do not pay for cold caches.
+    for (int i = 0; i < 200; ++i) taut::solve_untimed(prob, taut::Method::OUYANG_SHANG, result);
+
+    // Every timed method of this case, in the order they run on each block of problems.
+    struct Timed {
+        Run run;
+        const TautMethod* method = nullptr;  // taut's, or
+        Peer* peer = nullptr;                // a peer's
+        taut_peer* handle = nullptr;
+        std::unique_ptr<taut::Solver> solver;  // taut's method along a trajectory
+        bool pose = false;
+        int repeat = 1;
+    };
+    std::vector<Timed> timed;
+    for (const auto& tm : methods) {
+        if (!tm.available) continue;
+        for (bool pose : {true, false}) {
+            if (pose && !c.poses) continue;
+            Timed t;
+            t.run.method = tm.name;
+            t.run.stage = pose ? "pose" : "solve";
+            t.run.objective = tm.objective;
+            t.method = &tm;
+            t.pose = pose;
+            t.repeat = opt.repeat;
+            if (through_solver) {
+                taut::SolverOptions so;
+                so.method = tm.method;
+                t.solver = std::make_unique<taut::Solver>(robot.geometry, c.t_min.data(), c.t_max.data(), c.cost.data(), so);
+            }
+            timed.push_back(std::move(t));
+        }
+    }
+    for (auto& peer : peers) {
+        if (!peer.available) continue;
+        Timed t;
+        t.handle = peer.create(n, m, c.t_min.data(), c.t_max.data(), c.cost.data());
+        if (!t.handle) {
+            peer.available = false;
+            peer.reason = "the solver could not create its problem object";
+            continue;
+        }
+        t.run.method = peer.name;
+        t.run.stage = "solve";
+        t.run.objective = peer.objective;
+        t.peer = &peer;
+        t.repeat = opt.peer_repeat;
+        timed.push_back(std::move(t));
+    }
+    for (auto& t : timed) {
+        t.run.repeat = t.repeat;
+        t.run.objective_value.assign(k, NAN);
+        t.run.tensions.assign(k * m, NAN);
+        t.run.ok.assign(k, 0);
+        t.run.ns.reserve(k * t.repeat);
+    }
+
+    // The methods take turns on blocks of problems, so that all of them meet the same conditions
+    // of a shared machine; within a block each goes through the problems in order (warm starts
+    // carry over from the previous problem, across blocks too). Repetitions are whole passes, so no
+    // method sees the same few problems twice in a row.
+    constexpr std::size_t kBlock = 256;
+    double T[taut::kMaxCables];
+    double A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
+    const int passes = std::max(opt.repeat, opt.peer_repeat);
+    for (int rep = 0; rep < passes; ++rep) {
+        for (std::size_t begin = 0; begin < k; begin += kBlock) {
+            const std::size_t end = std::min(k, begin + kBlock);
+            for (auto& t : timed) {
+                if (rep >= t.repeat) continue;
+                const bool last = rep == t.repeat - 1;
+                for (std::size_t i = begin; i < end; ++i) {
+                    bool ok;
+                    double objective = NAN;
+                    Clock::time_point start, stop;
+                    if (t.method) {
+                        const auto& A = c.A_of(i);
+                        const auto& w = c.wrenches[i];
+                        if (t.solver && t.pose) {
+                            start = Clock::now();
+                            t.solver->solve(c.positions[i], robot.R, w, result);
+                            stop = Clock::now();
+                        } else if (t.solver) {
+                            start = Clock::now();
+                            t.solver->solve(A, w, result);
+                            stop = Clock::now();
+                        } else if (t.pose) {
+                            start = Clock::now();
+                            taut::structure_matrix(robot.geometry, c.positions[i], robot.R, prob.A);
+                            prob.w = w;
+                            taut::solve_untimed(prob, t.method->method, result);
+                            stop = Clock::now();
+                        } else {
+                            // Solve alone: the matrix is copied into the problem before the clock starts.
+                            prob.A = A;
+                            prob.w = w;
+                            start = Clock::now();
+                            taut::solve_untimed(prob, t.method->method, result);
+                            stop = Clock::now();
+                        }
+                        ok = taut::succeeded(result.status);
+                        objective = result.objective;
+                        if (ok) std::copy(result.tensions.data(), result.tensions.data() + m, T);
+                    } else {
+                        // The peer gets A column-major, as Eigen holds it, copied before the clock starts.
+                        const auto& A = c.A_of(i);
+                        for (int j = 0; j < m; ++j)
+                            for (int r = 0; r < n; ++r) A_buf[j * n + r] = A(r, j);
+                        for (int r = 0; r < n; ++r) w_buf[r] = c.wrenches[i][r];
+                        start = Clock::now();
+                        const int code = t.peer->solve(t.handle, A_buf, w_buf, T, &objective);
+                        stop = Clock::now();
+                        ok = code == 0;
+                    }
+                    t.run.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
+                    if (last) {
+                        if (ok && !answer_holds(c.A_of(i), c.wrenches[i], c.t_min, c.t_max, T)) {
+                            ok = false;
+                            ++t.run.wrong;
+                        }
+                        t.run.ok[i] = ok;
+                        if (ok) {
+                            // The LP objective from the tensions, the same formula for everyone.
+                            double cT = 0.0;
+                            for (int j = 0; j < m; ++j) cT += c.cost[j] * T[j];
+                            t.run.objective_value[i] = cT;
+                            std::copy(T, T + m, t.run.tensions.begin() + i * m);
+                        } else {
+                            ++t.run.failures;
+                        }
+                    }
+                }
+                progress.step(end - begin);
+            }
+        }
+    }
+    std::vector<Run> runs;
+    for (auto& t : timed) {
+        if (t.peer) {
+            t.run.fallbacks = t.peer->fallbacks(t.handle);
+            t.peer->destroy(t.handle);
+        }
+        runs.push_back(std::move(t.run));
+    }
+
+    // Agreement: an LP answer with the Ouyang–Shang optimum (objective), a min-norm answer with
+    // taut's min-norm (tensions: the optimum is unique); both with the reference's verdict.
+    auto find = [&](const char* name) -> const Run* {
+        for (const auto& r : runs)
+            if (r.method == name && r.stage == "solve") return &r;
+        return nullptr;
+    };
+    const Run* lp_reference = find("ouyang-shang");
+    const Run* qp_reference = find("min-norm");
+    for (auto& r : runs) {
+        const bool lp = r.objective == "lp";
+        const Run* ref = lp ? lp_reference : qp_reference;
+        if (!ref) continue;
+        r.reference = ref->method;
+        double worst = 0.0;
+        for (std::size_t i = 0; i < k; ++i) {
+            if (r.ok[i] != ref->ok[i]) ++r.verdict_mismatches;
+            if (!r.ok[i] || !ref->ok[i]) continue;
+            if (lp) {
+                worst = std::max(worst, std::fabs(r.objective_value[i] - ref->objective_value[i]));
+            } else {
+                for (int j = 0; j < m; ++j)
+                    worst = std::max(worst, std::fabs(r.tensions[i * m + j] - ref->tensions[i * m + j]));
+            }
+        }
+        r.max_diff = worst;
+    }
+    return runs;
+}
+
+std::size_t progress_work(const Case& c, const std::vector<TautMethod>& methods, const std::vector<Peer>& peers,
+                          const Options& opt) {
+    std::size_t total = 0;
+    for (const auto& tm : methods)
+        if (tm.available) total += (c.poses ? 2 : 1) * c.size() * opt.repeat;
+    for (const auto& p : peers)
+        if (p.available) total += c.size() * opt.peer_repeat;
+    return total;
+}
+
+// ---------------------------------------------------------------------------------------------
+// --count-only: a fixed number of solves, untimed, for an instruction counter (callgrind)
+
+// The solves of the count, kept out of line so that callgrind can count this function alone
+// (--toggle-collect=*count_loop*). solver: a taut method, a peer, or neither (the empty loop: the
+// same copies and the same checksum, no solve).
+__attribute__((noinline)) double count_loop(const std::vector<const taut::StructureMatrix*>& As,
+                                            const std::vector<const taut::Wrench*>& ws, std::size_t solves,
+                                            taut::Problem& prob, const TautMethod* method, Peer* peer,
+                                            taut_peer* handle) {
+    taut::Result result;
+    const int n = 6, m = static_cast<int>(prob.t_min.size());
+    double T[taut::kMaxCables], A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
+    double checksum = 0.0;
+    for (std::size_t s = 0; s < solves; ++s) {
+        const std::size_t i = s % As.size();
+        if (peer) {
+            const auto& A = *As[i];
+            for (int j = 0; j < m; ++j)
+                for (int r = 0; r < n; ++r) A_buf[j * n + r] = A(r, j);
+            for (int r = 0; r < n; ++r) w_buf[r] = (*ws[i])[r];
+            double objective = 0.0;
+            if (peer->solve(handle, A_buf, w_buf, T, &objective) == 0) checksum += objective;
+        } else {
+            prob.A = *As[i];
+            prob.w = *ws[i];
+            if (method) {
+                taut::solve_untimed(prob, method->method, result);
+                if (taut::succeeded(result.status)) checksum += result.objective;
+            } else {
+                checksum += prob.w[0];
+            }
+        }
+    }
+    return checksum;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -429,8 +840,130 @@ std::string json_number(double v) {
 
 void json_stats(std::ostream& o, const Stats& s) {
     o << "\"median_ns\": " << json_number(s.median) << ", \"p99_ns\": " << json_number(s.p99)
-      << ", \"worst_ns\": " << json_number(s.worst) << ", \"best_ns\": " << json_number(s.best)
-      << ", \"mean_ns\": " << json_number(s.mean) << ", \"samples\": " << s.samples;
+      << ", \"p999_ns\": " << json_number(s.p999) << ", \"worst_ns\": " << json_number(s.worst)
+      << ", \"best_ns\": " << json_number(s.best) << ", \"mean_ns\": " << json_number(s.mean)
+      << ", \"samples\": " << s.samples;
+}
+
+void json_run(std::ostream& o, const Run& r, std::size_t problems) {
+    const Stats s = stats_of(r.ns);
+    o << "{\"method\": " << json_string(r.method) << ", \"stage\": " << json_string(r.stage)
+      << ", \"objective\": " << json_string(r.objective) << ", ";
+    json_stats(o, s);
+    o << ", \"total_s\": " << json_number(s.mean * problems * 1e-9) << ", \"repeat\": " << r.repeat
+      << ", \"failures\": " << r.failures << ", \"wrong_answers\": " << r.wrong
+      << ", \"verdict_mismatches\": " << r.verdict_mismatches << ", \"fallbacks\": " << r.fallbacks
+      << ", \"reference\": " << json_string(r.reference)
+      << ", \"max_objective_difference\": " << json_number(r.objective == "lp" ? r.max_diff : NAN)
+      << ", \"max_tension_difference\": " << json_number(r.objective == "lp" ? NAN : r.max_diff) << "}";
+}
+
+void json_case(std::ostream& o, const Case& c, const std::vector<Run>& runs, const char* indent) {
+    o << "{\"table\": " << c.table << ", \"row\": " << c.row << ", \"label\": " << json_string(c.label)
+      << ", \"problems\": " << c.size() << ", \"infeasible\": " << c.infeasible << ", \"results\": [";
+    for (std::size_t ri = 0; ri < runs.size(); ++ri) {
+        o << (ri ? "," : "") << "\n" << indent << "  ";
+        json_run(o, runs[ri], c.size());
+    }
+    o << "]}";
+}
+
+void print_runs(const std::vector<Run>& runs, bool p999) {
+    std::printf("%-14s %-6s %10s %10s %s%12s %9s %7s  %s\n", "method", "stage", "median ns", "p99 ns",
+                p999 ? " p99.9 ns " : "", "worst ns", "failures", "wrong", "agreement");
+    double os_solve = NAN;
+    for (const auto& r : runs)
+        if (r.method == "ouyang-shang" && r.stage == "solve") os_solve = stats_of(r.ns).median;
+    for (const auto& r : runs) {
+        const Stats s = stats_of(r.ns);
+        std::printf("%-14s %-6s %10.0f %10.0f ", r.method.c_str(), r.stage.c_str(), s.median, s.p99);
+        if (p999) std::printf("%10.0f ", s.p999);
+        std::printf("%12.0f %9zu %7zu  ", s.worst, r.failures, r.wrong);
+        if (!r.reference.empty())
+            std::printf("%s %.2e vs %s, %zu verdicts differ", r.objective == "lp" ? "|dobj|" : "|dT|", r.max_diff,
+                        r.reference.c_str(), r.verdict_mismatches);
+        if (r.stage == "solve" && r.method != "ouyang-shang" && std::isfinite(os_solve))
+            std::printf("; %.2fx the ouyang-shang solve", s.median / os_solve);
+        std::printf("\n");
+    }
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) die(a + " needs a value");
+            return argv[++i];
+        };
+        auto count = [&](const std::string& v, long lo, long hi) {
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            if (!end || *end || n < lo || n > hi)
+                die(a + " needs an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + v + "'");
+            return n;
+        };
+        if (a == "--repeat") o.repeat = static_cast<int>(count(value(), 1, 1000000));
+        else if (a == "--peer-repeat") o.peer_repeat = static_cast<int>(count(value(), 1, 1000000));
+        else if (a == "--every") o.every = static_cast<int>(count(value(), 1, 1000000));
+        else if (a == "--random") o.random = static_cast<std::size_t>(count(value(), 0, 10000000));
+        else if (a == "--trajectory") o.trajectory = true;
+        else if (a == "--steps") o.steps = static_cast<std::size_t>(count(value(), 2, 100000000));
+        else if (a == "--random-steps") o.random_steps = static_cast<std::size_t>(count(value(), 2, 100000000));
+        else if (a == "--count-only") o.count_only = value();
+        else if (a == "--solves") o.solves = static_cast<std::size_t>(count(value(), 1, 1000000000));
+        else if (a == "--family") {
+            o.family = value();
+            if (o.family != "paper" && o.family != "random") die("--family needs 'paper' or 'random', got '" + o.family + "'");
+        }
+        else if (a == "--robot") o.robot_file = value();
+        else if (a == "--json") o.json_file = value();
+        else if (a == "--peers-dir") o.peers_dir = value();
+        else if (a == "--no-peers") o.peers = false;
+        else if (a == "--progress-lines") o.progress_lines = true;
+        else if (a == "--quiet") o.quiet = true;
+        else if (a == "-h" || a == "--help") {
+            std::printf(
+                "taut_bench: single-solve timings on the grids of Ouyang & Shang (2016), Tables 1 and 2, and on\n"
+                "a family of random problems; with --trajectory, warm-started steps along trajectories.\n\n"
+                "  --repeat N        passes over each grid for taut's methods (default 3)\n"
+                "  --peer-repeat N   passes over each grid for the peers (default 3)\n"
+                "  --every K         use every K-th problem of each grid (default 1: all)\n"
+                "  --random N        random 6x8 box-in-box problems in random order (default 20000; 0: none)\n"
+                "  --trajectory      instead: the paper's Figs. 9-11 trajectories and a long random smooth\n"
+                "                    path through taut::Solver (warm starts), the thread pinned\n"
+                "  --steps N         steps per paper trajectory, walked back and forth (default 20000)\n"
+                "  --random-steps N  steps of the random smooth path (default 20000)\n"
+                "  --count-only NAME instead: --solves N solves of one method or peer (or 'empty': the loop\n"
+                "                    alone), untimed, in count_loop(), for valgrind --tool=callgrind\n"
+                "                    --toggle-collect='*count_loop*'\n"
+                "  --solves N        solves for --count-only (default: one pass over the family)\n"
+                "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order) or random\n"
+                "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
+                "  --json FILE       write every figure as JSON to FILE\n"
+                "  --peers-dir DIR   where the taut_peer_*.so plugins are (default: beside this program)\n"
+                "  --no-peers        time taut only\n"
+                "  --progress-lines  progress as 'progress DONE TOTAL LABEL' lines on stderr\n"
+                "  --quiet           no summary on stdout\n");
+            std::exit(0);
+        } else die("unknown argument '" + a + "' (see --help)");
+    }
+    return o;
+}
+
+std::string json_peers(const std::vector<Peer>& peers) {
+    std::ostringstream o;
+    o << "[";
+    for (std::size_t i = 0; i < peers.size(); ++i) {
+        const auto& p = peers[i];
+        o << (i ? ", " : "") << "\n    {\"name\": " << json_string(p.name) << ", \"available\": "
+          << (p.available ? "true" : "false") << ", \"objective\": " << json_string(p.objective);
+        if (p.available) o << ", \"version\": " << json_string(p.version) << ", \"settings\": " << json_string(p.settings);
+        else o << ", \"reason\": " << json_string(p.reason);
+        o << "}";
+    }
+    o << "]";
+    return o.str();
 }
 
 }  // namespace
@@ -441,16 +974,16 @@ int main(int argc, char** argv) {
     robot.R = taut::rotation_zyx(robot.euler_deg[0] * kPi / 180, robot.euler_deg[1] * kPi / 180,
                                  robot.euler_deg[2] * kPi / 180);
     const int n = 6, m = robot.geometry.n_cables();
-    std::vector<Case> cases = paper_cases(robot, opt.every);
 
     // Which of taut's methods this build has: a method it lacks answers INVALID_INPUT.
-    struct TautMethod { std::string name; taut::Method method; bool available; };
-    std::vector<TautMethod> methods = {{"ouyang-shang", taut::Method::OUYANG_SHANG, true},
-                                       {"simplex", taut::Method::SIMPLEX, false}};
+    std::vector<TautMethod> methods = {{"ouyang-shang", taut::Method::OUYANG_SHANG, true, "lp"},
+                                       {"simplex", taut::Method::SIMPLEX, false, "lp"},
+                                       {"min-norm", taut::Method::MIN_NORM, false, "min-norm"}};
     {
+        const std::vector<Case> first = paper_cases(robot, 1000);
         taut::Problem p;
-        p.A = cases[0].A_of(0);
-        p.w = cases[0].wrenches[0];
+        p.A = first[0].A_of(0);
+        p.w = first[0].wrenches[0];
         p.t_min = robot.t_min;
         p.t_max = robot.t_max;
         p.cost = robot.cost;
@@ -464,7 +997,7 @@ int main(int argc, char** argv) {
     const std::string built_peers = TAUT_BENCH_PEERS;
     const std::string dir = opt.peers_dir.empty() ? executable_dir() : opt.peers_dir;
     std::vector<Peer> peers;
-    for (const char* name : {"glpk", "qpoases"}) {
+    for (const char* name : {"glpk", "qpoases", "daqp-lp", "daqp-lp-warm", "daqp-qp", "daqp-qp-warm"}) {
         if (!opt.peers) {
             Peer p;
             p.name = name;
@@ -476,179 +1009,155 @@ int main(int argc, char** argv) {
         peers.push_back(load_peer(name, dir, built));
     }
 
-    // Work, for the progress display.
+    if (!opt.count_only.empty()) {
+        std::vector<Case> cases;
+        if (opt.family == "paper") cases = paper_cases(robot, opt.every);
+        else cases.push_back(random_case(opt.random ? opt.random : 2000, 2016));
+        std::vector<const taut::StructureMatrix*> As;
+        std::vector<const taut::Wrench*> ws;
+        for (const auto& c : cases)
+            for (std::size_t i = 0; i < c.size(); ++i) {
+                As.push_back(&c.A_of(i));
+                ws.push_back(&c.wrenches[i]);
+            }
+        const TautMethod* method = nullptr;
+        Peer* peer = nullptr;
+        for (const auto& tm : methods)
+            if (tm.name == opt.count_only && tm.available) method = &tm;
+        for (auto& p : peers)
+            if (p.name == opt.count_only && p.available) peer = &p;
+        if (!method && !peer && opt.count_only != "empty")
+            die("--count-only " + opt.count_only + ": not an available method or peer of this build");
+        taut::Problem prob;
+        prob.t_min = cases[0].t_min;
+        prob.t_max = cases[0].t_max;
+        prob.cost = cases[0].cost;
+        taut_peer* handle = peer ? peer->create(n, static_cast<int>(prob.t_min.size()), prob.t_min.data(),
+                                                prob.t_max.data(), prob.cost.data())
+                                 : nullptr;
+        if (peer && !handle) die("--count-only " + opt.count_only + ": the peer could not create its problem object");
+        const std::size_t solves = opt.solves ? opt.solves : As.size();
+        const double checksum = count_loop(As, ws, solves, prob, method, peer, handle);
+        if (peer) peer->destroy(handle);
+        std::printf("count-only %s: %zu solves on the %s family (%zu problems), checksum %.17g\n",
+                    opt.count_only.c_str(), solves, opt.family.c_str(), As.size(), checksum);
+        return 0;
+    }
+
+    if (opt.trajectory) {
+        const int cpu = pin_this_thread();
+        std::vector<Case> cases = trajectory_cases(robot, opt.steps, opt.random_steps);
+        Progress progress;
+        progress.lines = opt.progress_lines;
+        progress.quiet = opt.quiet;
+        for (const auto& c : cases) progress.total += progress_work(c, methods, peers, opt);
+        const double overhead = timer_overhead_ns();
+        const auto wall_start = Clock::now();
+        std::vector<std::vector<Run>> runs;
+        for (auto& c : cases) {
+            progress.label = c.label.substr(0, c.label.find(':'));
+            runs.push_back(time_case(c, robot, methods, peers, opt, progress, true));
+            for (const auto& r : runs.back())
+                if (r.method == "ouyang-shang" && r.stage == "solve") c.infeasible = r.failures;
+        }
+        progress.finish();
+        const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+        if (!opt.json_file.empty()) {
+            std::ofstream o(opt.json_file);
+            if (!o) die("--json " + opt.json_file + ": cannot write the file");
+            o << "{\n  \"program\": \"taut_bench --trajectory\",\n  \"taut_version\": " << json_string(taut::kVersion)
+              << ",\n  \"build\": " << json_string(TAUT_BENCH_BUILD_INFO)
+              << ",\n  \"timer\": \"std::chrono::steady_clock around each step\""
+              << ",\n  \"timer_overhead_ns\": " << json_number(overhead) << ",\n  \"pinned_cpu\": " << cpu
+              << ",\n  \"repeat\": " << opt.repeat << ",\n  \"peer_repeat\": " << opt.peer_repeat
+              << ",\n  \"wall_s\": " << json_number(wall) << ",\n  \"robot\": {\"name\": " << json_string(robot.name)
+              << ", \"cables\": " << m << "},\n  \"peers\": " << json_peers(peers) << ",\n  \"trajectories\": [";
+            for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+                o << (ci ? "," : "") << "\n    ";
+                json_case(o, cases[ci], runs[ci], "    ");
+            }
+            o << "]\n}\n";
+        }
+        if (!opt.quiet) {
+            std::printf("taut_bench %s --trajectory: robot %s, %d cables; taut through taut::Solver (warm starts),\n"
+                        "the peers warm-started as they say below; thread pinned to CPU %d; timer overhead %.0f ns "
+                        "(included).\n",
+                        taut::kVersion, robot.name.c_str(), m, cpu, overhead);
+            for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+                std::printf("\n%s: %zu steps, %zu infeasible\n", cases[ci].label.c_str(), cases[ci].size(),
+                            cases[ci].infeasible);
+                print_runs(runs[ci], true);
+            }
+            for (const auto& p : peers)
+                if (p.available) std::printf("%s %s: %s\n", p.name.c_str(), p.version.c_str(), p.settings.c_str());
+                else std::printf("%-14s skipped: %s\n", p.name.c_str(), p.reason.c_str());
+            std::printf("wall time %.1f s\n", wall);
+        }
+        return 0;
+    }
+
+    std::vector<Case> cases = paper_cases(robot, opt.every);
+    const bool with_random = opt.random > 0;
+    Case random = with_random ? random_case(opt.random, 2016) : Case();
+
     Progress progress;
     progress.lines = opt.progress_lines;
     progress.quiet = opt.quiet;
-    for (const auto& c : cases) {
-        for (const auto& tm : methods)
-            if (tm.available) progress.total += 2 * c.size() * opt.repeat;
-        for (const auto& p : peers)
-            if (p.available) progress.total += c.size() * opt.peer_repeat;
-    }
+    for (const auto& c : cases) progress.total += progress_work(c, methods, peers, opt);
+    if (with_random) progress.total += progress_work(random, methods, peers, opt);
 
     const double overhead = timer_overhead_ns();
     std::vector<std::vector<Run>> runs(cases.size());
     const auto wall_start = Clock::now();
-
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-        const Case& c = cases[ci];
-        const std::size_t k = c.size();
-        const std::string where = "table " + std::to_string(c.table) + " row " + std::to_string(c.row);
-        progress.label = where;
-        taut::Problem prob;
-        prob.t_min = robot.t_min;
-        prob.t_max = robot.t_max;
-        prob.cost = robot.cost;
-        prob.A = c.A_of(0);
-        prob.w = c.wrenches[0];
-        taut::Result result;
-        // A little warm-up, so that the first samples do not pay for cold caches.
-        for (int i = 0; i < 200; ++i) taut::solve_untimed(prob, taut::Method::OUYANG_SHANG, result);
-
-        // Every timed method of this case, in the order they run on each block of problems.
-        struct Timed {
-            Run run;
-            const TautMethod* method = nullptr;  // taut's, or
-            Peer* peer = nullptr;                // a peer's
-            taut_peer* handle = nullptr;
-            bool pose = false;
-            int repeat = 1;
-        };
-        std::vector<Timed> timed;
-        for (const auto& tm : methods) {
-            if (!tm.available) continue;
-            for (bool pose : {true, false}) {
-                Timed t;
-                t.run.method = tm.name;
-                t.run.stage = pose ? "pose" : "solve";
-                t.method = &tm;
-                t.pose = pose;
-                t.repeat = opt.repeat;
-                timed.push_back(std::move(t));
-            }
-        }
-        for (auto& peer : peers) {
-            if (!peer.available) continue;
-            Timed t;
-            t.handle = peer.create(n, m, robot.t_min.data(), robot.t_max.data(), robot.cost.data());
-            if (!t.handle) {
-                peer.available = false;
-                peer.reason = "the solver could not create its problem object";
-                continue;
-            }
-            t.run.method = peer.name;
-            t.run.stage = "solve";
-            t.peer = &peer;
-            t.repeat = opt.peer_repeat;
-            timed.push_back(std::move(t));
-        }
-        for (auto& t : timed) {
-            t.run.repeat = t.repeat;
-            t.run.objective.assign(k, NAN);
-            t.run.ns.reserve(k * t.repeat);
-        }
-
-        // The methods take turns on blocks of problems, so that all of them meet the same
-        // conditions of a shared machine; within a block each goes through the problems in grid
-        // order (the peers warm-start from the previous problem, across blocks too). Repetitions
-        // are whole passes over the grid, so no method sees the same few problems twice in a row.
-        constexpr std::size_t kBlock = 256;
-        double T[taut::kMaxCables];
-        double A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
-        const int passes = std::max(opt.repeat, opt.peer_repeat);
-        for (int rep = 0; rep < passes; ++rep) {
-            for (std::size_t begin = 0; begin < k; begin += kBlock) {
-                const std::size_t end = std::min(k, begin + kBlock);
-                for (auto& t : timed) {
-                    if (rep >= t.repeat) continue;
-                    const bool last = rep == t.repeat - 1;
-                    {
-                    for (std::size_t i = begin; i < end; ++i) {
-                        bool ok;
-                        double objective = NAN;
-                        Clock::time_point start, stop;
-                        if (t.method && t.pose) {
-                            start = Clock::now();
-                            taut::structure_matrix(robot.geometry, c.positions[i], robot.R, prob.A);
-                            prob.w = c.wrenches[i];
-                            taut::solve_untimed(prob, t.method->method, result);
-                            stop = Clock::now();
-                            ok = taut::succeeded(result.status);
-                            objective = result.objective;
-                        } else if (t.method) {
-                            // Solve alone: the matrix is copied into the problem before the clock starts.
-                            prob.A = c.A_of(i);
-                            prob.w = c.wrenches[i];
-                            start = Clock::now();
-                            taut::solve_untimed(prob, t.method->method, result);
-                            stop = Clock::now();
-                            ok = taut::succeeded(result.status);
-                            objective = result.objective;
-                        } else {
-                            // The peer gets A column-major, as Eigen holds it, copied before the clock starts.
-                            const auto& A = c.A_of(i);
-                            for (int j = 0; j < m; ++j)
-                                for (int r = 0; r < n; ++r) A_buf[j * n + r] = A(r, j);
-                            for (int r = 0; r < n; ++r) w_buf[r] = c.wrenches[i][r];
-                            start = Clock::now();
-                            const int code = t.peer->solve(t.handle, A_buf, w_buf, T, &objective);
-                            stop = Clock::now();
-                            ok = code == 0;
-                        }
-                        t.run.ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
-                        if (last) {
-                            t.run.objective[i] = ok ? objective : NAN;
-                            if (!ok) ++t.run.failures;
-                        }
-                    }
-                        progress.step(end - begin);
-                    }
-                }
-            }
-        }
-        for (auto& t : timed) {
-            if (t.peer) {
-                t.run.fallbacks = t.peer->fallbacks(t.handle);
-                t.peer->destroy(t.handle);
-            }
-            runs[ci].push_back(std::move(t.run));
-        }
-
-        // Agreement with the Ouyang–Shang optimum (its "solve" run).
-        const Run* reference = nullptr;
-        for (const auto& r : runs[ci])
-            if (r.method == "ouyang-shang" && r.stage == "solve") reference = &r;
-        for (auto& r : runs[ci]) {
-            double worst = 0.0;
-            for (std::size_t i = 0; i < c.size(); ++i) {
-                const double a = r.objective[i], b = reference->objective[i];
-                if (std::isnan(a) || std::isnan(b)) continue;
-                worst = std::max(worst, std::fabs(a - b));
-            }
-            r.max_diff = worst;
-        }
+        progress.label = "table " + std::to_string(cases[ci].table) + " row " + std::to_string(cases[ci].row);
+        runs[ci] = time_case(cases[ci], robot, methods, peers, opt, progress, false);
+    }
+    std::vector<Run> random_runs;
+    if (with_random) {
+        progress.label = "random family";
+        random_runs = time_case(random, robot, methods, peers, opt, progress, false);
+        for (const auto& r : random_runs)
+            if (r.method == "ouyang-shang" && r.stage == "solve") random.infeasible = r.failures;
     }
     progress.finish();
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
-    // Pooled over all cases, per method and stage; and per table.
-    struct Pool { std::string method, stage; int table; std::vector<double> ns; std::size_t failures = 0; double max_diff = 0; long fallbacks = 0; };
+    // Pooled over the paper's grids ("all"), per table, and the random family.
+    struct Pool {
+        std::string method, stage, table;
+        Run merged;
+    };
     std::vector<Pool> pools;
-    for (int table : {0, 1, 2})
-        for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-            if (table && cases[ci].table != table) continue;
-            for (const auto& r : runs[ci]) {
-                auto it = std::find_if(pools.begin(), pools.end(), [&](const Pool& p) {
-                    return p.method == r.method && p.stage == r.stage && p.table == table;
-                });
-                if (it == pools.end()) { pools.push_back({r.method, r.stage, table, {}, 0, 0.0, 0}); it = pools.end() - 1; }
-                it->ns.insert(it->ns.end(), r.ns.begin(), r.ns.end());
-                it->failures += r.failures;
-                it->max_diff = std::max(it->max_diff, r.max_diff);
-                it->fallbacks += r.fallbacks;
-            }
+    auto add = [&](const std::string& table, const Run& r) {
+        auto it = std::find_if(pools.begin(), pools.end(), [&](const Pool& p) {
+            return p.method == r.method && p.stage == r.stage && p.table == table;
+        });
+        if (it == pools.end()) {
+            Pool p{r.method, r.stage, table, Run()};
+            p.merged.method = r.method;
+            p.merged.stage = r.stage;
+            p.merged.objective = r.objective;
+            p.merged.reference = r.reference;
+            p.merged.repeat = r.repeat;
+            p.merged.max_diff = 0.0;
+            pools.push_back(std::move(p));
+            it = pools.end() - 1;
         }
+        Run& g = it->merged;
+        g.ns.insert(g.ns.end(), r.ns.begin(), r.ns.end());
+        g.failures += r.failures;
+        g.wrong += r.wrong;
+        g.verdict_mismatches += r.verdict_mismatches;
+        g.fallbacks += r.fallbacks;
+        if (std::isfinite(r.max_diff)) g.max_diff = std::max(g.max_diff, r.max_diff);
+    };
+    for (const char* table : {"all", "1", "2"})
+        for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+            if (std::string(table) != "all" && std::to_string(cases[ci].table) != table) continue;
+            for (const auto& r : runs[ci]) add(table, r);
+        }
+    for (const auto& r : random_runs) add("random", r);
 
     if (!opt.json_file.empty()) {
         std::ofstream o(opt.json_file);
@@ -668,41 +1177,29 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < methods.size(); ++i)
             o << (i ? ", " : "") << "{\"name\": " << json_string(methods[i].name)
               << ", \"available\": " << (methods[i].available ? "true" : "false")
+              << ", \"objective\": " << json_string(methods[i].objective)
               << (methods[i].available ? "" : ", \"reason\": \"not in this build of taut\"") << "}";
-        o << "],\n  \"peers\": [";
-        for (std::size_t i = 0; i < peers.size(); ++i) {
-            const auto& p = peers[i];
-            o << (i ? ", " : "") << "\n    {\"name\": " << json_string(p.name) << ", \"available\": "
-              << (p.available ? "true" : "false");
-            if (p.available) o << ", \"version\": " << json_string(p.version) << ", \"settings\": " << json_string(p.settings);
-            else o << ", \"reason\": " << json_string(p.reason);
-            o << "}";
-        }
-        o << "],\n  \"cases\": [";
+        o << "],\n  \"peers\": " << json_peers(peers) << ",\n  \"cases\": [";
         for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-            const auto& c = cases[ci];
-            o << (ci ? "," : "") << "\n    {\"table\": " << c.table << ", \"row\": " << c.row << ", \"label\": "
-              << json_string(c.label) << ", \"problems\": " << c.size() << ", \"results\": [";
-            for (std::size_t ri = 0; ri < runs[ci].size(); ++ri) {
-                const auto& r = runs[ci][ri];
-                const Stats s = stats_of(r.ns);
-                o << (ri ? "," : "") << "\n      {\"method\": " << json_string(r.method) << ", \"stage\": "
-                  << json_string(r.stage) << ", ";
-                json_stats(o, s);
-                o << ", \"total_s\": " << json_number(s.mean * c.size() * 1e-9) << ", \"repeat\": " << r.repeat
-                  << ", \"failures\": " << r.failures << ", \"fallbacks\": " << r.fallbacks
-                  << ", \"max_objective_difference\": " << json_number(r.max_diff) << "}";
-            }
-            o << "]}";
+            o << (ci ? "," : "") << "\n    ";
+            json_case(o, cases[ci], runs[ci], "    ");
         }
-        o << "],\n  \"pooled\": [";
+        o << "],\n  \"random\": ";
+        if (with_random) {
+            json_case(o, random, random_runs, "  ");
+            o << ",\n  \"random_family\": {\"seed\": 2016, \"t_min\": " << kRandomTMin << ", \"t_max\": " << kRandomTMax
+              << ", \"force\": " << kRandomForce << "}";
+        } else {
+            o << "null";
+        }
+        o << ",\n  \"pooled\": [";
         for (std::size_t i = 0; i < pools.size(); ++i) {
             const auto& p = pools[i];
-            o << (i ? "," : "") << "\n    {\"table\": " << (p.table ? std::to_string(p.table) : "\"all\"")
-              << ", \"method\": " << json_string(p.method) << ", \"stage\": " << json_string(p.stage) << ", ";
-            json_stats(o, stats_of(p.ns));
-            o << ", \"failures\": " << p.failures << ", \"fallbacks\": " << p.fallbacks
-              << ", \"max_objective_difference\": " << json_number(p.max_diff) << "}";
+            o << (i ? "," : "") << "\n    {\"table\": "
+              << (p.table == "1" || p.table == "2" ? p.table : json_string(p.table)) << ", ";
+            std::ostringstream one;
+            json_run(one, p.merged, 0);
+            o << one.str().substr(1);  // the run's fields after the table
         }
         o << "]\n}\n";
     }
@@ -713,19 +1210,16 @@ int main(int argc, char** argv) {
         std::printf("w of A*T = w is the tables' external wrench. Timer overhead %.0f ns (included).\n", overhead);
         std::printf("taut: %d pass(es) per grid; peers: %d pass(es); every %d-th problem.\n\n", opt.repeat,
                     opt.peer_repeat, opt.every);
-        std::printf("%-14s %-6s %10s %10s %12s %9s %14s\n", "method", "stage", "median ns", "p99 ns", "worst ns",
-                    "failures", "max |dobj| N");
-        double os_solve = NAN;
+        std::vector<Run> all;
         for (const auto& p : pools)
-            if (p.table == 0 && p.method == "ouyang-shang" && p.stage == "solve") os_solve = stats_of(p.ns).median;
-        for (const auto& p : pools) {
-            if (p.table != 0) continue;
-            const Stats s = stats_of(p.ns);
-            std::printf("%-14s %-6s %10.0f %10.0f %12.0f %9zu %14.2e", p.method.c_str(), p.stage.c_str(), s.median,
-                        s.p99, s.worst, p.failures, p.max_diff);
-            if (p.method != "ouyang-shang" && p.stage == "solve") std::printf("   %.1fx the Ouyang-Shang solve", s.median / os_solve);
-            std::printf("\n");
+            if (p.table == "all") all.push_back(p.merged);
+        print_runs(all, false);
+        if (with_random) {
+            std::printf("\n%s: %zu problems, %zu infeasible (ouyang-shang's verdict)\n", random.label.c_str(),
+                        random.size(), random.infeasible);
+            print_runs(random_runs, false);
         }
+        std::printf("\n");
         for (const auto& tm : methods)
             if (!tm.available) std::printf("%-14s skipped: not in this build of taut\n", tm.name.c_str());
         for (const auto& p : peers)
