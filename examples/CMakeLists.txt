@@ -13,3 +13,7 @@ target_link_libraries(solve_one_pose PRIVATE taut::taut)
 # The C ABI's example: plain C against taut::c (the shared library taut_c).
 add_executable(control_loop control_loop.c)
 target_link_libraries(control_loop PRIVATE taut::c)
+
+# The same kind of loop in C++ through taut::Solver, at 1 kHz with timing statistics.
+add_executable(control_loop_cpp control_loop.cpp)
+target_link_libraries(control_loop_cpp PRIVATE taut::taut)

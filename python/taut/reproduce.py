@@ -58,7 +58,19 @@ TARGETS = {
     "vs_highs": 100.0,
     "vs_glpk": 5.0,
     "batch_per_s": 1_000_000.0,  # solve_batch, Table 1 grid, 2 threads
+    # "Speed close to the limit" (A given, C++, one solve at a time, ratios in one run)
+    "solve_median_ns": 250.0,  # ouyang-shang, on the paper grid and on the random family
+    "vs_daqp_lp_random": 4.0,  # DAQP's LP (cold) median over ouyang-shang's, random family
+    "p99_over_median": 2.0,  # every taut method
+    "batch_per_s_fast": 6_000_000.0,  # solve_batch, Table 1 grid, 2 threads
+    "workspace_s": 0.15,  # the 101³ workspace, feasibility only, 2 threads
+    # "Controller grade": warm-started trajectory steps through taut::Solver (C++)
+    "step_median_ns": 250.0,
+    "step_vs_glpk": 5.0,
+    "step_vs_daqp": 2.0,
 }
+# The 101³ workspace grid of benchmarks/workspace_bench.py (where the platform fits in the frame).
+WORKSPACE_LOWER, WORKSPACE_UPPER, WORKSPACE_COUNT = (0.15, 0.10, 0.05), (0.85, 0.90, 0.95), 101
 
 
 # ------------------------------------------------------------------------------------------------
@@ -74,12 +86,16 @@ class Plan:
     highs_per_row: int | None  # None: every problem
     scipy_per_row: int | None
     batch_repeat: int
+    random: int  # problems of taut_bench's random family
+    trajectory_steps: int  # steps per trajectory of taut_bench --trajectory
+    callgrind_solves: int | None  # solves counted per method and family (None: not counted)
+    workspace_repeat: int  # runs of the 101³ workspace (0: not run)
 
 
 PLANS = {
-    "quick": Plan("quick", 1, 1, 25, 25, 40, 10, 2),
-    "default": Plan("default", 3, 3, 1, 1, None, 300, 5),
-    "full": Plan("full", 20, 20, 1, 1, None, None, 20),
+    "quick": Plan("quick", 1, 1, 25, 25, 40, 10, 2, 2000, 2000, None, 0),
+    "default": Plan("default", 3, 3, 1, 1, None, 300, 5, 20000, 20000, 2000, 2),
+    "full": Plan("full", 20, 20, 1, 1, None, None, 20, 20000, 100000, 20000, 5),
 }
 
 
@@ -375,8 +391,20 @@ def write_bench_robot(robot: PaperRobot, path: Path):
 
 def _run_bench(bench: Path, robot_file: Path, json_file: Path, plan: Plan, progress: Progress) -> dict:
     cmd = [str(bench), "--robot", str(robot_file), "--json", str(json_file), "--repeat", str(plan.cpp_repeat),
-           "--peer-repeat", str(plan.cpp_peer_repeat), "--every", str(plan.cpp_every), "--progress-lines", "--quiet"]
-    progress.stage("C++ benchmark taut_bench (taut and the C++ peers, one solve at a time)")
+           "--peer-repeat", str(plan.cpp_peer_repeat), "--every", str(plan.cpp_every), "--random", str(plan.random),
+           "--progress-lines", "--quiet"]
+    return _bench_json(cmd, json_file, progress, "C++ benchmark taut_bench (taut and the C++ peers, one solve at a time)")
+
+
+def _run_trajectories(bench: Path, robot_file: Path, json_file: Path, plan: Plan, progress: Progress) -> dict:
+    cmd = [str(bench), "--trajectory", "--robot", str(robot_file), "--json", str(json_file), "--repeat", "1",
+           "--peer-repeat", "1", "--steps", str(plan.trajectory_steps), "--random-steps", str(plan.trajectory_steps),
+           "--progress-lines", "--quiet"]
+    return _bench_json(cmd, json_file, progress, "taut_bench --trajectory (warm-started steps, thread pinned)")
+
+
+def _bench_json(cmd: list[str], json_file: Path, progress: Progress, stage: str) -> dict:
+    progress.stage(stage)
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     errors = []
 
@@ -398,6 +426,81 @@ def _run_bench(bench: Path, robot_file: Path, json_file: Path, plan: Plan, progr
     data = json.loads(json_file.read_text())
     data["command"] = " ".join(["taut_bench"] + cmd[1:])
     return data
+
+
+# The methods and peers whose instructions per solve are counted, and the problems they are counted on.
+CALLGRIND_NAMES = ("ouyang-shang", "simplex", "min-norm", "daqp-lp", "daqp-qp")
+CALLGRIND_EVERY = 37  # the paper family: every 37th problem of both tables (2,018 problems, spread over the grids)
+CALLGRIND_RANDOM = 2000  # the random family: its first 2,000 problems
+
+
+def _callgrind_one(valgrind: str, bench: Path, robot_file: Path, name: str, family: str, solves: int) -> dict:
+    cmd = [valgrind, "--tool=callgrind", "--callgrind-out-file=/dev/null", "--branch-sim=yes",
+           "--toggle-collect=*count_loop*", str(bench), "--robot", str(robot_file), "--count-only", name,
+           "--solves", str(solves), "--family", family, "--every", str(CALLGRIND_EVERY),
+           "--random", str(CALLGRIND_RANDOM)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd[-11:])}: exit {proc.returncode}: {proc.stderr.strip()[-300:]}")
+    for line in proc.stderr.splitlines():
+        if "Collected :" in line:
+            ir, _bc, bcm, _bi, bim = (int(v) for v in line.split(":", 1)[1].split())
+            return {"instructions": ir, "mispredictions": bcm + bim}
+    raise RuntimeError(f"callgrind printed no 'Collected' line for {name} on the {family} family")
+
+
+def _callgrind(bench: Path, robot_file: Path, plan: Plan, progress: Progress, available: set[str]) -> dict:
+    """Instructions (and simulated branch mispredictions) per solve, from callgrind: taut_bench
+    --count-only runs a fixed number of solves in count_loop(), which alone is counted; the same loop
+    without the solve ("empty") is subtracted."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        return {"skipped": "valgrind is not installed (apt-get install valgrind)"}
+    if plan.callgrind_solves is None:
+        return {"skipped": f"not counted in the {plan.name} run (taut reproduce counts them by default)"}
+    names = [n for n in CALLGRIND_NAMES if n in available]
+    solves = plan.callgrind_solves
+    jobs = [(name, family) for family in ("paper", "random") for name in ["empty"] + names]
+    progress.stage(f"instructions per solve under callgrind ({len(jobs)} runs of {solves:,} solves)")
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=min(2, os.cpu_count() or 1)) as pool:
+        counted = dict(zip(jobs, pool.map(lambda j: _callgrind_one(valgrind, bench, robot_file, j[0], j[1], solves), jobs)))
+    out = {"solves": solves, "tool": "valgrind --tool=callgrind --branch-sim=yes", "families": {}}
+    for family in ("paper", "random"):
+        empty = counted[("empty", family)]
+        out["families"][family] = {
+            name: {"instructions_per_solve": (counted[(name, family)]["instructions"] - empty["instructions"]) / solves,
+                   "mispredictions_per_solve": (counted[(name, family)]["mispredictions"] - empty["mispredictions"]) / solves}
+            for name in names}
+        out["families"][family]["empty loop"] = {"instructions_per_solve": empty["instructions"] / solves,
+                                                 "mispredictions_per_solve": empty["mispredictions"] / solves}
+    return out
+
+
+def _workspace_time(plan: Plan, progress: Progress) -> dict:
+    """The 101³ workspace of the paper's robot (feasibility only), on 2 threads: wall time per call."""
+    from .robot import Robot, model_path
+    from .workspace import Grid, workspace
+
+    if plan.workspace_repeat == 0:
+        return {"skipped": f"not run in the {plan.name} run (taut reproduce runs it by default)"}
+    if (os.cpu_count() or 1) < 2:
+        return {"skipped": "this machine has fewer than 2 cores"}
+    robot = Robot.load(model_path("ouyang-shang-2016"))
+    grid = Grid.from_count(WORKSPACE_LOWER, WORKSPACE_UPPER, WORKSPACE_COUNT)
+    R = rotation()
+    w = PAPER_TABLE1[0][0]
+    progress.stage(f"the {WORKSPACE_COUNT}³ workspace, feasibility only, 2 threads ({plan.workspace_repeat} runs)")
+    workspace(robot, Grid.from_count(WORKSPACE_LOWER, WORKSPACE_UPPER, 11), R, w, margin=False, closure=False, threads=2)
+    seconds, result = [], None
+    for _ in range(plan.workspace_repeat):
+        start = time.perf_counter()
+        result = workspace(robot, grid, R, w, margin=False, closure=False, threads=2)
+        seconds.append(time.perf_counter() - start)
+    return {"poses": grid.size, "threads": 2, "runs": len(seconds), "median_s": float(np.median(seconds)),
+            "best_s": float(min(seconds)), "feasible_fraction": float(result.fraction),
+            "grid": {"lower": WORKSPACE_LOWER, "upper": WORKSPACE_UPPER, "count": WORKSPACE_COUNT}, "wrench": w}
 
 
 # ------------------------------------------------------------------------------------------------
@@ -503,7 +606,7 @@ def _collect(rows: list[Row], bench: dict | None, peers_info: dict, taut_names: 
     # C++ (taut_bench)
     if bench:
         every = bench.get("every", 1)
-        labels = {"ouyang-shang": "taut ouyang-shang", "simplex": "taut simplex", "glpk": "GLPK", "qpoases": "qpOASES"}
+        labels = CPP_LABELS
         keys = []
         for case in bench["cases"]:
             for r in case["results"]:
@@ -519,11 +622,11 @@ def _collect(rows: list[Row], bench: dict | None, peers_info: dict, taut_names: 
                         per_row[(case["table"], case["row"])] = {
                             "stats": {k: r[k] for k in ("median_ns", "p99_ns", "worst_ns", "mean_ns", "samples")},
                             "total_s": r["mean_ns"] * full * 1e-9,
-                            "max_diff": r["max_objective_difference"], "timed": case["problems"],
+                            "max_diff": _difference(r), "timed": case["problems"],
                             "failures": r["failures"], "fallbacks": r.get("fallbacks", 0)}
             pooled = next(p for p in bench["pooled"] if p["table"] == "all" and p["method"] == method and p["stage"] == stage)
-            pooled = dict(pooled, max_diff=pooled["max_objective_difference"])
-            is_taut = method in ("ouyang-shang", "simplex")
+            pooled = dict(pooled, max_diff=_difference(pooled))
+            is_taut = method in TAUT_CPP_METHODS
             note = "" if is_taut else next((p.get("settings", "") for p in bench["peers"] if p["name"] == method), "")
             out.append(Method(f"cpp:{method}:{stage}", labels.get(method, method), "C++",
                               "pose → tensions" if stage == "pose" else "solve", per_row, pooled,
@@ -561,6 +664,23 @@ def _collect(rows: list[Row], bench: dict | None, peers_info: dict, taut_names: 
             out.append(Method(f"python:{peer}{':run' if inner else ''}", label, "Python" if not inner else "C++ in Python",
                               "solve", per_row, dict(stats(np.concatenate(all_ns)), max_diff=max(diffs)), note))
     return out
+
+
+CPP_LABELS = {"ouyang-shang": "taut ouyang-shang", "simplex": "taut simplex", "min-norm": "taut min-norm",
+              "glpk": "GLPK", "qpoases": "qpOASES", "daqp-lp": "DAQP LP, cold", "daqp-lp-warm": "DAQP LP, warm",
+              "daqp-qp": "DAQP QP (H = I), cold", "daqp-qp-warm": "DAQP QP (H = I), warm"}
+TAUT_CPP_METHODS = ("ouyang-shang", "simplex", "min-norm")
+
+
+def _difference(result: dict) -> float:
+    """The largest difference from the method's reference in taut_bench: the sum of tensions from
+    ouyang-shang's for an LP, the tensions (∞-norm) from taut's min-norm for min-norm and DAQP's QP."""
+    d = result.get("max_objective_difference")
+    return d if d is not None else result.get("max_tension_difference")
+
+
+def _bench_result(results: list[dict], method: str, stage: str = "solve") -> dict | None:
+    return next((r for r in results if r["method"] == method and r["stage"] == stage), None)
 
 
 def _find(ms: list[Method], key: str) -> Method | None:
@@ -605,11 +725,180 @@ def _targets(ms: list[Method], batch: dict) -> list[dict]:
     return out
 
 
+def _ratio_text(slow: dict, fast: dict) -> str:
+    return f"{fmt_ratio(slow['median_ns'] / fast['median_ns'])} ({fmt_time(slow['median_ns'])} vs {fmt_time(fast['median_ns'])})"
+
+
+def _speed_targets(bench: dict | None, batch: dict, workspace_run: dict) -> list[dict]:
+    """The targets of "Speed close to the limit": C++, A given, one solve at a time, ratios in one run."""
+    out = []
+    paper = {r["method"]: r for r in (bench or {}).get("pooled", []) if r["table"] == "all" and r["stage"] == "solve"}
+    paper_pose = {r["method"]: r for r in (bench or {}).get("pooled", []) if r["table"] == "all" and r["stage"] == "pose"}
+    random = {r["method"]: r for r in ((bench or {}).get("random") or {}).get("results", []) if r["stage"] == "solve"}
+    missing = "not measured (taut_bench not available)" if not bench else None
+
+    os_paper, os_random = paper.get("ouyang-shang"), random.get("ouyang-shang")
+    target = f"ouyang-shang, A given: median ≤ {TARGETS['solve_median_ns']:.0f} ns on the paper grid and on the random family"
+    if os_paper and os_random:
+        out.append({"target": target, "value": f"{fmt_time(os_paper['median_ns'])} and {fmt_time(os_random['median_ns'])}",
+                    "pass": max(os_paper["median_ns"], os_random["median_ns"]) <= TARGETS["solve_median_ns"]})
+    else:
+        out.append({"target": target, "value": missing or "not measured (random family not run)", "pass": None})
+
+    daqp_lp = random.get("daqp-lp")
+    target = f"≥ {TARGETS['vs_daqp_lp_random']:g}× faster than DAQP's LP (cold) on the random family (medians)"
+    if os_random and daqp_lp:
+        ratio = daqp_lp["median_ns"] / os_random["median_ns"]
+        warm = random.get("daqp-lp-warm")
+        out.append({"target": target, "value": _ratio_text(daqp_lp, os_random)
+                    + (f"; DAQP warm: {fmt_ratio(warm['median_ns'] / os_random['median_ns'])}" if warm else ""),
+                    "pass": ratio >= TARGETS["vs_daqp_lp_random"]})
+    else:
+        out.append({"target": target, "value": missing or "not measured (DAQP peer or random family missing)", "pass": None})
+
+    target = "min-norm faster than DAQP's QP (H = I, cold) on both families (medians)"
+    pairs = [(fam.get("daqp-qp"), fam.get("min-norm")) for fam in (paper, random)]
+    if all(a and b for a, b in pairs):
+        ratios = [a["median_ns"] / b["median_ns"] for a, b in pairs]
+        out.append({"target": target, "value": "paper grid " + _ratio_text(*pairs[0]) + ", random " + _ratio_text(*pairs[1]),
+                    "pass": min(ratios) > 1.0})
+    else:
+        out.append({"target": target, "value": missing or "not measured (min-norm, DAQP or random family missing)", "pass": None})
+
+    target = f"p99 ≤ {TARGETS['p99_over_median']:g}× the median for every taut method (both families, A given and from the pose)"
+    spreads = [(f"{name} {where}", r["p99_ns"] / r["median_ns"])
+               for where, fam in (("paper", paper), ("paper pose", paper_pose), ("random", random))
+               for name, r in fam.items() if name in TAUT_CPP_METHODS]
+    if spreads:
+        worst = max(spreads, key=lambda x: x[1])
+        out.append({"target": target, "value": f"worst {worst[1]:.2f}× ({worst[0]})",
+                    "pass": worst[1] <= TARGETS["p99_over_median"]})
+    else:
+        out.append({"target": target, "value": missing, "pass": None})
+
+    two = next((r for r in batch["runs"] if r["threads"] == 2), None)
+    target = f"solve_batch on the Table 1 grid, 2 threads: ≥ {TARGETS['batch_per_s_fast']:,.0f} solves/s"
+    if two and (os.cpu_count() or 1) >= 2:
+        out.append({"target": target, "value": f"{two['solves_per_s']:,.0f} solves/s (median of {batch['repeat']})",
+                    "pass": two["solves_per_s"] >= TARGETS["batch_per_s_fast"]})
+    else:
+        out.append({"target": target, "value": "this machine has fewer than 2 cores", "pass": None})
+
+    target = f"the {WORKSPACE_COUNT}³ workspace (feasibility only), 2 threads: ≤ {TARGETS['workspace_s']:g} s"
+    if "median_s" in workspace_run:
+        out.append({"target": target, "value": f"{workspace_run['median_s']:.2f} s (median of {workspace_run['runs']})",
+                    "pass": workspace_run["median_s"] <= TARGETS["workspace_s"]})
+    else:
+        out.append({"target": target, "value": workspace_run.get("skipped", "not run"), "pass": None})
+    return out
+
+
+def _trajectory_targets(trajectories: dict | None) -> list[dict]:
+    """The targets of "Controller grade": warm-started steps through taut::Solver, on every trajectory."""
+    names = (f"warm-started trajectory steps (ouyang-shang through taut::Solver, A given): median ≤ "
+             f"{TARGETS['step_median_ns']:.0f} ns on the paper robot",
+             f"trajectory steps ≥ {TARGETS['step_vs_glpk']:g}× faster than warm-started GLPK (medians)",
+             f"trajectory steps ≥ {TARGETS['step_vs_daqp']:g}× faster than warm-started DAQP LP (medians)")
+    if not trajectories or "trajectories" not in trajectories:
+        why = (trajectories or {}).get("skipped", "not measured (taut_bench not available)")
+        return [{"target": n, "value": why, "pass": None} for n in names]
+    per = []
+    for t in trajectories["trajectories"]:
+        short = t["label"].split(":")[0]
+        per.append((short, _bench_result(t["results"], "ouyang-shang"), _bench_result(t["results"], "glpk"),
+                    _bench_result(t["results"], "daqp-lp-warm")))
+    out = []
+    medians = [(short, taut_["median_ns"]) for short, taut_, _, _ in per if taut_]
+    out.append({"target": names[0], "value": ", ".join(f"{s} {fmt_time(v)}" for s, v in medians),
+                "pass": max(v for _, v in medians) <= TARGETS["step_median_ns"] if medians else None})
+    for index, (name, limit) in enumerate(((names[1], TARGETS["step_vs_glpk"]), (names[2], TARGETS["step_vs_daqp"]))):
+        ratios = [(short, peer["median_ns"] / taut_["median_ns"]) for short, taut_, *peers in per
+                  for peer in [peers[index]] if taut_ and peer]
+        if ratios:
+            out.append({"target": name, "value": ", ".join(f"{s} {fmt_ratio(r)}" for s, r in ratios),
+                        "pass": min(r for _, r in ratios) >= limit})
+        else:
+            out.append({"target": name, "value": "not measured (peer skipped)", "pass": None})
+    return out
+
+
 def _mark(p) -> str:
     return "PASS" if p is True else ("MISS" if p is False else "n/a ")
 
 
-def _report(rows, ms, batch, targets, info) -> tuple[list[str], list[str]]:
+def _run_rows(results: list[dict], p999: bool = False) -> tuple[list[str], list[list[str]], str]:
+    """A table of taut_bench results: one line per method, ratios to ouyang-shang's solve."""
+    ref = _bench_result(results, "ouyang-shang")
+    header = ["method", "what is timed", "median", "p99"] + (["p99.9"] if p999 else []) + [
+        "worst", "vs taut ouyang-shang", "no answer", "wrong", "max |Δ| vs", "verdicts differ"]
+    body = []
+    for r in results:
+        body.append([CPP_LABELS.get(r["method"], r["method"]), "pose → tensions" if r["stage"] == "pose" else "solve",
+                     fmt_time(r["median_ns"]), fmt_time(r["p99_ns"])] + ([fmt_time(r.get("p999_ns"))] if p999 else []) + [
+                     fmt_time(r["worst_ns"]), fmt_ratio(r["median_ns"] / ref["median_ns"]) if ref else "—",
+                     f"{r['failures']:,}", f"{r.get('wrong_answers', 0):,}",
+                     f"{fmt_diff(_difference(r))} {r.get('reference') or ''}".strip(), f"{r.get('verdict_mismatches', 0):,}"])
+    return header, body, "ll" + "r" * (len(header) - 2)
+
+
+def _extra_sections(extra: dict) -> tuple[list[str], list[str]]:
+    """The random family, the instruction counts, the trajectories and the workspace run."""
+    txt, md = [], []
+    bench, counts, traj, ws = extra.get("bench"), extra.get("callgrind") or {}, extra.get("trajectories"), extra.get("workspace") or {}
+    random = (bench or {}).get("random")
+    if random:
+        fam = bench.get("random_family", {})
+        title = (f"Random order — {random['problems']:,} random 6 × 8 problems from box-in-box robots, "
+                 f"{random['infeasible']:,} infeasible ({100 * random['infeasible'] / random['problems']:.0f} %), A given")
+        header, body, align = _run_rows(random["results"])
+        note = (f"Each problem its own robot and pose (frame box with a winch at each vertex, platform box, straight "
+                f"pairing; limits {fam.get('t_min', '?'):g}–{fam.get('t_max', '?'):g} N; seed {fam.get('seed', '?')}; "
+                "benchmarks/taut_bench.cpp, random_case), so A changes at every solve and a warm start has nothing "
+                "to reuse. `no answer`: infeasible or failed; `wrong`: called optimal by the solver but failing "
+                "taut_bench's own check (A·T = w and the limits to 1e-6); `max |Δ|`: the largest difference from "
+                "the reference (LP: the sum of tensions vs ouyang-shang; QP: the tensions vs taut's min-norm).")
+        txt += [title, ""] + table_text(header, body, align) + ["  " + note, ""]
+        md += [f"### {title}", ""] + table_md(header, body, align) + ["", note, ""]
+    if counts.get("families"):
+        title = f"Instructions per solve (callgrind, {counts['solves']:,} solves per method and family, the empty loop subtracted)"
+        names = [n for n in counts["families"]["paper"] if n != "empty loop"] + ["empty loop"]
+        header = ["method", "paper grid: instructions", "mispredicted branches", "random: instructions", "mispredicted branches"]
+        body = []
+        for n in names:
+            a, b = counts["families"]["paper"][n], counts["families"]["random"][n]
+            body.append([CPP_LABELS.get(n, n), f"{a['instructions_per_solve']:,.0f}", f"{a['mispredictions_per_solve']:,.1f}",
+                         f"{b['instructions_per_solve']:,.0f}", f"{b['mispredictions_per_solve']:,.1f}"])
+        note = ("taut_bench --count-only under `valgrind --tool=callgrind --branch-sim=yes --toggle-collect='*count_loop*'`; "
+                "mispredictions are callgrind's simulated predictor's (conditional and indirect), not the CPU's. "
+                "The paper grid: every 37th problem of both tables; the random family: its first 2,000 problems.")
+        txt += [title, ""] + table_text(header, body, "lrrrr") + ["  " + note, ""]
+        md += [f"### {title}", ""] + table_md(header, body, "lrrrr") + ["", note, ""]
+    elif counts.get("skipped"):
+        txt += [f"Instructions per solve: skipped, {counts['skipped']}", ""]
+        md += [f"Instructions per solve: skipped, {counts['skipped']}.", ""]
+    if traj and "trajectories" in traj:
+        for t in traj["trajectories"]:
+            title = f"Trajectory — {t['label']} ({t['problems']:,} steps, thread pinned)"
+            header, body, align = _run_rows(t["results"], p999=True)
+            txt += [title, ""] + table_text(header, body, align) + [""]
+            md += [f"### {title}", ""] + table_md(header, body, align) + [""]
+        note = ("taut's methods through one taut::Solver each (warm starts: free cables, simplex basis, QP active set); "
+                "GLPK, qpOASES and DAQP keep their problem objects and warm-start from the previous step as they say "
+                "below; DAQP 'cold' resets its working set at every step. A short path is walked back and forth.")
+        txt += ["  " + note, ""]
+        md += [note, ""]
+    elif traj and traj.get("skipped"):
+        txt += [f"Trajectories: skipped, {traj['skipped']}", ""]
+    if "median_s" in ws:
+        line = (f"The {WORKSPACE_COUNT}³ workspace of the paper's robot ({ws['poses']:,} poses, feasibility only, "
+                f"2 threads, taut.workspace): {ws['median_s']:.2f} s median of {ws['runs']} "
+                f"(best {ws['best_s']:.2f} s); {100 * ws['feasible_fraction']:.1f} % feasible.")
+        txt += [line, ""]
+        md += [line, ""]
+    return txt, md
+
+
+def _report(rows, ms, batch, targets, info, sections=None) -> tuple[list[str], list[str]]:
     """The text printed on the terminal and the markdown summary."""
     txt, md = [], []
     cpp_pose = _find(ms, "cpp:ouyang-shang:pose")
@@ -708,6 +997,10 @@ def _report(rows, ms, batch, targets, info) -> tuple[list[str], list[str]]:
              f"{ptt['solves_per_s']:,.0f} solves/s")
     txt += [title, ""] + table_text(header, body, "rrrr") + ["  " + extra, ""]
     md += [f"### {title}", ""] + table_md(header, body, "rrrr") + ["", extra, ""]
+
+    more_txt, more_md = _extra_sections(sections or {})
+    txt += more_txt
+    md += more_md
 
     # Targets.
     txt.append("Targets")
@@ -812,7 +1105,7 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         if not p["available"]:
             info["skipped"].append((p["label"], p["reason"]))
 
-    bench = None
+    bench = trajectories = callgrind = None
     bench_exe = Path(bench_path) if bench_path else find_bench()
     if not cpp:
         info["skipped"].append(("C++ benchmark", "--no-cpp"))
@@ -836,13 +1129,30 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
         for mth in (bench or {}).get("methods", []):
             if not mth["available"] and mth["name"] != "simplex":
                 info["skipped"].append((f"taut {mth['name']} (C++)", mth.get("reason", "")))
+        try:
+            trajectories = _run_trajectories(bench_exe, robot_file, out / "trajectories.json", plan, prog)
+        except (OSError, RuntimeError, ValueError) as exc:
+            trajectories = {"skipped": f"taut_bench --trajectory failed: {exc}"}
+        if bench:
+            available = {m["name"] for m in bench["methods"] if m["available"]} | {
+                p["name"] for p in bench["peers"] if p["available"]}
+            try:
+                callgrind = _callgrind(bench_exe, robot_file, plan, prog, available)
+            except (OSError, RuntimeError, ValueError) as exc:
+                callgrind = {"skipped": f"callgrind failed: {exc}"}
+    if bench is None:
+        callgrind = {"skipped": "the C++ benchmark was not run"}
+    if trajectories is None:
+        trajectories = {"skipped": "the C++ benchmark was not run"}
 
     batch = _batch_throughput(rows, robot, plan, prog)
+    workspace_run = _workspace_time(plan, prog)
     prog.done()
 
     ms = _collect(rows, bench, peers_info, taut_names)
-    targets = _targets(ms, batch)
-    txt, md = _report(rows, ms, batch, targets, info)
+    targets = (_targets(ms, batch) + _speed_targets(bench, batch, workspace_run) + _trajectory_targets(trajectories))
+    sections = {"bench": bench, "callgrind": callgrind, "trajectories": trajectories, "workspace": workspace_run}
+    txt, md = _report(rows, ms, batch, targets, info, sections)
     print("\n".join(txt), file=stream)
 
     # Every problem: did every method find the same optimum?
@@ -856,8 +1166,16 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
     worst = max(a["max_objective_difference"] for a in agree)
     failures = sum(a["failures"] for a in agree)
     tol = 1e-6
+    # The random family and the trajectories: answers the peers called optimal that fail the check,
+    # verdicts (optimal or not) that differ from taut's, optima that differ.
+    others = [("random family", r) for r in ((bench or {}).get("random") or {}).get("results", [])] + [
+        ("trajectory", r) for t in (trajectories or {}).get("trajectories", []) for r in t["results"]]
+    wrong = sum(r.get("wrong_answers", 0) + r.get("verdict_mismatches", 0) for _, r in others)
+    worst_other = max((d for _, r in others if (d := _difference(r)) is not None), default=0.0)
+    worst = max(worst, worst_other)
     verdict = ("all methods reached the same optimum on every problem they solved" if worst <= tol and failures == 0
-               else f"DISAGREEMENT: largest objective difference {worst:.3g} N, {failures} failed solves")
+               and wrong == 0 else f"DISAGREEMENT: largest difference {worst:.3g} N, {failures} failed solves on "
+               f"the paper's grids, {wrong} wrong answers or differing verdicts elsewhere")
     print(f"Agreement: {verdict} (largest difference {worst:.1e} N, tolerance {tol:g} N).", file=stream)
 
     plot_file = None
@@ -908,6 +1226,9 @@ def run(mode: str = "default", out_dir: str | None = None, cpp: bool = True, pee
                       "verdict": verdict},
         "skipped": [{"what": a, "reason": b} for a, b in info["skipped"]],
         "cpp_benchmark": bench,
+        "trajectories": trajectories,
+        "callgrind": callgrind,
+        "workspace": workspace_run,
         "plot": plot_file,
         "figures": {k: {kk: v for kk, v in f.items() if kk != "path"} for k, f in figures.items()},
     }

@@ -14,7 +14,51 @@ import pytest
 
 from taut import cli, reproduce
 
-TOLERANCE = 1e-6  # N, on the sum of tensions
+TOLERANCE = 1e-6  # N, on the sum of tensions (LP) and on the tensions (min-norm)
+
+
+def _check_answers(results, where):
+    """Every method of a taut_bench run: no answer that fails the check, the same verdicts and the
+    same optimum as its reference (ouyang-shang for an LP, taut's min-norm for a QP)."""
+    for r in results:
+        assert r["wrong_answers"] == 0, (where, r["method"])
+        assert r["verdict_mismatches"] == 0, (where, r["method"])
+        assert r["reference"] in ("ouyang-shang", "min-norm"), (where, r["method"])
+        difference = r["max_objective_difference"] if r["objective"] == "lp" else r["max_tension_difference"]
+        assert difference is not None and difference <= TOLERANCE, (where, r["method"], difference)
+
+
+def _check_random_family(bench, problems):
+    random = bench["random"]
+    assert random["problems"] == problems
+    # About half infeasible, so that every solver is timed on both outcomes.
+    assert 0.3 * problems <= random["infeasible"] <= 0.7 * problems
+    names = {r["method"] for r in random["results"]}
+    assert {"ouyang-shang", "min-norm"} <= names
+    peers = {p["name"]: p for p in bench["peers"]}
+    for name in ("daqp-lp", "daqp-lp-warm", "daqp-qp", "daqp-qp-warm"):  # DAQP is vendored: always built
+        assert peers[name]["available"], peers[name]
+        assert name in names
+    assert peers["daqp-qp"]["objective"] == "min-norm" and peers["daqp-lp"]["objective"] == "lp"
+    for r in random["results"]:
+        # An infeasible problem is a failure for every solver, never a timed success.
+        assert r["failures"] == random["infeasible"], r["method"]
+        assert r["samples"] == problems * r["repeat"]
+    _check_answers(random["results"], "random family")
+
+
+def _check_trajectories(trajectories):
+    assert "trajectories" in trajectories, trajectories
+    labels = [t["label"] for t in trajectories["trajectories"]]
+    assert len(labels) == 3 and labels[0].startswith("Figs. 9-10") and labels[1].startswith("Fig. 11")
+    for t in trajectories["trajectories"]:
+        assert t["infeasible"] == 0  # the paper's paths and the random smooth one stay in the workspace
+        expected = {"ouyang-shang", "simplex", "min-norm", "daqp-lp-warm", "daqp-qp-warm"} | {
+            p["name"] for p in trajectories["peers"] if p["available"]}
+        assert expected <= {r["method"] for r in t["results"]}
+        for r in t["results"]:
+            assert r["p999_ns"] >= r["p99_ns"] >= r["median_ns"] > 0
+        _check_answers(t["results"], t["label"])
 
 
 
@@ -48,9 +92,19 @@ def test_quick_run_writes_every_file_and_all_methods_agree(tmp_path, capfd):
     assert data["agreement"]["max_objective_difference"] <= TOLERANCE
     for m in data["methods"]:
         assert m["pooled"]["max_diff"] <= TOLERANCE, m["label"]
-    assert len(data["targets"]) == 4
+    assert len(data["targets"]) == 13  # 4 of the first benchmark, 6 of "Speed close to the limit", 3 of "Controller grade"
     for t in data["targets"]:
         assert t["pass"] in (True, False, None)
+    for line in ("≤ 250 ns on the paper grid and on the random family", "DAQP's LP (cold) on the random family",
+                 "min-norm faster than DAQP's QP", "p99 ≤ 2× the median", "6,000,000 solves/s", "101³ workspace",
+                 "warm-started GLPK", "warm-started DAQP LP"):
+        assert line in printed, line
+
+    bench = data["cpp_benchmark"]
+    if bench is not None:  # the installed package has taut_bench (the default build)
+        _check_random_family(bench, reproduce.PLANS["quick"].random)
+        _check_trajectories(data["trajectories"])
+        assert "skipped" in data["callgrind"]  # --quick does not count instructions
 
     # The Ouyang–Shang optimum is there for every problem, and every other column agrees with it.
     with open(tmp_path / "objectives.csv") as f:
@@ -95,3 +149,34 @@ def test_missing_peers_are_skipped_not_fatal(tmp_path, monkeypatch, capfd):
     assert "Skipped:" in printed
     assert data["agreement"]["failures"] == 0
     assert (tmp_path / "summary.md").is_file()
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_instructions_per_solve_under_callgrind(tmp_path):
+    import shutil
+
+    plan = reproduce.Plan("test", 1, 1, 1, 1, None, None, 1, 2000, 2000, 300, 0)
+    robot_file = tmp_path / "robot.txt"
+    reproduce.write_bench_robot(reproduce.paper_robot(), robot_file)
+    counts = reproduce._callgrind(reproduce.find_bench(), robot_file, plan, reproduce.Progress(False),
+                                  {"ouyang-shang", "daqp-lp"})
+    if shutil.which("valgrind") is None:
+        assert "valgrind is not installed" in counts["skipped"]
+        return
+    for family in ("paper", "random"):
+        per = counts["families"][family]
+        assert set(per) == {"ouyang-shang", "daqp-lp", "empty loop"}
+        # A solve is thousands of instructions, the loop around it a few hundred at most.
+        assert 1000 < per["ouyang-shang"]["instructions_per_solve"] < 200_000, per
+        assert 1000 < per["daqp-lp"]["instructions_per_solve"] < 1_000_000, per
+        assert 0 < per["empty loop"]["instructions_per_solve"] < 1000, per
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_random_family_is_the_same_problems_every_run():
+    import subprocess
+
+    # The checksum of the optima over the family: the same problems give the same digits.
+    cmd = [str(reproduce.find_bench()), "--count-only", "ouyang-shang", "--family", "random", "--random", "500"]
+    first, second = (subprocess.run(cmd, check=True, capture_output=True, text=True).stdout for _ in range(2))
+    assert "500 solves on the random family" in first and first == second
