@@ -13,6 +13,9 @@ add_executable(taut_bench taut_bench.cpp)
 add_executable(kinematics_bench kinematics_bench.cpp)
 target_link_libraries(kinematics_bench PRIVATE taut)
 target_link_libraries(taut_bench PRIVATE taut ${CMAKE_DL_LIBS})
+# taut_bench_count_loop stays in the dynamic symbol table, for callgrind's --toggle-collect on an
+# installed (stripped) executable.
+set_target_properties(taut_bench PROPERTIES ENABLE_EXPORTS ON)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _taut_bench_type)
 target_compile_definitions(taut_bench PRIVATE
   "TAUT_BENCH_BUILD_INFO=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_taut_bench_type}}\"")

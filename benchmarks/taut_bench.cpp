@@ -784,13 +784,26 @@ std::size_t progress_work(const Case& c, const std::vector<TautMethod>& methods,
 // ---------------------------------------------------------------------------------------------
 // --count-only: a fixed number of solves, untimed, for an instruction counter (callgrind)
 
-// The solves of the count, kept out of line so that callgrind can count this function alone
-// (--toggle-collect=*count_loop*). solver: a taut method, a peer, or neither (the empty loop: the
-// same copies and the same checksum, no solve).
-__attribute__((noinline)) double count_loop(const std::vector<const taut::StructureMatrix*>& As,
-                                            const std::vector<const taut::Wrench*>& ws, std::size_t solves,
-                                            taut::Problem& prob, const TautMethod* method, Peer* peer,
-                                            taut_peer* handle) {
+// What taut_bench_count_loop (below, outside this namespace) runs: a taut method, a peer, or
+// neither (the empty loop: the same copies and the same checksum, no solve).
+struct CountJob {
+    std::vector<const taut::StructureMatrix*> As;
+    std::vector<const taut::Wrench*> ws;
+    std::size_t solves = 0;
+    taut::Problem prob;
+    const TautMethod* method = nullptr;
+    Peer* peer = nullptr;
+    taut_peer* handle = nullptr;
+};
+
+double count_loop(CountJob& job) {
+    const auto& As = job.As;
+    const auto& ws = job.ws;
+    auto& prob = job.prob;
+    const std::size_t solves = job.solves;
+    const TautMethod* method = job.method;
+    Peer* peer = job.peer;
+    taut_peer* handle = job.handle;
     taut::Result result;
     const int n = 6, m = static_cast<int>(prob.t_min.size());
     double T[taut::kMaxCables], A_buf[taut::kMaxDof * taut::kMaxCables], w_buf[taut::kMaxDof];
@@ -817,6 +830,17 @@ __attribute__((noinline)) double count_loop(const std::vector<const taut::Struct
     }
     return checksum;
 }
+
+}  // namespace
+
+// The solves of --count-only, in one function of its own that callgrind can count alone
+// (--toggle-collect=taut_bench_count_loop): exported (ENABLE_EXPORTS in CMakeLists.txt), so that
+// its name stays in the dynamic symbol table of an installed, stripped executable.
+extern "C" __attribute__((noinline, visibility("default"))) double taut_bench_count_loop(void* job) {
+    return count_loop(*static_cast<CountJob*>(job));
+}
+
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Output
@@ -935,8 +959,8 @@ Options parse(int argc, char** argv) {
                 "  --steps N         steps per paper trajectory, walked back and forth (default 20000)\n"
                 "  --random-steps N  steps of the random smooth path (default 20000)\n"
                 "  --count-only NAME instead: --solves N solves of one method or peer (or 'empty': the loop\n"
-                "                    alone), untimed, in count_loop(), for valgrind --tool=callgrind\n"
-                "                    --toggle-collect='*count_loop*'\n"
+                "                    alone), untimed, in taut_bench_count_loop(), for valgrind\n"
+                "                    --tool=callgrind --toggle-collect=taut_bench_count_loop\n"
                 "  --solves N        solves for --count-only (default: one pass over the family)\n"
                 "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order) or random\n"
                 "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
@@ -1028,19 +1052,23 @@ int main(int argc, char** argv) {
             if (p.name == opt.count_only && p.available) peer = &p;
         if (!method && !peer && opt.count_only != "empty")
             die("--count-only " + opt.count_only + ": not an available method or peer of this build");
-        taut::Problem prob;
-        prob.t_min = cases[0].t_min;
-        prob.t_max = cases[0].t_max;
-        prob.cost = cases[0].cost;
-        taut_peer* handle = peer ? peer->create(n, static_cast<int>(prob.t_min.size()), prob.t_min.data(),
-                                                prob.t_max.data(), prob.cost.data())
-                                 : nullptr;
-        if (peer && !handle) die("--count-only " + opt.count_only + ": the peer could not create its problem object");
-        const std::size_t solves = opt.solves ? opt.solves : As.size();
-        const double checksum = count_loop(As, ws, solves, prob, method, peer, handle);
-        if (peer) peer->destroy(handle);
+        CountJob job;
+        job.As = std::move(As);
+        job.ws = std::move(ws);
+        job.prob.t_min = cases[0].t_min;
+        job.prob.t_max = cases[0].t_max;
+        job.prob.cost = cases[0].cost;
+        job.method = method;
+        job.peer = peer;
+        job.handle = peer ? peer->create(n, static_cast<int>(job.prob.t_min.size()), job.prob.t_min.data(),
+                                         job.prob.t_max.data(), job.prob.cost.data())
+                          : nullptr;
+        if (peer && !job.handle) die("--count-only " + opt.count_only + ": the peer could not create its problem object");
+        const std::size_t solves = job.solves = opt.solves ? opt.solves : job.As.size();
+        const double checksum = taut_bench_count_loop(&job);
+        if (peer) peer->destroy(job.handle);
         std::printf("count-only %s: %zu solves on the %s family (%zu problems), checksum %.17g\n",
-                    opt.count_only.c_str(), solves, opt.family.c_str(), As.size(), checksum);
+                    opt.count_only.c_str(), solves, opt.family.c_str(), job.As.size(), checksum);
         return 0;
     }
 

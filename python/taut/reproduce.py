@@ -436,7 +436,7 @@ CALLGRIND_RANDOM = 2000  # the random family: its first 2,000 problems
 
 def _callgrind_one(valgrind: str, bench: Path, robot_file: Path, name: str, family: str, solves: int) -> dict:
     cmd = [valgrind, "--tool=callgrind", "--callgrind-out-file=/dev/null", "--branch-sim=yes",
-           "--toggle-collect=*count_loop*", str(bench), "--robot", str(robot_file), "--count-only", name,
+           "--toggle-collect=taut_bench_count_loop", str(bench), "--robot", str(robot_file), "--count-only", name,
            "--solves", str(solves), "--family", family, "--every", str(CALLGRIND_EVERY),
            "--random", str(CALLGRIND_RANDOM)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -444,15 +444,20 @@ def _callgrind_one(valgrind: str, bench: Path, robot_file: Path, name: str, fami
         raise RuntimeError(f"{' '.join(cmd[-11:])}: exit {proc.returncode}: {proc.stderr.strip()[-300:]}")
     for line in proc.stderr.splitlines():
         if "Collected :" in line:
-            ir, _bc, bcm, _bi, bim = (int(v) for v in line.split(":", 1)[1].split())
+            # The events Ir Bc Bcm Bi Bim; callgrind leaves out trailing zeros.
+            counts = [int(v) for v in line.split(":", 1)[1].split()]
+            if not counts or len(counts) > 5 or counts[0] == 0:
+                raise RuntimeError(f"callgrind counted {counts} in taut_bench_count_loop for {name} on the {family} "
+                                   "family (expected Ir > 0: is the symbol exported?)")
+            ir, _bc, bcm, _bi, bim = counts + [0] * (5 - len(counts))
             return {"instructions": ir, "mispredictions": bcm + bim}
     raise RuntimeError(f"callgrind printed no 'Collected' line for {name} on the {family} family")
 
 
 def _callgrind(bench: Path, robot_file: Path, plan: Plan, progress: Progress, available: set[str]) -> dict:
     """Instructions (and simulated branch mispredictions) per solve, from callgrind: taut_bench
-    --count-only runs a fixed number of solves in count_loop(), which alone is counted; the same loop
-    without the solve ("empty") is subtracted."""
+    --count-only runs a fixed number of solves in taut_bench_count_loop(), which alone is counted;
+    the same loop without the solve ("empty") is subtracted."""
     valgrind = shutil.which("valgrind")
     if valgrind is None:
         return {"skipped": "valgrind is not installed (apt-get install valgrind)"}
@@ -868,7 +873,7 @@ def _extra_sections(extra: dict) -> tuple[list[str], list[str]]:
             a, b = counts["families"]["paper"][n], counts["families"]["random"][n]
             body.append([CPP_LABELS.get(n, n), f"{a['instructions_per_solve']:,.0f}", f"{a['mispredictions_per_solve']:,.1f}",
                          f"{b['instructions_per_solve']:,.0f}", f"{b['mispredictions_per_solve']:,.1f}"])
-        note = ("taut_bench --count-only under `valgrind --tool=callgrind --branch-sim=yes --toggle-collect='*count_loop*'`; "
+        note = ("taut_bench --count-only under `valgrind --tool=callgrind --branch-sim=yes --toggle-collect=taut_bench_count_loop`; "
                 "mispredictions are callgrind's simulated predictor's (conditional and indirect), not the CPU's. "
                 "The paper grid: every 37th problem of both tables; the random family: its first 2,000 problems.")
         txt += [title, ""] + table_text(header, body, "lrrrr") + ["  " + note, ""]
