@@ -953,7 +953,8 @@ Options parse(int argc, char** argv) {
                 "  --repeat N        passes over each grid for taut's methods (default 3)\n"
                 "  --peer-repeat N   passes over each grid for the peers (default 3)\n"
                 "  --every K         use every K-th problem of each grid (default 1: all)\n"
-                "  --random N        random 6x8 box-in-box problems in random order (default 20000; 0: none)\n"
+                "  --random N        random 6x8 box-in-box problems in random order, one pass (default 20000;\n"
+                "                    0: none)\n"
                 "  --trajectory      instead: the paper's Figs. 9-11 trajectories and a long random smooth\n"
                 "                    path through taut::Solver (warm starts), the thread pinned\n"
                 "  --steps N         steps per paper trajectory, walked back and forth (default 20000)\n"
@@ -1127,12 +1128,16 @@ int main(int argc, char** argv) {
     std::vector<Case> cases = paper_cases(robot, opt.every);
     const bool with_random = opt.random > 0;
     Case random = with_random ? random_case(opt.random, 2016) : Case();
+    // One pass over the random family for everyone: its 20,000 problems give enough samples, and a
+    // warm start has nothing to carry from one pass to the next.
+    Options once = opt;
+    once.repeat = once.peer_repeat = 1;
 
     Progress progress;
     progress.lines = opt.progress_lines;
     progress.quiet = opt.quiet;
     for (const auto& c : cases) progress.total += progress_work(c, methods, peers, opt);
-    if (with_random) progress.total += progress_work(random, methods, peers, opt);
+    if (with_random) progress.total += progress_work(random, methods, peers, once);
 
     const double overhead = timer_overhead_ns();
     std::vector<std::vector<Run>> runs(cases.size());
@@ -1144,7 +1149,7 @@ int main(int argc, char** argv) {
     std::vector<Run> random_runs;
     if (with_random) {
         progress.label = "random family";
-        random_runs = time_case(random, robot, methods, peers, opt, progress, false);
+        random_runs = time_case(random, robot, methods, peers, once, progress, false);
         for (const auto& r : random_runs)
             if (r.method == "ouyang-shang" && r.stage == "solve") random.infeasible = r.failures;
     }

@@ -927,7 +927,7 @@ def _report(rows, ms, batch, targets, info, sections=None) -> tuple[list[str], l
             title = f"Table 2 — position fixed, {k} wrenches (forces 4.5 … 6.5 N step 0.5, moments 0.4 … 0.8 N·m step 0.1)"
             first = "position [m]"
         header = [first, "paper proposed", "paper simplex", "ratio", "taut ouyang-shang", "taut simplex", "ratio",
-                  "per solve", "max |Δobj| [N]"]
+                  "per solve", "max |Δ| [N]"]
         body = []
         for r in trs:
             key = (r.table, r.row)
@@ -970,14 +970,15 @@ def _report(rows, ms, batch, targets, info, sections=None) -> tuple[list[str], l
     txt.append("  Totals: the paper's are MATLAB seconds for the whole grid; taut's are the C++ per-pose times "
                "(position → structure matrix → tensions) summed over the grid.")
     md.append("Totals: the paper's are MATLAB seconds for the whole grid; taut's are the C++ per-pose times "
-              "(position → structure matrix → tensions) summed over the grid. `max |Δobj|`: the largest difference of any "
-              "method's optimum (sum of tensions) from the Ouyang–Shang one on any problem of the row.")
+              "(position → structure matrix → tensions) summed over the grid. `max |Δ|`: the largest difference of any "
+              "method's optimum from its reference on any problem of the row: for the LP solvers the sum of tensions "
+              "from the Ouyang–Shang optimum, for min-norm and DAQP's QP the tensions from taut's min-norm.")
     md.append("")
 
     # Per-solve times over both tables.
     ref = _find(ms, "cpp:ouyang-shang:solve") or py_os
     header = ["method", "runs in", "what is timed", "problems", "median", "p99", "worst", "vs taut C++ solve",
-              "max |Δobj| [N]"]
+              "max |Δ| [N]"]
     body = []
     for m in ms:
         timed = sum(pr["timed"] for pr in m.per_row.values())
