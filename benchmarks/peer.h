@@ -1,6 +1,7 @@
 // The interface between the benchmark (taut_bench) and a peer solver plugin.
 //
-// Each external solver lives in its own shared module (taut_peer_<name>.so), loaded with dlopen at
+// Each external solver lives in its own shared module (taut_peer_<name>.so, '-' in the name written
+// '_'; DAQP has four: daqp_lp, daqp_lp_warm, daqp_qp, daqp_qp_warm), loaded with dlopen at
 // run time. The benchmark itself links nothing but taut and Eigen, so it starts and runs whatever
 // peers are missing: a module that was not built, or whose solver library cannot be loaded, is
 // reported as skipped with the loader's message.
@@ -10,7 +11,8 @@
 // or, if it says so (taut_peer_objective), min-norm's QP: minimise ½‖T‖² on the same set,
 // with A given column-major (n × m), as Eigen stores it. A peer keeps its problem object between
 // calls and updates only what changed (the wrench always, the matrix when it differs from the
-// previous call), warm-starting from the previous solution, as a user solving a sequence would.
+// previous call), warm-starting from the previous solution, as a user solving a sequence would
+// (or, if its settings line says "cold", restarting at every call).
 #pragma once
 
 #ifdef __cplusplus
@@ -20,7 +22,7 @@ extern "C" {
 typedef struct taut_peer taut_peer;
 
 // The module's exported functions; the benchmark looks up each name with dlsym.
-typedef const char* (*taut_peer_name_fn)(void);      // "glpk", "qpoases"
+typedef const char* (*taut_peer_name_fn)(void);      // "glpk", "qpoases", "daqp-lp", ...
 typedef const char* (*taut_peer_version_fn)(void);   // the solver library's version
 typedef const char* (*taut_peer_settings_fn)(void);  // how it is called, one line for the report
 // Optional: which objective the peer minimises, "lp" (cᵀT, the default when absent) or "min-norm"
