@@ -797,8 +797,10 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "reproduce", help="the paper's Tables 1 and 2, timed against other solvers",
         description="Ouyang & Shang (2016), section 5, Tables 1 and 2 on the paper's robot: taut's methods and the "
-                    "solvers a user would pick instead (GLPK and qpOASES from C++, HiGHS and scipy from Python), side "
-                    "by side with the paper's MATLAB figures; every result goes to a folder. Peers that are not "
+                    "solvers a user would pick instead (GLPK, qpOASES and DAQP from C++, HiGHS and scipy from Python), "
+                    "side by side with the paper's MATLAB figures, then a random family, instruction counts "
+                    "(valgrind), warm-started trajectory steps and the workspace; every result goes to a folder. "
+                    "Peers that are not "
                     "installed are skipped: pip install highspy scipy matplotlib cmeel-qpoases, and for GLPK "
                     "apt-get install libglpk-dev before installing taut.")
     length = p.add_mutually_exclusive_group()

@@ -7,12 +7,16 @@ On the paper's robot (the shipped model ``ouyang-shang-2016``) this runs
 - Table 2: three fixed positions, 15625 wrenches each (forces 4.5 … 6.5 N step 0.5, moments
   0.4 … 0.8 N·m step 0.1);
 
-for taut's Ouyang–Shang method and taut's own simplex (when this build has it), and for the peers a
-user would pick instead: GLPK and qpOASES from C++ (the benchmark executable ``taut_bench``, built
-with the package), HiGHS through highspy and scipy's ``linprog`` from Python. The tables' "external
-wrench" is used as w of A·T = w. Every method's optimum is checked against the Ouyang–Shang one,
-problem by problem. Results go to a folder: ``results.json`` (everything, with the machine, the
-versions and the date), CSV files, ``summary.md`` and a plot of the per-solve times.
+for taut's Ouyang–Shang method, taut's own simplex and min-norm (when this build has them), and for
+the peers a user would pick instead: GLPK, qpOASES and DAQP (LP and QP, cold and warm) from C++ (the
+benchmark executable ``taut_bench``, built with the package), HiGHS through highspy and scipy's
+``linprog`` from Python. The tables' "external wrench" is used as w of A·T = w. Every method's
+optimum is checked against the Ouyang–Shang one (min-norm's against taut's min-norm), problem by
+problem. Beside the paper's grids: ``taut_bench``'s random family (random robots in random order),
+instructions per solve under callgrind (when valgrind is installed), warm-started trajectory steps
+(``taut_bench --trajectory``), the ``solve_batch`` throughput and the 101³ workspace, each with its
+targets as PASS/MISS lines. Results go to a folder: ``results.json`` (everything, with the machine,
+the versions and the date), CSV files, ``summary.md`` and a plot of the per-solve times.
 """
 
 from __future__ import annotations
