@@ -38,6 +38,7 @@ tension_limits:
   max: [720.0, 720.0, 720.0, 720.0, 720.0, 200.0, 720.0, 720.0]
 mass: 25.0
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[14.0, 0.0, 0.0], [0.0, 14.0, 0.0], [0.0, 0.0, 14.0]]  # kg·m², about the centre of mass: CASPR's (see the note)
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 1.0]
@@ -57,4 +58,5 @@ provenance:
     the same R as Z-Y-X angles. Platform points relative to the joint (com-referenced locations
     moved by com_location). Gravity 9.81 m/s² along -z.
   notes: >-
+    Inertia 14 kg·m² about each axis through the centre of mass, no products: CASPR's <inertia ref="com"> for IPAnema_1 at the bodies commit above. The IPAnema paper gives no inertia; for 25 kg it is a radius of gyration of 0.75 m, large beside the 0.12 m platform: a value to reproduce CASPR's dynamics with, not a measured one.
     Per-cable limits as published: cable 6 of CASPR (index 5 here) has force_max 200.

@@ -11,6 +11,8 @@
 #   Central pose: position (0, 0, 1), identity orientation (CASPR's initial pose).
 #
 # Limits 0 N to 720 N; mass 25 kg with its centre at the reference point (CASPR).
+# Inertia 14 kg·m² about each axis (CASPR's bodies file; see provenance.notes: CASPR's value, not
+#   a measured one — the IPAnema paper gives none).
 name: ipanema-1
 description: >-
   IPAnema 1 (Fraunhofer IPA), 6 DOF, 8 cables, from CASPR: frame a 4 x 3 x 2 m box (z in
@@ -45,6 +47,7 @@ tension_limits:
   min: 0.0
   max: 720.0
 mass: 25.0
+inertia: [[14.0, 0.0, 0.0], [0.0, 14.0, 0.0], [0.0, 0.0, 14.0]]  # kg·m², about the centre of mass: CASPR's (see the note)
 home_pose:
   position: [0.0, 0.0, 1.0]
   orientation: [0.0, 0.0, 0.0]
@@ -62,3 +65,5 @@ provenance:
     CASPR joint SPATIAL_EULER_XYZ, q = [x y z a b g], R = Rx(a)·Ry(b)·Rz(g); taut's home_pose holds
     the same R as Z-Y-X angles. Platform points relative to the joint (com-referenced locations
     moved by com_location). Gravity 9.81 m/s² along -z.
+  notes: >-
+    Inertia 14 kg·m² about each axis through the centre of mass, no products: CASPR's <inertia ref="com"> for IPAnema_1 at the bodies commit above. The IPAnema paper gives no inertia; for 25 kg it is a radius of gyration of 0.75 m, large beside the 0.12 m platform: a value to reproduce CASPR's dynamics with, not a measured one.

@@ -9,6 +9,7 @@
 
 from ._core import __version__
 from .kinematics import euler_zyx, rotation_zyx
+from .motion import Motion, Spline, angular_velocity_euler, angular_velocity_zyx
 from .robot import CableRuns, Robot, RobotFileError, model_path, shipped_models
 from .sag import sag_min_tensions
 from .solver import BatchResult, Info, Result, Settings, Status, methods, solve, solve_batch, status_message
@@ -21,18 +22,22 @@ from . import html  # plotly is imported only when a view is written
 
 __all__ = [
     "__version__",
+    "angular_velocity_euler",
+    "angular_velocity_zyx",
     "BatchResult",
     "CableRuns",
     "Continuity",
     "FeasiblePolygon",
     "Grid",
     "Info",
+    "Motion",
     "PolygonKind",
     "Result",
     "Robot",
     "RobotFileError",
     "Settings",
     "Solver",
+    "Spline",
     "Status",
     "TrajectoryResult",
     "WorkspaceResult",

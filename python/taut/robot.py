@@ -140,7 +140,7 @@ _REQUIRED = ("name", "kind", "frame_anchors", "tension_limits")
 # every key of a robot file, in the order to_dict writes them
 _KEYS = (
     "name", "description", "source", "kind", "frame_anchors", "platform_attachments", "attachment_reference", "pulleys",
-    "tension_limits", "mass", "center_of_mass", "gravity", "home_pose", "provenance",
+    "tension_limits", "mass", "center_of_mass", "inertia", "gravity", "home_pose", "provenance",
 )
 # what platform_attachments are measured from
 _REFERENCES = ("reference_point", "center_of_mass")
@@ -151,6 +151,9 @@ _PROVENANCE_KEYS = ("project", "url", "files", "commits", "commit", "cable_set",
 
 # Two points closer than this (m) are the same point.
 _SAME_POINT = 1e-12
+
+# Rounding allowed in the inertia checks, relative to the tensor's largest entry.
+_INERTIA_ROUNDING = 1e-12
 
 
 class RobotFileError(ValueError):
@@ -382,6 +385,8 @@ def _validate(d) -> dict:
         _fail(f"center_of_mass = {_show(com)}: a point mass ({kind!r}) has its mass at its one point; it must be zero")
     out["center_of_mass"] = com
 
+    out["inertia"] = _inertia(d.get("inertia"), kind, mass)
+
     gravity = d.get("gravity")
     out["gravity"] = np.array(_GRAVITY[kind]) if gravity is None else _vector("gravity", gravity, kind)
 
@@ -397,6 +402,51 @@ def _validate(d) -> dict:
     out["home_pose"] = _home_pose(d.get("home_pose"), kind)
     out["provenance"] = _provenance(d.get("provenance"))
     return out
+
+
+def _inertia(value, kind: str, mass):
+    """None, or the inertia tensor about the centre of mass in the platform frame as a (3, 3) array
+    (planar: only I_zz, the rest zero). Checks: a mass is given; symmetric; positive semi-definite;
+    the principal moments satisfy the triangle inequalities (λ_i + λ_j ≥ λ_k, which every mass
+    distribution meets: λ_i + λ_j − λ_k = 2∫x_k² dm)."""
+    if value is None:
+        return None
+    if kind in ("point2", "point3"):
+        _fail(f"inertia = {_show(value)}: a point mass ({kind!r}) has no rotation, so no inertia; omit it")
+    if mass is None:
+        _fail(f"inertia = {_show(value)}: an inertia needs a mass; give mass too")
+    if kind == "planar":
+        izz = _scalar("inertia", value)
+        if izz < 0:
+            _fail(f"inertia = {izz!r}: the moment of inertia about z (through the centre of mass) must be non-negative")
+        tensor = np.zeros((3, 3))
+        tensor[2, 2] = izz
+        return tensor
+    value = _as_list(value)
+    if not isinstance(value, (list, tuple)) or len(value) != 3 or not all(
+            isinstance(_as_list(row), (list, tuple)) and len(_as_list(row)) == 3 for row in value):
+        _fail(f"inertia = {_show(value)}: must be a 3 x 3 matrix (three rows of three numbers, kg·m²) for a spatial robot")
+    for i, row in enumerate(value):
+        for j, x in enumerate(_as_list(row)):
+            _number(f"inertia[{i}][{j}]", x)
+    try:
+        tensor = real_array("inertia", [list(_as_list(row)) for row in value], shape=(3, 3))
+    except (TypeError, ValueError) as exc:
+        _fail(str(exc))
+    rounding = _INERTIA_ROUNDING * max(1.0, float(np.abs(tensor).max()))
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        if abs(tensor[i, j] - tensor[j, i]) > rounding:
+            _fail(f"inertia[{i}][{j}] = {tensor[i, j]!r} but inertia[{j}][{i}] = {tensor[j, i]!r}: the inertia tensor "
+                  f"must be symmetric")
+    moments = np.linalg.eigvalsh(0.5 * (tensor + tensor.T))
+    shown = "[" + ", ".join(f"{x:.6g}" for x in moments) + "]"
+    if moments[0] < -rounding:
+        _fail(f"inertia = {_show(tensor)}: principal moment {moments[0]:.6g} is negative (principal moments {shown}); "
+              f"the tensor must be positive semi-definite")
+    if moments[0] + moments[1] < moments[2] - rounding:
+        _fail(f"inertia = {_show(tensor)}: principal moments {shown} break the triangle inequality "
+              f"({moments[0]:.6g} + {moments[1]:.6g} < {moments[2]:.6g}): no mass distribution has them")
+    return tensor
 
 
 def _mapping(field: str, value, keys, required=()) -> Mapping:
@@ -646,7 +696,7 @@ class Robot:
     def from_caspr(cls, bodies_xml, cables_xml, cable_set: str | None = None, **options) -> "Robot":
         """The robot of a CASPR model: its ``*_bodies.xml`` and ``*_cables.xml`` files, the named
         cable set (default: the file's default one). Options: ``name``, ``mass`` (False leaves a
-        placeholder mass out). The conventions and what is refused: ``taut.importers.caspr``.
+        placeholder mass out), ``inertia`` (False leaves a placeholder inertia out). The conventions and what is refused: ``taut.importers.caspr``.
         Raises ModelImportError (a RobotFileError) naming the file, line and element."""
         from .importers.caspr import read_caspr
 
@@ -713,6 +763,8 @@ class Robot:
         if f["mass"] is not None:
             d["mass"] = f["mass"]
         d["center_of_mass"] = f["center_of_mass"].tolist()
+        if f["inertia"] is not None:
+            d["inertia"] = float(f["inertia"][2, 2]) if f["kind"] == "planar" else f["inertia"].tolist()
         d["gravity"] = f["gravity"].tolist()
         if f["home_pose"] is not None:
             home = {"position": list(f["home_pose"]["position"])}
@@ -788,6 +840,16 @@ class Robot:
     def center_of_mass(self) -> np.ndarray:
         """(dim,) centre of mass in the platform frame [m]; zeros unless the file gives one."""
         return self._f["center_of_mass"].copy()
+
+    @property
+    def inertia(self):
+        """The inertia about the centre of mass in the platform frame [kg·m²]: spatial — the (3, 3)
+        tensor; planar — I_zz, the moment about the axis through the centre of mass perpendicular
+        to the plane; None when the file gives none (and always for point masses)."""
+        tensor = self._f["inertia"]
+        if tensor is None:
+            return None
+        return float(tensor[2, 2]) if self.kind == "planar" else tensor.copy()
 
     @property
     def gravity(self) -> np.ndarray:
@@ -1027,6 +1089,109 @@ class Robot:
         w = -np.concatenate([F, M])
         w += 0.0  # −0.0 → 0.0
         return w
+
+    def dynamic_wrench(self, position, orientation=None, velocity=None, angular_velocity=None, acceleration=None,
+                       angular_acceleration=None, force=None, moment=None, gravity: bool = True) -> np.ndarray:
+        """w, the wrench the cables must supply for the platform to move as given (Newton–Euler about
+        the platform reference point; the equations are written in ``include/taut/dynamics.hpp``):
+
+            w = ( m·(a_G − g) − F ;  I·α + ω × (I·ω) + c × m·(a_G − g) − M ),
+            a_G = a + α × c + ω × (ω × c),   c = R·center_of_mass,   I = R·inertia·Rᵀ,
+
+        so that A·T = w; at rest it is ``wrench(force, moment, gravity, orientation)``, and in free
+        fall (a_G = g, no external wrench) it is zero. Every vector is in the base (world) frame.
+
+        One sample, or k at once (computed in one C++ call): give position as (dim,) for one, (k, dim)
+        for k; every other argument is then the one-sample form or k of them.
+
+        position: (dim,) the reference point [m] (checked, not used: the wrench does not depend on it).
+        orientation: as ``structure_matrix`` (spatial (3, 3) or (k, 3, 3); planar θ or (k,); point: None).
+        velocity: (dim,) the reference point's velocity [m/s]; it does not enter w (a rigid body's
+        equations hold accelerations and the angular velocity only); None is zero.
+        angular_velocity ω, angular_acceleration α: spatial (3,) [rad/s, rad/s²]; planar the scalar
+        about z; point masses None. acceleration a: (dim,) of the reference point [m/s²]. None is zero.
+        ``taut.angular_velocity_zyx`` turns Z-Y-X Euler-angle rates into ω and α.
+        force, moment: the external wrench on the platform, about the reference point, as ``wrench``.
+        gravity: add the weight m·g at the centre of mass (True, default) or not.
+
+        A robot without a mass gives −(F ; M). With a mass but no ``inertia`` in the file, an
+        angular velocity or acceleration other than zero is a ValueError (the inertia is needed).
+        """
+        kind, dim, n = self.kind, self.dim, self.n_dof
+        p = real_array("position", position)
+        if p.ndim not in (1, 2) or p.shape[-1] != dim:
+            raise ValueError(f"position must have shape ({dim},) or (k, {dim}) for a {kind!r} robot, got shape {p.shape}")
+        single = p.ndim == 1
+        k = 1 if single else p.shape[0]
+        if not isinstance(gravity, (bool, np.bool_)):
+            raise TypeError(f"gravity must be True or False, got {gravity!r}")
+        rotations = (np.ascontiguousarray(self._rotation(orientation)[np.newaxis]) if single
+                     else self._rotations(orientation, k))
+
+        def vectors(name, value, width):
+            """(k, 3): value as (width,) for every sample or (k, width), zero-padded to 3-D."""
+            out = np.zeros((k, 3))
+            if value is None:
+                return out
+            arr = real_array(name, value)
+            if arr.shape == (width,) or (single and arr.shape == (width,)):
+                out[:, :width] = arr
+            elif not single and arr.shape == (k, width):
+                out[:, :width] = arr
+            else:
+                shapes = f"({width},)" if single else f"({width},) or ({k}, {width})"
+                raise ValueError(f"{name} must have shape {shapes} for a {kind!r} robot, got shape {arr.shape}")
+            return out
+
+        def about_z(name, value):
+            """(k, 3) of a planar robot's scalar about z: a scalar, or (k,) values."""
+            out = np.zeros((k, 3))
+            if value is None:
+                return out
+            arr = real_array(name, value)
+            if arr.ndim == 0 or (arr.shape == (1,) and single):
+                out[:, 2] = float(arr.reshape(-1)[0]) if arr.ndim else float(arr)
+            elif not single and arr.shape == (k,):
+                out[:, 2] = arr
+            else:
+                raise ValueError(f"{name} must be a scalar (about z) {'' if single else f'or ({k},) values '}"
+                                 f"for a planar robot, got shape {arr.shape}")
+            return out
+
+        def angular(name, value):
+            if kind == "spatial":
+                return vectors(name, value, 3)
+            if kind == "planar":
+                return about_z(name, value)
+            if value is not None:
+                raise ValueError(f"{name} must be None for a point mass ({kind!r}): it has no rotation, got {_show(value)}")
+            return np.zeros((k, 3))
+
+        vectors("velocity", velocity, dim)  # checked only
+        omega = angular("angular_velocity", angular_velocity)
+        alpha = angular("angular_acceleration", angular_acceleration)
+        acc = vectors("acceleration", acceleration, dim)
+        F = vectors("force", force, dim)
+        if kind in ("point2", "point3") and moment is not None:
+            raise ValueError(f"moment must be None for a point mass ({kind!r}): it takes no moment, got {_show(moment)}")
+        M = angular("moment", moment)
+        f = self._f
+        mass = 0.0 if f["mass"] is None else f["mass"]
+        inertia = f["inertia"]
+        if inertia is None:
+            if mass > 0 and (np.any(omega != 0.0) or np.any(alpha != 0.0)):
+                raise ValueError(
+                    f"{self.name} has a mass but no inertia: an angular velocity or acceleration needs one "
+                    f"(add inertia to the robot file: the tensor about the centre of mass, in the platform frame)")
+            inertia = np.zeros((3, 3))
+        pad = 3 - dim
+        com = np.ascontiguousarray(np.pad(f["center_of_mass"], (0, pad)))
+        g = np.ascontiguousarray(np.pad(f["gravity"], (0, pad)))
+        out = np.empty((k, n))
+        _core.dynamic_wrenches(_CORE_KIND[kind], float(mass), com, np.ascontiguousarray(inertia), g, rotations,
+                               omega, acc, alpha, F, M, bool(gravity and f["mass"] is not None), out)
+        out += 0.0  # −0.0 → 0.0
+        return out[0] if single else out
 
 
 class CableRuns(NamedTuple):

@@ -255,7 +255,7 @@ def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weigh
     )
 
 
-def solve_trajectory(robot, positions, orientations, wrenches, method: str = "auto", *, t_ref=None, max_rate=None,
+def solve_trajectory(robot, positions, orientations=None, wrenches=None, method: str = "auto", *, t_ref=None, max_rate=None,
                      weights=None, cost=None, prefer_free_cables=None,
                      jump_factor: float = DEFAULT_JUMP_FACTOR, t_min=None, t_max=None,
                      settings=None) -> TrajectoryResult:
@@ -267,7 +267,18 @@ def solve_trajectory(robot, positions, orientations, wrenches, method: str = "au
     method, t_ref, max_rate, weights, cost, prefer_free_cables, jump_factor, settings: as ``solve_sequence``.
     t_min, t_max: the robot's limits unless given, as ``solve_sequence`` takes them ((k, m) for a row
     per sample, e.g. ``taut.sag_min_tensions(robot, positions, orientations, ...)``).
+
+    positions may instead be a ``taut.Motion`` (e.g. ``Spline.sample``): orientations is then None
+    and wrenches is "dynamic" (None, the default: Newton–Euler, ``Motion.wrenches``),
+    "quasi-static" (the weight only) or the (k, n) / (n,) wrenches to use as given.
     """
+    from .motion import Motion
+
+    if isinstance(positions, Motion):
+        positions, orientations, wrenches = _motion_problem(robot, positions, orientations, wrenches)
+    elif wrenches is None:
+        raise ValueError("wrenches is needed: the wrench w the cables supply at each sample ((k, n) or (n,)), "
+                         "unless positions is a taut.Motion")
     A = robot.structure_matrices(positions, orientations)
     w = real_array("wrenches", wrenches)
     k, n = A.shape[0], robot.n_dof
@@ -279,3 +290,14 @@ def solve_trajectory(robot, positions, orientations, wrenches, method: str = "au
     return solve_sequence(A, w, lo, hi, method, cost=cost, weights=weights, t_ref=t_ref,
                           max_rate=max_rate, prefer_free_cables=prefer_free_cables, jump_factor=jump_factor,
                           settings=settings)
+
+
+def _motion_problem(robot, motion, orientations, wrenches):
+    """positions, orientations and wrenches of a taut.Motion (see solve_trajectory)."""
+    if orientations is not None:
+        raise ValueError("orientations must be None when positions is a taut.Motion: the motion holds them")
+    if wrenches is None or (isinstance(wrenches, str) and wrenches in ("dynamic", "quasi-static")):
+        wrenches = motion.wrenches(robot, dynamic=wrenches != "quasi-static")
+    elif isinstance(wrenches, str):
+        raise ValueError(f"wrenches = {wrenches!r}: 'dynamic', 'quasi-static' or an array of wrenches")
+    return motion.positions, motion.orientations, wrenches

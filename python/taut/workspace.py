@@ -441,6 +441,7 @@ def workspace(
     progress: bool | Callable[[int, int], None] | None = None,
     sag: dict | None = None,
     settings=None,
+    accelerations=None,
 ) -> WorkspaceResult:
     """Wrench-feasibility (and optionally wrench-closure) of ``robot`` at every position of ``where``.
 
@@ -459,6 +460,12 @@ def workspace(
     A sweep whose results would take more than half the free memory is refused before it starts
     (``WorkspaceTooLarge``, a ValueError, saying how many positions fit).
     settings: a ``taut.Settings`` for every solve, None for the defaults.
+    accelerations: None, or a box (lower, upper) of n values each — the reference point's
+    acceleration (dim values, m/s²) then the angular acceleration (spatial 3, planar 1, rad/s²),
+    base frame — that the platform must reach from rest at every position and orientation (the
+    dynamic feasible workspace). At zero velocity the wrench is affine in the accelerations, so the
+    box's vertices, added to every wrench of the set, decide it exactly
+    (``taut.motion.acceleration_wrench_sets``, where what changes with a velocity is said too).
     sag: None, or the keyword arguments of ``taut.sag_min_tensions`` (linear_density, max_sag,
     max_relative_sag, min_frequency, gravity) as a dict: the lower limits then follow each cable's
     sag at every position and orientation.
@@ -471,6 +478,10 @@ def workspace(
         check_memory(len(positions), positions.shape[1], margin, closure)
     rotations, orientation_list = _orientation_set(robot, orientations)
     w = _wrench_sets(robot, orientation_list, wrenches, gravity)
+    if accelerations is not None:
+        from .motion import acceleration_wrench_sets
+
+        w = acceleration_wrench_sets(robot, orientation_list, w, accelerations)
     if not feasibility:
         w = w[:, :0, :]
     n, m = robot.n_dof, robot.n_cables

@@ -170,6 +170,56 @@ NB_MODULE(_core, mod) {
             for (int j = 0; j < 3; ++j) out(i, j) = R(i, j);
     });
 
+    // Newton–Euler (dynamics.hpp) for k samples: rotations (k, 3, 3), the motion and the external
+    // force and moment (k, 3) each, 3-D (z = 0 in a plane); fills out (k, n).
+    mod.def("dynamic_wrenches",
+            [](PlatformKind kind, double mass, In<nb::shape<3>> com, In<nb::shape<3, 3>> inertia, In<nb::shape<3>> gravity,
+               In<nb::ndim<3>> rotations, In<nb::ndim<2>> omega, In<nb::ndim<2>> acceleration, In<nb::ndim<2>> alpha,
+               In<nb::ndim<2>> force, In<nb::ndim<2>> moment, bool with_gravity, Out<nb::ndim<2>> out) {
+                const std::size_t k = rotations.shape(0), n = static_cast<std::size_t>(dof_of(kind));
+                for (const auto* a : {&omega, &acceleration, &alpha, &force, &moment})
+                    if (a->shape(0) != k || a->shape(1) != 3) throw nb::value_error("dynamic_wrenches: inconsistent array shapes");
+                if (rotations.shape(1) != 3 || rotations.shape(2) != 3 || out.shape(0) != k || out.shape(1) != n)
+                    throw nb::value_error("dynamic_wrenches: inconsistent array shapes");
+                RigidBody body;
+                body.kind = kind;
+                body.mass = mass;
+                body.center_of_mass = Eigen::Vector3d(com(0), com(1), com(2));
+                body.inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(inertia.data());
+                body.gravity = Eigen::Vector3d(gravity(0), gravity(1), gravity(2));
+                using Row3 = Eigen::Map<const Eigen::Vector3d>;
+                nb::gil_scoped_release release;
+                MotionState state;
+                for (std::size_t s = 0; s < k; ++s) {
+                    state.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotations.data() + 9 * s);
+                    state.angular_velocity = Row3(omega.data() + 3 * s);
+                    state.acceleration = Row3(acceleration.data() + 3 * s);
+                    state.angular_acceleration = Row3(alpha.data() + 3 * s);
+                    dynamic_wrench(body, state, Row3(force.data() + 3 * s), Row3(moment.data() + 3 * s), with_gravity,
+                                   out.data() + n * s);
+                }
+            });
+
+    // Angular velocity and acceleration (dynamics.hpp: euler_rates) of k samples of three angles about
+    // the coordinate axes (0 = x, 1 = y, 2 = z) in the order given: angles, rates, accelerations (k, 3).
+    mod.def("euler_rates",
+            [](int axis0, int axis1, int axis2, In<nb::ndim<2>> angles, In<nb::ndim<2>> rates, In<nb::ndim<2>> accelerations,
+               Out<nb::ndim<2>> omega, Out<nb::ndim<2>> alpha) {
+                const std::size_t k = angles.shape(0);
+                for (const auto* a : {&angles, &rates, &accelerations})
+                    if (a->shape(0) != k || a->shape(1) != 3) throw nb::value_error("euler_rates: inconsistent array shapes");
+                if (omega.shape(0) != k || omega.shape(1) != 3 || alpha.shape(0) != k || alpha.shape(1) != 3)
+                    throw nb::value_error("euler_rates: inconsistent array shapes");
+                const int axes[3] = {axis0, axis1, axis2};
+                for (int axis : axes)
+                    if (axis < 0 || axis > 2) throw nb::value_error("euler_rates: an axis is 0, 1 or 2");
+                Eigen::Vector3d w, a;
+                for (std::size_t s = 0; s < k; ++s) {
+                    euler_rates(axes, angles.data() + 3 * s, rates.data() + 3 * s, accelerations.data() + 3 * s, w, a);
+                    for (int i = 0; i < 3; ++i) { omega(s, i) = w[i]; alpha(s, i) = a[i]; }
+                }
+            });
+
     // Fills out (k, n, m) for k poses. Returns None, or (pose, cable) of the first zero-length
     // cable. Shapes are checked here too, since a wrong one would write past the buffers.
     mod.def("structure_matrices",

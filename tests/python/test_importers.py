@@ -150,7 +150,7 @@ def test_planar_caspr_model_has_no_gravity_in_its_plane():
 def test_export_then_import_round_trips(name, tmp_path):
     robot = Robot.load(taut.model_path(name))
     robot.to_caspr(tmp_path / "r_bodies.xml", tmp_path / "r_cables.xml")
-    options = {"mass": robot.mass is not None}
+    options = {"mass": robot.mass is not None, "inertia": robot.inertia is not None}
     back = Robot.from_caspr(tmp_path / "r_bodies.xml", tmp_path / "r_cables.xml", name=robot.name, **options).to_dict()
     want = robot.to_dict()
     for key in ("description", "source", "provenance"):

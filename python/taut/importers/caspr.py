@@ -4,7 +4,8 @@ CASPR (D. Lau et al., https://github.com/darwinlau/CASPR) describes a robot in t
 structure is defined by CASPR's parser (``src/Model/...``), which this module follows:
 
 - bodies: ``<bodies_system>`` → ``<links>`` → one ``<link_rigid>`` with ``<joint type=...
-  q_initial=...>`` and ``<physical>`` (``mass``, ``com_location``, ...). Joint types imported:
+  q_initial=...>`` and ``<physical>`` (``mass``, ``com_location``, optionally ``<inertia
+  ref="com|joint">`` with ``Ixx Iyy Izz Ixy Ixz Iyz``, ...). Joint types imported:
   ``SPATIAL_EULER_XYZ`` (q = [x y z a b g], orientation R = Rx(a)·Ry(b)·Rz(g)) → ``spatial``;
   ``PLANAR_XY`` (q = [x y θ], R = Rz(θ)) → ``planar``; ``TRANSLATIONAL_XYZ`` → ``point3``.
 - cables: ``<cables default_cable_set=...>`` → ``<cable_set id=...>`` → ``<cable_ideal name
@@ -26,6 +27,11 @@ The mapping to taut (stated in each imported robot's ``provenance.conventions``)
 - Gravity: CASPR's is 9.81 m/s² along −z in the base frame; for a ``PLANAR_XY`` model it is
   perpendicular to the plane of motion, so the taut robot has ``gravity: [0, 0]``.
 - The pulley's ``fixed_location`` is taut's frame anchor and ``cable_entry_vector`` its axis.
+- Inertia: CASPR's parser puts Ixx … Iyz into the tensor as they are, [[Ixx Ixy Ixz] [Ixy Iyy Iyz]
+  [Ixz Iyz Izz]] (the off-diagonal entries are the tensor's, not products of inertia of the opposite
+  sign), in the link frame: taut's ``inertia``, about the centre of mass in the platform frame.
+  ``ref="joint"`` gives it about the joint, moved to the centre of mass as CASPR does (parallel
+  axes: I_G = I_O − m·(|r_G|²·1 − r_G·r_Gᵀ)). A planar model keeps I_zz.
 
 Not imported (an error naming the file, line and element; nothing is half imported): several
 links, other joint types, cables other than ``cable_ideal`` (springs, variable stiffness), cables
@@ -107,6 +113,7 @@ def _bodies(path) -> dict:
     com = _in_plane(com_element, com_element.numbers(3), kind)
     if kind == "point3" and any(com):
         com_element.fail(f"{com_element.text!r}: a TRANSLATIONAL_XYZ point mass has its centre of mass at its point")
+    inertia = _inertia(physical, kind, mass, com)
     home = None
     q = joint.attribute_numbers("q_initial", {"spatial": 6, "planar": 3, "point3": 3}[kind])
     if q is not None:
@@ -116,7 +123,27 @@ def _bodies(path) -> dict:
             home = {"position": q[:2], "orientation": q[2]}
         else:
             home = {"position": q}
-    return {"kind": kind, "mass": mass, "com": com, "home": home, "joint": joint_type}
+    return {"kind": kind, "mass": mass, "com": com, "inertia": inertia, "home": home, "joint": joint_type}
+
+
+def _inertia(physical: Element, kind: str, mass: float, com: list[float]):
+    """The ``<inertia>`` of a link about its centre of mass (see the module docstring), or None."""
+    element = physical.find("inertia")
+    if element is None or kind == "point3":
+        return None
+    reference = element.attrib.get("ref")
+    if reference not in ("com", "joint"):
+        element.fail(f"ref = {reference!r}: the inertia is about the 'com' or the 'joint'")
+    entries = {name: element.require(name).number() for name in ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")}
+    tensor = np.array([[entries["Ixx"], entries["Ixy"], entries["Ixz"]],
+                       [entries["Ixy"], entries["Iyy"], entries["Iyz"]],
+                       [entries["Ixz"], entries["Iyz"], entries["Izz"]]])
+    if reference == "joint":
+        r = np.array(list(com) + [0.0] * (3 - len(com)))
+        tensor = tensor - mass * (r.dot(r) * np.eye(3) - np.outer(r, r))
+    if kind == "planar":
+        return float(tensor[2, 2])
+    return (tensor + 0.0).tolist()
 
 
 def _cable_set(root: Element, cable_set: str | None) -> Element:
@@ -191,12 +218,13 @@ def _cable(cable: Element, kind: str, com: list[float]):
 
 
 def read_caspr(bodies_xml, cables_xml, cable_set: str | None = None, *, name: str | None = None,
-               mass: bool = True) -> dict:
+               mass: bool = True, inertia: bool = True) -> dict:
     """The robot dict (taut's robot-file format) of a CASPR model; see the module docstring.
 
     cable_set: the cable set's id (default: the file's default_cable_set). name: the robot's name
     (default from the files and the set). mass: False leaves the mass out (for a model whose mass
-    is a placeholder). Raises ModelImportError (``file:line: <element>: ...``) for what it cannot
+    is a placeholder, and the inertia with it). inertia: False leaves the inertia out (a placeholder
+    one, e.g. the identity ``write_caspr`` writes for a robot without one). Raises ModelImportError (``file:line: <element>: ...``) for what it cannot
     import; the dict is then checked by ``Robot.from_dict``.
     """
     bodies_path, cables_path = pathlib.Path(bodies_xml), pathlib.Path(cables_xml)
@@ -230,6 +258,8 @@ def read_caspr(bodies_xml, cables_xml, cable_set: str | None = None, *, name: st
     if mass:
         d["mass"] = body["mass"]
     d["center_of_mass"] = body["com"] if kind != "point3" else [0.0, 0.0, 0.0]
+    if mass and inertia and body["inertia"] is not None:
+        d["inertia"] = body["inertia"]
     d["gravity"] = [0.0, 0.0] if kind == "planar" else [0.0, 0.0, -_GRAVITY]
     if body["home"] is not None:
         d["home_pose"] = body["home"]
@@ -247,8 +277,9 @@ def _collapse(values: list[float]):
 def write_caspr(robot, bodies_xml, cables_xml, cable_set: str = "original") -> None:
     """Writes a taut robot as a CASPR model (one link, ideal cables, attachment_reference joint):
     the inverse of ``read_caspr`` for what both describe. Point masses are written as
-    TRANSLATIONAL_XYZ, planar robots as PLANAR_XY (z = 0); inertia is written as the identity
-    (taut has none). A robot with a mass whose gravity CASPR cannot express (anything but 9.81
+    TRANSLATIONAL_XYZ, planar robots as PLANAR_XY (z = 0); the inertia about the centre of mass
+    (ref="com"), the identity for a robot without one (CASPR needs one: read it back with
+    ``inertia=False``). A robot with a mass whose gravity CASPR cannot express (anything but 9.81
     m/s² along -z; in-plane gravity of a planar robot) is a ValueError, as is a 2-D point mass."""
     kind = robot.kind
     if kind == "point2":
@@ -282,8 +313,8 @@ def write_caspr(robot, bodies_xml, cables_xml, cable_set: str = "original") -> N
         '<?xml version="1.0" encoding="utf-8"?>\n<bodies_system>\n  <links>\n'
         f'    <link_rigid num="1" name="{robot.name}">\n      <joint type="{joint}"{q}/>\n'
         f'      <physical>\n        <mass>{mass!r}</mass>\n        <com_location>{xyz(robot.center_of_mass)}</com_location>\n'
-        '        <end_location>0 0 0</end_location>\n        <inertia ref="com"><Ixx>1</Ixx><Iyy>1</Iyy><Izz>1</Izz>'
-        '<Ixy>0</Ixy><Ixz>0</Ixz><Iyz>0</Iyz></inertia>\n      </physical>\n'
+        f'        <end_location>0 0 0</end_location>\n        <inertia ref="com">{_inertia_xml(robot)}</inertia>\n'
+        '      </physical>\n'
         '      <parent><num>0</num><location>0 0 0</location></parent>\n    </link_rigid>\n  </links>\n</bodies_system>\n',
         encoding="utf-8")
     lines = ['<?xml version="1.0" encoding="utf-8"?>', f'<cables default_cable_set="{cable_set}">',
@@ -304,6 +335,18 @@ def write_caspr(robot, bodies_xml, cables_xml, cable_set: str = "original") -> N
                   '      </attachments>', '    </cable_ideal>']
     lines += ['  </cable_set>', '</cables>', '']
     pathlib.Path(cables_xml).write_text("\n".join(lines), encoding="utf-8")
+
+
+def _inertia_xml(robot) -> str:
+    """The robot's inertia about the centre of mass as CASPR's Ixx … Iyz elements (the identity
+    for a robot without one; a planar robot's I_zz with 1 about x and y, which its motion never uses)."""
+    I = robot.inertia
+    if I is None:
+        I = np.eye(3)
+    elif robot.kind == "planar":
+        I = np.diag([1.0, 1.0, I])
+    names = (("Ixx", 0, 0), ("Iyy", 1, 1), ("Izz", 2, 2), ("Ixy", 0, 1), ("Ixz", 0, 2), ("Iyz", 1, 2))
+    return "".join(f"<{name}>{float(I[i, j])!r}</{name}>" for name, i, j in names)
 
 
 def _caspr_angles(R: np.ndarray) -> tuple[float, float, float]:
