@@ -107,7 +107,7 @@ def _times(times) -> np.ndarray:
     bad = np.flatnonzero(np.diff(t) <= 0)
     if bad.size:
         i = int(bad[0]) + 1
-        raise ValueError(f"times[{i}] = {t[i]!r} is not greater than times[{i - 1}] = {t[i - 1]!r}: waypoint times "
+        raise ValueError(f"times[{i}] = {float(t[i])!r} is not greater than times[{i - 1}] = {float(t[i - 1])!r}: waypoint times "
                          f"must increase")
     return t
 
@@ -201,7 +201,7 @@ class Spline:
         outside = np.flatnonzero((t < lo) | (t > hi))
         if outside.size:
             i = int(outside[0])
-            raise ValueError(f"times[{i}] = {t[i]!r} is outside the spline's times {lo!r} … {hi!r}")
+            raise ValueError(f"times[{i}] = {float(t[i])!r} is outside the spline's times {float(lo)!r} … {float(hi)!r}")
         segment = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.times) - 2)
         t0, h = self.times[segment], np.diff(self.times)[segment]
         s = ((t - t0) / h)[:, None]

@@ -436,7 +436,7 @@ def _inertia(value, kind: str, mass):
     rounding = _INERTIA_ROUNDING * max(1.0, float(np.abs(tensor).max()))
     for i, j in ((0, 1), (0, 2), (1, 2)):
         if abs(tensor[i, j] - tensor[j, i]) > rounding:
-            _fail(f"inertia[{i}][{j}] = {tensor[i, j]!r} but inertia[{j}][{i}] = {tensor[j, i]!r}: the inertia tensor "
+            _fail(f"inertia[{i}][{j}] = {float(tensor[i, j])!r} but inertia[{j}][{i}] = {float(tensor[j, i])!r}: the inertia tensor "
                   f"must be symmetric")
     moments = np.linalg.eigvalsh(0.5 * (tensor + tensor.T))
     shown = "[" + ", ".join(f"{x:.6g}" for x in moments) + "]"
