@@ -629,6 +629,73 @@ def _read_trajectory_csv(path: Path, robot, degrees: bool, args=None):
     return positions, orientations, wrenches
 
 
+def _trajectory_input(src: Path, robot, args):
+    """positions, orientations and wrenches of `taut trajectory`'s input: a CSV of samples with their
+    wrenches, a CSV of waypoints (a t column, no w columns) made into a spline, or a CASPR
+    trajectory (*_trajectories.xml, .traj); the last two get w from the motion."""
+    motion = None
+    if src.suffix in (".xml", ".traj"):
+        from .importers.caspr_trajectories import read_caspr_motion
+
+        motion = read_caspr_motion(src, robot.kind, args.caspr_trajectory)
+    elif args.caspr_trajectory is not None:
+        raise CommandError("--caspr-trajectory applies to a CASPR *_trajectories.xml file")
+    else:
+        import csv
+
+        with open(src, newline="") as f:
+            header = next((r for r in csv.reader(f) if r and any(c.strip() for c in r)
+                           and not r[0].lstrip().startswith("#")), [])
+        if "t" in [c.strip() for c in header]:
+            motion = _waypoint_motion(src, robot, args)
+    if motion is None:
+        for flag, given in (("--spline", args.spline), ("--step", args.step), ("--quasi-static", args.quasi_static)):
+            if given:
+                raise CommandError(f"{flag} applies to waypoints (a t column) or a CASPR trajectory, not to samples "
+                                   f"with their wrenches")
+        return _read_trajectory_csv(src, robot, args.degrees, args)
+    return motion.positions, motion.orientations, motion.wrenches(robot, dynamic=not args.quasi_static)
+
+
+def _waypoint_motion(src: Path, robot, args):
+    """The Motion of a waypoint CSV: t, the position and (optionally) the orientation columns."""
+    from .motion import Spline
+
+    kind = robot.kind
+    pos_cols, ori_cols = _POSITION_COLUMNS[kind], _ORIENTATION_COLUMNS[kind]
+    import csv
+
+    with open(src, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    names = [c.strip() for c in rows[0]]
+    values = np.empty((len(rows) - 1, len(names)))
+    for r, row in enumerate(rows[1:]):
+        if len(row) != len(names):
+            raise CommandError(f"{src}: waypoint {r}: {len(row)} values for {len(names)} columns")
+        for c, cell in enumerate(row):
+            try:
+                values[r, c] = float(cell)
+            except ValueError:
+                raise CommandError(f"{src}: waypoint {r}, column {names[c]!r}: {cell.strip()!r} is not a number") from None
+    data = {c: values[:, i] for i, c in enumerate(names)}
+    for c in names:
+        if c not in ["t"] + pos_cols + ori_cols:
+            raise CommandError(f"{src}: unknown column {c!r} in a waypoint file; a {kind} robot takes "
+                               f"t,{','.join(pos_cols + ori_cols)} (orientation columns optional)")
+    missing = [c for c in pos_cols if c not in names]
+    if missing:
+        raise CommandError(f"{src}: missing column(s) {', '.join(missing)}")
+    columns = [data["t"]] + [data[c] for c in pos_cols]
+    angles = [data[c] if c in names else np.zeros(values.shape[0]) for c in ori_cols]
+    if args.degrees:
+        angles = [np.radians(a) for a in angles]
+    values = np.column_stack(columns + angles)
+    if not np.isfinite(values).all():
+        raise CommandError(f"{src}: every waypoint value must be a finite number")
+    spline = Spline.through(kind, values[:, 0], values[:, 1:], args.spline or "cubic")
+    return spline.sample(step=args.step if args.step is not None else 0.01)
+
+
 def _json_flat_lists(obj: dict) -> str:
     """Indented JSON with each innermost list on one line (lists of samples can be long)."""
     import re
@@ -648,7 +715,7 @@ def _cmd_trajectory(args) -> int:
     if to_stdout and args.json:
         raise CommandError("--json and -o - would both write to stdout: give -o FILE for the tensions, or leave out --json")
     _check_html(args)
-    positions, orientations, wrenches = _read_trajectory_csv(src, robot, args.degrees, args)
+    positions, orientations, wrenches = _trajectory_input(src, robot, args)
     outside = np.flatnonzero(_outside_frame(robot, positions))
     if outside.size:
         _warn(args, f"{outside.size} sample(s) lie outside the frame of {robot.name} (the box of its anchors, "
@@ -823,8 +890,20 @@ def _parser() -> argparse.ArgumentParser:
                     "(margin: the smallest distance of the tensions to a limit, N). Then it prints a continuity "
                     "summary: the largest tension step, and the steps out of proportion to the motion, each step's "
                     "rate of change against its neighbours' (the test is defined in taut.trajectory). Exit code 1 "
-                    "when a sample has no solution.")
-    p.add_argument("input", metavar="INPUT.csv", help="the samples")
+                    "when a sample has no solution. Instead of samples with their wrenches the input can be waypoints, "
+                    "a CSV with a t column (s), the position and optionally the orientation columns and no w columns, "
+                    "sampled from a spline (--spline, --step), or a CASPR trajectory (*_trajectories.xml, "
+                    "--caspr-trajectory ID; .traj); w is then the wrench the motion needs (Newton–Euler with the robot's "
+                    "mass and inertia, gravity included), or with --quasi-static the weight alone.")
+    p.add_argument("input", metavar="INPUT.csv", help="the samples, waypoints (a t column) or a CASPR trajectory file")
+    p.add_argument("--spline", choices=["linear", "cubic", "quintic"],
+                   help="waypoints: the spline through them (default cubic: C², at rest at both ends; quintic: rest "
+                        "to rest at every waypoint; see taut.motion)")
+    p.add_argument("--step", type=float, metavar="S", help="waypoints: seconds between samples (default 0.01)")
+    p.add_argument("--quasi-static", action="store_true",
+                   help="waypoints or CASPR trajectories: w from the weight alone, not from the motion (Newton–Euler)")
+    p.add_argument("--caspr-trajectory", metavar="ID", help="the trajectory of a CASPR *_trajectories.xml file to run "
+                                                            "(needed when it holds several)")
     p.add_argument("-o", "--output", metavar="FILE", help="output CSV (default INPUT-tensions.csv beside the input; - for stdout)")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
     p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")

@@ -1,0 +1,58 @@
+"""`taut trajectory` from waypoints and from CASPR trajectory files: the tensions are those of
+solve_trajectory on the same spline's samples, with the dynamic or the quasi-static wrench."""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import taut
+from taut.cli import main
+
+CASPR = pathlib.Path(__file__).parent.parent / "data" / "caspr"
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def tensions_of(path):
+    lines = path.read_text().splitlines()[1:]
+    return np.array([[float(v) for v in line.split(",")[2:10]] for line in lines])
+
+
+@pytest.mark.parametrize("quasi_static", [False, True])
+def test_waypoints_run_as_a_spline(tmp_path, capsys, quasi_static):
+    src = tmp_path / "waypoints.csv"
+    src.write_text("# a point-to-point move\nt,x,y,z,alpha,beta,gamma\n0,0.45,0.45,0.45,2,3,1\n0.8,0.55,0.55,0.55,6,3,0\n")
+    flags = ["--quasi-static"] if quasi_static else []
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ouyang-shang-2016-dynamic", "--degrees",
+                         "--spline", "quintic", "--step", "0.02", "--method", "min-norm", *flags)
+    assert code == 0 and err == "" and "41 of 41" in out
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016-dynamic"))
+    q = [[0.45, 0.45, 0.45, *np.radians([2, 3, 1])], [0.55, 0.55, 0.55, *np.radians([6, 3, 0])]]
+    motion = taut.Spline.through("spatial", [0, 0.8], q, "quintic").sample(step=0.02)
+    want = taut.solve_trajectory(robot, motion, wrenches="quasi-static" if quasi_static else "dynamic", method="min-norm")
+    np.testing.assert_allclose(tensions_of(tmp_path / "waypoints-tensions.csv"), want.tensions, rtol=1e-9, atol=1e-8)
+
+
+def test_caspr_trajectory_file_runs(tmp_path, capsys):
+    out_csv = tmp_path / "t.csv"
+    code, out, err = run(capsys, "trajectory", CASPR / "example_trajectories.xml", "--robot", "ipanema-1",
+                         "--caspr-trajectory", "line", "-o", out_csv)
+    assert "16 samples" in out  # 0 … 1 s every 0.1 s, then 1.1 … 1.5 s
+    code, out, err = run(capsys, "trajectory", CASPR / "example_trajectories.xml", "--robot", "ipanema-1")
+    assert code == 2 and "holds 4 trajectories (line, cubic, quintic, average): name one" in err
+
+
+def test_waypoint_errors_are_one_line(tmp_path, capsys):
+    src = tmp_path / "bad.csv"
+    src.write_text("t,x,y,z\n0,0,0,1\n0,0.1,0,1\n")
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ipanema-1")
+    assert code == 2 and "times[1] = 0.0 is not greater than times[0] = 0.0: waypoint times must increase" in err
+    samples = tmp_path / "samples.csv"
+    samples.write_text("x,y,z,w1,w2,w3,w4,w5,w6\n0,0,1,0,0,245,0,0,0\n")
+    code, out, err = run(capsys, "trajectory", samples, "--robot", "ipanema-1", "--spline", "cubic")
+    assert code == 2 and "--spline applies to waypoints" in err
