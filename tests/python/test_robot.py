@@ -15,8 +15,8 @@ from taut import Robot, RobotFileError
 
 SHIPPED = [
     "acrobot", "cable-robot-simulator", "caroca", "caroca-pulleys", "cogiro", "fast", "ipanema-1", "ipanema-1-iros-2016",
-    "ipanema-2", "ipanema-2-iros-2016", "kntu-planar", "macarm", "nist-robocrane", "ouyang-shang-2016", "planar-5",
-    "point-mass-4", "segesta",
+    "ipanema-2", "ipanema-2-iros-2016", "kntu-planar", "macarm", "nist-robocrane", "ouyang-shang-2016",
+    "ouyang-shang-2016-dynamic", "planar-5", "point-mass-4", "segesta",
 ]
 # (n DOF, m cables) of every shipped model
 SIZES = {name: (6, 8) for name in SHIPPED}
