@@ -2,7 +2,9 @@
 
 A ``Robot`` is read from a robot file (``Robot.load``) or a dict (``Robot.from_dict``), checked once,
 and never changes afterwards. It gives the structure matrix A(pose) and the wrench w the cables
-must supply, the two inputs of ``taut.solve(A, w, robot.t_min, robot.t_max)``.
+must supply, the two inputs of ``taut.solve(A, w, robot.t_min, robot.t_max)``: quasi-static
+(``Robot.wrench``: the weight and an external wrench) or for a motion (``Robot.dynamic_wrench``:
+Newton–Euler with the mass, centre of mass and inertia, ``include/taut/dynamics.hpp``).
 
 Kinds of robot
 --------------
@@ -59,6 +61,11 @@ YAML (``.yaml``, ``.yml``) or JSON (``.json``) holding one mapping with these ke
       max: [540, 540, 540, 540, 540, 540, 540, 540]
     mass: 2.5                      # optional, kg, > 0; without it gravity contributes nothing
     center_of_mass: [0, 0, 0.01]   # optional, platform frame, m; default the reference point
+    inertia:                       # optional, kg·m²: the inertia tensor about the centre of mass,
+      - [0.068, 0.0, 0.0]          #   in the platform frame (spatial: 3 x 3, the tensor's own
+      - [0.0, 0.135, 0.0]          #   entries, off-diagonals = −∫xy dm; planar: one number, I_zz
+      - [0.0, 0.0, 0.176]          #   about the axis through the centre of mass ⊥ the plane);
+                                   #   needs mass; used by dynamic_wrench (angular motion)
     gravity: [0, 0, -9.81]         # optional, m/s²; default see above
     home_pose:                     # optional: the model's reference pose, the CLI's default
       position: [0, 0, 1]          #   m
@@ -96,6 +103,12 @@ message starts with the file name, e.g.
   columns of A still differ;
 - tension limits are non-negative and t_min[i] ≤ t_max[i] for every cable;
 - ``mass`` > 0;
+- ``inertia`` needs a ``mass`` and a platform that rotates (not a point mass); a spatial tensor is
+  symmetric (to 1e-12 of its largest entry), positive semi-definite, and its principal moments
+  λ₁ ≤ λ₂ ≤ λ₃ satisfy the triangle inequality λ₁ + λ₂ ≥ λ₃ (every mass distribution does:
+  λ_i + λ_j − λ_k = 2∫x_k² dm ≥ 0); a planar I_zz is ≥ 0. The error names the entry or gives the
+  principal moments, e.g. ``inertia[0][1] = 0.5 but inertia[1][0] = 0.4: the inertia tensor must
+  be symmetric``;
 - a pulley's radius is > 0, its axis is not zero and its zero direction not parallel to the axis;
   ``pulleys`` has one entry per cable.
 
