@@ -1147,9 +1147,7 @@ class Robot:
             if value is None:
                 return out
             arr = real_array(name, value)
-            if arr.shape == (width,) or (single and arr.shape == (width,)):
-                out[:, :width] = arr
-            elif not single and arr.shape == (k, width):
+            if arr.shape == (width,) or (not single and arr.shape == (k, width)):
                 out[:, :width] = arr
             else:
                 shapes = f"({width},)" if single else f"({width},) or ({k}, {width})"
@@ -1162,9 +1160,7 @@ class Robot:
             if value is None:
                 return out
             arr = real_array(name, value)
-            if arr.ndim == 0 or (arr.shape == (1,) and single):
-                out[:, 2] = float(arr.reshape(-1)[0]) if arr.ndim else float(arr)
-            elif not single and arr.shape == (k,):
+            if arr.ndim == 0 or (not single and arr.shape == (k,)):
                 out[:, 2] = arr
             else:
                 raise ValueError(f"{name} must be a scalar (about z) {'' if single else f'or ({k},) values '}"
