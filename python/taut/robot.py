@@ -62,9 +62,9 @@ YAML (``.yaml``, ``.yml``) or JSON (``.json``) holding one mapping with these ke
     mass: 2.5                      # optional, kg, > 0; without it gravity contributes nothing
     center_of_mass: [0, 0, 0.01]   # optional, platform frame, m; default the reference point
     inertia:                       # optional, kg·m²: the inertia tensor about the centre of mass,
-      - [0.068, 0.0, 0.0]          #   in the platform frame (spatial: 3 x 3, the tensor's own
+      - [0.0675, 0.0, 0.0]         #   in the platform frame (spatial: 3 x 3, the tensor's own
       - [0.0, 0.135, 0.0]          #   entries, off-diagonals = −∫xy dm; planar: one number, I_zz
-      - [0.0, 0.0, 0.176]          #   about the axis through the centre of mass ⊥ the plane);
+      - [0.0, 0.0, 0.1755]         #   about the axis through the centre of mass ⊥ the plane);
                                    #   needs mass; used by dynamic_wrench (angular motion)
     gravity: [0, 0, -9.81]         # optional, m/s²; default see above
     home_pose:                     # optional: the model's reference pose, the CLI's default

@@ -241,3 +241,16 @@ def test_zero_acceleration_box_is_the_static_workspace():
     np.testing.assert_array_equal(a.status, b.status)
     with pytest.raises(ValueError, match=r"accelerations: lower\[2\] = 1\.0 is greater than upper\[2\] = 0\.0"):
         taut.workspace(robot, grid, accelerations=([0, 0, 1, 0, 0, 0], zero))
+
+
+def test_motion_figures_are_written(tmp_path):
+    pytest.importorskip("matplotlib")
+    from taut import dynamics_figures
+
+    motion = dynamics_figures.point_to_point(IPANEMA, 1.0, samples=31)
+    path = dynamics_figures.plot_motion(IPANEMA, motion, tmp_path / "motion.png", method="min-norm")
+    assert path.stat().st_size > 10_000
+    gaps = dynamics_figures.point_to_point_figure(tmp_path / "p2p.png")
+    assert (tmp_path / "p2p.png").stat().st_size > 10_000
+    np.testing.assert_array_equal(gaps["ipanema-1"], dynamics_figures.tension_gaps(IPANEMA))
+    assert np.all(np.diff(gaps["ouyang-shang-2016-dynamic"]) < 0)
