@@ -18,6 +18,8 @@
 #   weight within limits for theta from about -0.79 to 0.79 rad.
 #
 # Limits 1 N to 100 N.
+# Inertia (for dynamics; designed, like the rest): the platform taken as a uniform 0.3 x 0.2 m plate
+#   of its 2 kg, I_zz = m/12 · (0.3² + 0.2²) = 0.02167 kg·m² about its centre.
 name: planar-5
 description: >-
   Planar platform (0.3 x 0.2 m, 2 kg) in a vertical plane on 5 cables from a 2 x 1.5 m frame:
@@ -42,3 +44,4 @@ tension_limits:
   min: 1.0
   max: 100.0
 mass: 2.0
+inertia: 0.021666666666666667

@@ -309,3 +309,44 @@ def test_taut_import_wirex(tmp_path):
     assert done.returncode == 0, done.stderr
     robot = Robot.load(out)
     assert robot.t_max.tolist() == [700.0] * 8 and robot.has_pulleys
+
+
+def inertia_xml(ref, xx, yy, zz, xy, xz, yz):
+    return (f'<inertia ref="{ref}"><Ixx>{xx}</Ixx><Iyy>{yy}</Iyy><Izz>{zz}</Izz><Ixy>{xy}</Ixy><Ixz>{xz}</Ixz>'
+            f'<Iyz>{yz}</Iyz></inertia>')
+
+
+def test_caspr_inertia_about_the_com_or_the_joint(tmp_path):
+    physical = "<mass>2</mass><com_location>0.1 0.2 0.3</com_location>"
+    com = Robot.from_caspr(*write_model(tmp_path, physical + inertia_xml("com", 0.5, 0.6, 0.7, 0.01, 0.02, 0.03)))
+    # CASPR's parser puts Ixy, Ixz, Iyz into the tensor as they are
+    want = np.array([[0.5, 0.01, 0.02], [0.01, 0.6, 0.03], [0.02, 0.03, 0.7]])
+    np.testing.assert_array_equal(com.inertia, want)
+    # about the joint: the same body's tensor moved by the parallel-axis theorem, I_O = I_G + m(|r|²·1 − r·rᵀ)
+    r = np.array([0.1, 0.2, 0.3])
+    about_joint = want + 2 * (r @ r * np.eye(3) - np.outer(r, r))
+    joint = Robot.from_caspr(*write_model(tmp_path, physical + inertia_xml("joint", *np.diag(about_joint),
+                                                                            about_joint[0, 1], about_joint[0, 2],
+                                                                            about_joint[1, 2])))
+    np.testing.assert_allclose(joint.inertia, want, atol=1e-15)
+    assert Robot.from_caspr(*write_model(tmp_path, physical + inertia_xml("com", 1, 1, 1, 0, 0, 0)),
+                            inertia=False).inertia is None
+    with pytest.raises(ModelImportError, match=r"<inertia>: ref = 'body'"):
+        Robot.from_caspr(*write_model(tmp_path, physical + inertia_xml("body", 1, 1, 1, 0, 0, 0)))
+    with pytest.raises(taut.RobotFileError, match=r"break the triangle inequality"):
+        Robot.from_caspr(*write_model(tmp_path, physical + inertia_xml("com", 1, 1, 3, 0, 0, 0)))
+
+
+def test_caspr_planar_inertia_keeps_izz(tmp_path):
+    cables = "\n".join(f"""    <cable_ideal name="c{i}" attachment_reference="joint">
+      <properties><force_min>1</force_min><force_max>100</force_max></properties>
+      <attachments>
+        <attachment><link>0</link><location>{x} {y} 0</location></attachment>
+        <attachment><link>1</link><location>{px} {py} 0</location></attachment>
+      </attachments>
+    </cable_ideal>""" for i, (x, y, px, py) in enumerate([(0, 0, -0.1, -0.1), (2, 0, 0.1, -0.1), (2, 2, 0.1, 0.1),
+                                                          (0, 2, -0.1, 0.1)]))
+    robot = Robot.from_caspr(*write_model(
+        tmp_path, "<mass>3</mass><com_location>0 0 0</com_location>" + inertia_xml("com", 0.2, 0.3, 0.4, 0, 0, 0),
+        joint='<joint type="PLANAR_XY" q_initial="1 1 0"/>', cables=cables))
+    assert robot.kind == "planar" and robot.inertia == 0.4

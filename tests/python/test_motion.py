@@ -254,3 +254,23 @@ def test_motion_figures_are_written(tmp_path):
     assert (tmp_path / "p2p.png").stat().st_size > 10_000
     np.testing.assert_array_equal(gaps["ipanema-1"], dynamics_figures.tension_gaps(IPANEMA))
     assert np.all(np.diff(gaps["ouyang-shang-2016-dynamic"]) < 0)
+
+
+@pytest.mark.parametrize("name, start, end", [
+    ("planar-5", [0.8, 0.6, -0.2], [1.2, 0.9, 0.3]),
+    ("point-mass-4", [0.3, 0.4], [0.7, 0.6]),
+])
+def test_planar_and_point_mass_motions(name, start, end):
+    robot = Robot.load(taut.model_path(name))
+    motion = Spline.through(robot.kind, [0.0, 1.0, 2.0], [start, end, start], "cubic").sample(step=0.05)
+    w = motion.wrenches(robot)
+    for s in range(0, len(motion), 7):
+        rotating = robot.kind == "planar"
+        np.testing.assert_array_equal(w[s], robot.dynamic_wrench(
+            motion.positions[s], motion.orientations[s] if rotating else None, motion.velocities[s],
+            motion.angular_velocities[s] if rotating else None, motion.accelerations[s],
+            motion.angular_accelerations[s] if rotating else None))
+    result = taut.solve_trajectory(robot, motion)
+    assert result.ok.all()
+    np.testing.assert_allclose(np.einsum("kij,kj->ki", robot.structure_matrices(motion.positions, motion.orientations),
+                                         result.tensions), w, atol=1e-9)
