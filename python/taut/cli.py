@@ -428,8 +428,16 @@ def _cmd_workspace(args) -> int:
     if needed > 1 << 30:  # fits, but not a size to take without saying so
         _warn(args, f"{grid.size:,} positions: the results take {byte_size(needed)} of memory")
     _emit_warnings(args)
+    accelerations = None
+    if args.acceleration_box is not None:
+        n = robot.n_dof
+        if len(args.acceleration_box) != 2 * n:
+            raise CommandError(f"--acceleration-box needs {2 * n} values for {robot.name} ({n} lower bounds, then {n} "
+                               f"upper: the reference point's acceleration in m/s², then the angular one in rad/s²), "
+                               f"got {len(args.acceleration_box)}")
+        accelerations = (args.acceleration_box[:n], args.acceleration_box[n:])
     result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, margin=args.margin, closure=args.closure,
-                       method=args.method, threads=args.threads, progress=args.progress)
+                       method=args.method, threads=args.threads, progress=args.progress, accelerations=accelerations)
     written = []
     if args.output is not None:
         written.append(str(result.save(args.output)))
@@ -487,6 +495,8 @@ def _cmd_workspace(args) -> int:
         weight = "no gravity" if robot.mass is not None else "no mass, so no gravity"
     else:
         weight = f"plus the weight of {robot.mass:g} kg"
+    if args.acceleration_box is not None:
+        weight += ", plus the inertial wrench of each vertex of the acceleration box"
     print(f"wrenches         {result.wrenches.shape[1]} per orientation (w as given, {weight})")
     print(f"method           {result.method}")
     print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "
@@ -820,6 +830,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--wrench-box", type=float, nargs="+", metavar="W",
                    help="a box of wrenches: n lower bounds then n upper bounds; its 2^n vertices join the set")
     p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out")
+    p.add_argument("--acceleration-box", type=float, nargs="+", metavar="A",
+                   help="the dynamic workspace: a box of accelerations to reach from rest, n lower bounds then n upper "
+                        "(the reference point's in m/s², then the angular one in rad/s²); exact through its vertices "
+                        "(see taut.workspace)")
     p.add_argument("--no-margin", dest="margin", action="store_false",
                    help="flags only: skip the margin (the max-margin value, a second LP per pose)")
     p.add_argument("--closure", action="store_true", help="wrench-closure as well")

@@ -56,3 +56,17 @@ def test_waypoint_errors_are_one_line(tmp_path, capsys):
     samples.write_text("x,y,z,w1,w2,w3,w4,w5,w6\n0,0,1,0,0,245,0,0,0\n")
     code, out, err = run(capsys, "trajectory", samples, "--robot", "ipanema-1", "--spline", "cubic")
     assert code == 2 and "--spline applies to waypoints" in err
+
+
+def test_workspace_acceleration_box(capsys):
+    argv = ["workspace", "--robot", "ouyang-shang-2016-dynamic", "--grid", 0.3, 0.7, 0.3, 0.7, 0.3, 0.7, "--count", 5,
+            "--orientation", 2, 3, 1, "--degrees", "--no-margin"]
+    box = [-5, -5, -5, -50, -50, -50, 5, 5, 5, 50, 50, 50]
+    code, out, err = run(capsys, *argv, "--acceleration-box", *box)
+    assert code == 0 and "64 per orientation" in out and "acceleration box" in out
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016-dynamic"))
+    grid = taut.Grid.from_count([0.3] * 3, [0.7] * 3, 5)
+    want = taut.workspace(robot, grid, robot.home_orientation, accelerations=(box[:6], box[6:]), margin=False)
+    assert f"wrench-feasible  {int(want.feasible.sum()):,} positions" in out
+    code, out, err = run(capsys, *argv, "--acceleration-box", 1, 2, 3)
+    assert code == 2 and "--acceleration-box needs 12 values" in err
