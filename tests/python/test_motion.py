@@ -274,3 +274,19 @@ def test_planar_and_point_mass_motions(name, start, end):
     assert result.ok.all()
     np.testing.assert_allclose(np.einsum("kij,kj->ki", robot.structure_matrices(motion.positions, motion.orientations),
                                          result.tensions), w, atol=1e-9)
+
+
+def test_readme_quotes_the_gaps_and_the_dynamic_workspace_it_shows():
+    readme = (pathlib.Path(__file__).parent.parent.parent / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Motion: the wrench a trajectory needs")[1].split("\n## ")[0]
+    from taut import dynamics_figures
+
+    for name in ("ouyang-shang-2016-dynamic", "ipanema-1"):
+        gaps = ", ".join(f"{g:.3g}" for g in dynamics_figures.tension_gaps(Robot.load(taut.model_path(name))))
+        assert " ".join(f"{gaps} N".split()) in " ".join(section.split()), (name, gaps)
+    grid = taut.Grid.from_count([0.3] * 3, [0.7] * 3, 9)
+    still = taut.workspace(PAPER, grid, PAPER.home_orientation, margin=False)
+    moving = taut.workspace(PAPER, grid, PAPER.home_orientation, margin=False,
+                            accelerations=([-5] * 3 + [-50] * 3, [5] * 3 + [50] * 3))
+    quoted = f"({int(still.feasible.sum())} of {grid.size}) and ±5 m/s² with ±50 rad/s² at {int(moving.feasible.sum())}"
+    assert quoted in " ".join(section.split())
