@@ -1,7 +1,8 @@
 """Optional dependencies: one message, with the install line, when one is missing.
 
 The core (solve, robots, trajectories, workspaces) needs only numpy and pyyaml. Pictures need
-matplotlib (the ``plot`` extra), the interactive HTML views plotly (the ``html`` extra).
+matplotlib (the ``plot`` extra), the interactive HTML views plotly (the ``html`` extra), design
+studies (``taut.study``) dask.distributed, pandas and pyarrow (the ``study`` extra).
 """
 
 from __future__ import annotations
@@ -9,7 +10,8 @@ from __future__ import annotations
 import importlib
 
 #: module: (the extra that installs it, the pip package)
-EXTRAS = {"matplotlib": ("plot", "matplotlib"), "plotly": ("html", "plotly")}
+EXTRAS = {"matplotlib": ("plot", "matplotlib"), "plotly": ("html", "plotly"), "distributed": ("study", "'dask[distributed]'"),
+          "pandas": ("study", "pandas"), "pyarrow": ("study", "pyarrow")}
 
 
 class MissingExtra(ImportError):

@@ -10,6 +10,7 @@
                     (--html: an interactive view of it)
     taut plot-polygon  one pose's feasible polygon (two redundant cables) as an image
     taut show       a picture of the robot at one pose, cables coloured by tension
+    taut study      a design study: a robot family swept over many designs (on Dask), to Parquet
     taut --version
 
 Exit codes: 0 success, 1 the problem has no solution (a status such as INFEASIBLE), 2 an error in
@@ -708,6 +709,83 @@ def _cmd_trajectory(args) -> int:
     return 0 if ok == len(res) else 1
 
 
+def _cmd_study(args) -> int:
+    from .study import METRICS, StudyError, load_study, plot_study, study
+
+    for module in ("pandas", "pyarrow", "distributed"):
+        require(module, "taut study")
+    try:
+        spec = load_study(args.study)
+    except (StudyError, OSError) as exc:
+        raise CommandError(str(exc)) from None
+    designs = spec["designs"]
+    if args.designs is not None:
+        designs = "grid" if args.designs == "grid" else {"sample": args.designs, "count": args.count or 32,
+                                                         "seed": args.seed}
+    elif args.count is not None or args.seed is not None:
+        if not isinstance(designs, dict) or "sample" not in designs:
+            raise CommandError("--count and --seed change a sample: give --designs random or lhs, or a study file "
+                               "whose designs are a sample")
+        designs = {**designs, **({"count": args.count} if args.count is not None else {}),
+                   **({"seed": args.seed} if args.seed is not None else {})}
+    summary = spec.get("summary") or {}
+    optimum = designs.get("optimise") if isinstance(designs, dict) else None
+    metric = summary.get("metric") or (optimum and (optimum.get("maximise") or "-" + str(optimum.get("minimise"))))
+    metric = metric or "feasible_volume"
+    column = metric.lstrip("-")
+    if column not in METRICS:
+        raise CommandError(f"summary.metric = {metric!r}: not a metric; the metrics are {', '.join(METRICS)}")
+    pareto = summary.get("pareto")
+    if pareto is not None and (not isinstance(pareto, list) or len(pareto) != 2):
+        raise CommandError(f"summary.pareto = {pareto!r}: two metrics, e.g. [feasible_volume, -tension_sum_mean]")
+    out = Path(args.out)
+    if args.plot:
+        _picture(args, "figures", out / "study-parameters.png")
+    client = args.scheduler  # connected (and checked) by study() before any work
+    table = study(spec["family"], designs, spec["evaluation"], client=client, out=out, resume=args.resume,
+                  batch_size=args.batch_size or spec.get("batch_size"), threads=args.threads or spec.get("threads"),
+                  progress=args.progress)
+    written = [str(out / "results.parquet")]
+    if args.plot:
+        written += [str(p) for p in plot_study(table, out, column, tuple(pareto) if pareto else None)]
+    info = table.attrs["taut.study"]
+    valid = table[table["valid"]]
+    if optimum:  # the designs that keep every constraint
+        from .study import kept_constraints
+
+        valid = valid[kept_constraints(valid, spec["family"], optimum)]
+    ranked = valid.sort_values(column, ascending=metric.startswith("-"), na_position="last").head(args.top)
+    names = spec["family"].names
+    if args.json:
+        print(json.dumps({"study": spec["name"], "designs": len(table), "valid": int(table["valid"].sum()),
+                          "seconds": float(table["seconds"].sum()), "metric": metric,
+                          "best": json.loads(ranked[["design", *names, *METRICS]].to_json(orient="records")),
+                          "optimum": info.get("optimum"), "written": written}, indent=2))
+        return 0
+    print(f"taut {__version__} · study {spec['name']}: {spec['family'].name}, {len(table):,} designs "
+          f"({', '.join(names)}), {info['engine']}")
+    invalid = table[~table["valid"]]
+    print(f"designs          {len(valid):,} valid, {len(invalid):,} invalid"
+          + (f" (design {int(invalid['design'].iloc[0])}: {invalid['reason'].iloc[0]})" if len(invalid) else ""))
+    print(f"evaluation       {int(table['poses'].max()):,} poses per design, {table['seconds'].sum():.2f} s of "
+          f"evaluation in all")
+    if info.get("optimum"):
+        best = info["optimum"]
+        shown = ", ".join(f"{k} = {v:.4g}" for k, v in best["values"].items())
+        print(f"optimum          design {best['design']}: {shown}; {column} {best[column]:.4g}"
+              f"{'' if best['feasible'] else ' (breaks a constraint: no design kept them all)'}")
+    print(f"best by {metric}" + (" (keeping the constraints):" if optimum else ":"))
+    shown_metrics = [m for m in METRICS if table[m].notna().any()]
+    header = ["design", *names, *shown_metrics]
+    lines = [[f"{int(r['design'])}"] + [f"{r[c]:.4g}" for c in header[1:]] for _, r in ranked.iterrows()]
+    widths = [max(len(h), *(len(line[i]) for line in lines)) if lines else len(h) for i, h in enumerate(header)]
+    print("  " + "  ".join(h.rjust(w) for h, w in zip(header, widths)))
+    for line in lines:
+        print("  " + "  ".join(v.rjust(w) for v, w in zip(line, widths)))
+    print(f"wrote            {', '.join(written)}")
+    return 0
+
+
 def _add_pose_arguments(p) -> None:
     """--robot and the options of one pose and its wrench, shared by solve and plot-polygon."""
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
@@ -861,6 +939,38 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", default="robot.png", metavar="FILE",
                    help="image file, .png, .pdf, .svg, .jpg, … (default robot.png; needs matplotlib: pip install 'taut[plot]')")
     p.set_defaults(func=_cmd_show)
+
+    p = sub.add_parser(
+        "study", help="a design study: a robot family swept over many designs, results to Parquet",
+        description="Evaluates every design of a robot family (a base model and transforms whose amounts are "
+                    "expressions of named parameters) with the C++ workspace sweep, on Dask: in-process by default, "
+                    "on a cluster with --scheduler. The study file names the family, the designs (a grid, a random "
+                    "or Latin-hypercube sample, or differential evolution maximising a metric subject to others) and "
+                    "the evaluation (the metrics: feasible fraction and volume, margin statistics, closure fraction, "
+                    "the largest wrench box at a reference pose, the mean sum of tensions along a trajectory); see "
+                    "taut.study. Each finished batch is written to DIR/parts at once; --resume goes on from there. "
+                    "At the end: DIR/results.parquet (with the study, taut's version and the machine in its "
+                    "metadata), the best designs, and figures of the summary metric against each parameter and the "
+                    "Pareto front of two metrics.")
+    p.add_argument("study", metavar="STUDY.yaml", help="the study file")
+    p.add_argument("--out", required=True, metavar="DIR", help="the results folder")
+    p.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler, e.g. tcp://host:8786 (default: in-process)")
+    p.add_argument("--resume", action="store_true", help="go on with the study in DIR: only the designs not done run")
+    p.add_argument("--designs", choices=["grid", "random", "lhs"], help="replace the file's designs: the full grid, "
+                                                                         "or a sample of --count designs")
+    p.add_argument("--count", type=int, metavar="N", help="designs of a sample (default 32 with --designs)")
+    p.add_argument("--seed", type=int, help="the sample's seed")
+    p.add_argument("--batch-size", type=int, metavar="N", help="designs per Dask task (default: sized from the work)")
+    p.add_argument("--threads", type=int, metavar="N",
+                   help="sweep threads per task (default: every core in-process, 1 on a cluster)")
+    p.add_argument("--top", type=int, default=5, metavar="K", help="best designs to list (default 5)")
+    p.add_argument("--no-plot", dest="plot", action="store_false", help="no figures (they need matplotlib)")
+    bar = p.add_mutually_exclusive_group()
+    bar.add_argument("--progress", dest="progress", action="store_true", default=None,
+                     help="designs done, rate and time left on stderr (default: on a terminal)")
+    bar.add_argument("--no-progress", dest="progress", action="store_false")
+    p.add_argument("--json", action="store_true", help="the summary as JSON")
+    p.set_defaults(func=_cmd_study)
     return parser
 
 
