@@ -55,6 +55,7 @@ import json
 import math
 import os
 import pathlib
+import shutil
 import socket
 import sys
 import time
@@ -493,7 +494,7 @@ class _Engine:
         from distributed import Client
 
         if client is None:
-            self.own = Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None)
+            self.own = Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=":0")
             self.client, self.threads = self.own, threads or os.cpu_count() or 1
         elif isinstance(client, str):
             self.client, self.threads = connect(client), threads or 1
@@ -555,30 +556,39 @@ def auto_batch_size(family: Family, evaluation: Evaluation, designs: int, slots:
 
 
 class _Progress:
-    """Designs done, rate and time left: one line on stderr (rewritten on a terminal)."""
+    """Designs done, rate and time left on stderr: one line rewritten in place on a terminal, a
+    line at every tenth of the study otherwise."""
 
     def __init__(self, enabled, total: int):
-        from .reproduce import Progress
-
-        self.bar = Progress(bool(enabled), lines=True) if enabled else None
-        self.total, self.done, self.start = total, 0, time.perf_counter()
-        if self.bar:
-            self.bar.stage("study")
+        self.enabled, self.tty = bool(enabled), sys.stderr.isatty()
+        self.total, self.done, self.start, self.tenth, self.last = total, 0, time.perf_counter(), 0, 0.0
 
     def add(self, count: int, total: int | None = None):
         self.done += count
         self.total = total or self.total
-        if not self.bar:
+        if not self.enabled:
             return
-        elapsed = time.perf_counter() - self.start
+        now = time.perf_counter()
+        elapsed = now - self.start
         rate = self.done / elapsed if elapsed > 0 else 0.0
         left = (self.total - self.done) / rate if rate > 0 else math.inf
         eta = "?" if not math.isfinite(left) else str(datetime.timedelta(seconds=round(left)))
-        self.bar.update(self.done, self.total, f"{self.done:,}/{self.total:,} designs, {rate:.3g}/s, {eta} left")
+        line = f"study: {self.done:,}/{self.total:,} designs, {rate:.3g} designs/s, {eta} left"
+        if self.tty:
+            if now - self.last >= 0.1 or self.done >= self.total:
+                self.last = now
+                sys.stderr.write("\r" + line[: shutil.get_terminal_size((100, 20)).columns - 1])
+                sys.stderr.flush()
+            return
+        tenth = 10 * self.done // max(self.total, 1)
+        if tenth > self.tenth:
+            self.tenth = tenth
+            print(f"  [{elapsed:6.1f} s] {line}", file=sys.stderr, flush=True)
 
     def close(self):
-        if self.bar:
-            self.bar.done()
+        if self.enabled and self.tty:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
 
 
 def _as_family(family, relative_to=None) -> Family:
