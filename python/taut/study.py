@@ -83,8 +83,10 @@ METRICS = ("feasible_fraction", "feasible_volume", "margin_min", "margin_median"
 RUN_COLUMNS = ("seconds", "worker")
 #: a task's target amount of sweep work (s): Dask's overhead per task is ~1 ms
 TASK_SECONDS = 0.2
-#: seconds per LP of the sweep on one core, for sizing tasks (benchmarks/study_bench.py measures it)
+#: the cost model of one design, for sizing tasks: seconds per LP of the sweep on one core, and
+#: seconds per design around it (building the robot, the metrics); benchmarks/study_bench.py checks it
 SECONDS_PER_SOLVE = 1.5e-6
+SECONDS_PER_DESIGN = 6e-4
 
 
 class StudyError(ValueError):
@@ -549,7 +551,8 @@ def _batches(pending: list, size: int) -> list:
 
 def auto_batch_size(family: Family, evaluation: Evaluation, designs: int, slots: int, threads: int) -> int:
     """Designs per task: about TASK_SECONDS of sweeps, and at least two tasks per worker thread."""
-    per_design = evaluation.solves(family.robot(family.nominal())) * SECONDS_PER_SOLVE / max(threads, 1)
+    solves = evaluation.solves(family.robot(family.nominal()))
+    per_design = SECONDS_PER_DESIGN + solves * SECONDS_PER_SOLVE / max(threads, 1)
     by_time = max(1, math.ceil(TASK_SECONDS / max(per_design, 1e-9)))
     spread = max(1, math.ceil(designs / (2 * slots)))
     return min(by_time, spread)
@@ -646,6 +649,7 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
             if not todo:
                 return
             size = batch_size or auto_batch_size(family, evaluation, len(todo), engine.slots, engine.threads)
+            info["batch_size"] = size
             for rows in engine.run(family, evaluation, _batches(todo, size), retries):
                 for row in rows:
                     cache[_key(row, family.names)] = row
