@@ -16,6 +16,8 @@ from .realtime import Solver
 from .polygon import FeasiblePolygon, PolygonKind, feasible_polygon
 from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence, solve_trajectory
 from .workspace import Grid, WorkspaceResult, WorkspaceTooLarge, plot_workspace, workspace, wrench_box
+from .family import Family, FamilyError, InvalidDesign
+from .study import Evaluation, StudyError, study  # dask, pandas and pyarrow are imported only when a study runs
 from . import figures  # matplotlib is imported only when a figure is drawn
 from . import html  # plotly is imported only when a view is written
 
@@ -24,9 +26,13 @@ __all__ = [
     "BatchResult",
     "CableRuns",
     "Continuity",
+    "Evaluation",
+    "Family",
+    "FamilyError",
     "FeasiblePolygon",
     "Grid",
     "Info",
+    "InvalidDesign",
     "PolygonKind",
     "Result",
     "Robot",
@@ -34,6 +40,7 @@ __all__ = [
     "Settings",
     "Solver",
     "Status",
+    "StudyError",
     "TrajectoryResult",
     "WorkspaceResult",
     "WorkspaceTooLarge",
@@ -52,6 +59,7 @@ __all__ = [
     "solve_sequence",
     "solve_trajectory",
     "status_message",
+    "study",
     "workspace",
     "wrench_box",
 ]

@@ -307,9 +307,11 @@ class _ScaleFrame(_Transform):
         if about is None:
             self.about = 0.5 * (anchors.min(axis=0) + anchors.max(axis=0))
         else:
-            self.about = np.array([float(Expression.parse(f"{self.where}.about", v)({})) for v in about])
-            if self.about.shape != (self.dim,):
-                raise FamilyError(f"{self.where}.about = {about!r}: a point of {self.dim} coordinates")
+            numbers = isinstance(about, (list, tuple)) and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in about)
+            if not numbers or len(about) != self.dim:
+                raise FamilyError(f"{self.where}.about = {about!r}: a point of {self.dim} numbers (m)")
+            self.about = np.array(about, dtype=float)
 
     def apply(self, d, values):
         s = self.vector(self.factor, values)

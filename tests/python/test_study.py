@@ -153,6 +153,8 @@ def test_two_worker_processes_give_the_serial_table(cluster, serial_table):
     same_rows(table, serial_table)
     assert len(streamed) == 6 and set(table["worker"]) != {"local"}
     assert table["valid"].all() and table["poses"].eq(7 ** 3).all()
+    by_address = study(PAPER_FAMILY, "grid", EVALUATION, client=cluster.scheduler.address, batch_size=5)  # --scheduler
+    same_rows(by_address, serial_table)
 
 
 def test_a_worker_killed_mid_study_loses_no_design(cluster, serial_table):
