@@ -17,8 +17,8 @@ designs:
   optimise:
     maximise: feasible_volume
     subject_to: {margin_min: {min: 5}}
-    population: 6                                   # 6 x 2 parameters = 12 designs per generation
-    generations: 6
+    population: 5                                   # 5 x 2 parameters = 10 designs per generation
+    generations: 5
     seed: 3
 evaluation:
   grid: {lower: [-1.2, -0.8, 0.5], upper: [1.2, 0.8, 1.5], count: 7}

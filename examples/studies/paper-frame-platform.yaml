@@ -32,4 +32,4 @@ evaluation:
     wrench: [5.0, 5.5, 5.0, 0.5, 0.4, 0.5]
 summary:
   metric: margin_min
-  pareto: [wrench_box, -tension_sum_mean]
+  pareto: [margin_min, wrench_box]                  # a small platform keeps the margin, a large one holds more wrench
