@@ -325,3 +325,47 @@ def test_cli_study_resume_and_errors(tmp_path):
     assert resumed.returncode == 0 and json.loads(resumed.stdout)["designs"] == 12
     bad = taut_study("--out", str(tmp_path / "other"), "--scheduler", "tcp://127.0.0.1:9")
     assert bad.returncode == 2 and "tcp://127.0.0.1:9" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_cli_on_a_scheduler_started_by_hand(tmp_path):
+    """`dask scheduler` and `dask worker` on loopback, as on a real cluster, and `taut study --scheduler`."""
+    import socket
+
+    import yaml
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    scheduler = subprocess.Popen([*dask, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
+                               "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        path = tmp_path / "paper.yaml"
+        path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid", "evaluation": EVALUATION}))
+        from distributed import Client
+
+        deadline = time.monotonic() + 60
+        while True:  # the scheduler and its worker are up
+            try:
+                with Client(address, timeout="2s") as client:
+                    client.wait_for_workers(1, timeout=60)
+                break
+            except OSError:
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.5)
+        run = subprocess.run([sys.executable, "-m", "taut.cli", "study", str(path), "--out", str(tmp_path / "out"),
+                              "--scheduler", address, "--no-plot", "--json"], capture_output=True, text=True, timeout=300)
+        assert run.returncode == 0, run.stderr
+        assert json.loads(run.stdout)["designs"] == 12
+        table = pd.read_parquet(tmp_path / "out" / "results.parquet")
+        assert "dask 1 worker thread(s)" == read_metadata(tmp_path / "out" / "results.parquet")["engine"]
+        assert (table["worker"] != "local").all()
+    finally:
+        worker.terminate()
+        scheduler.terminate()
+        worker.wait(timeout=30)
+        scheduler.wait(timeout=30)
