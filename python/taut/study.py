@@ -31,7 +31,7 @@ generations unless ``tol`` > 0 stops it earlier, scipy's relative convergence te
 breaks a constraint, is invalid or has a NaN objective scores worse than every design that keeps them.
 
 Engine: Dask. Each task evaluates a batch of designs (``batch_size``; by default sized from the
-work per design so that a task holds about 0.2 s of sweeps, far above Dask's overhead per task, and
+work per design so that a task holds about 0.5 s of work, far above Dask's overhead per task, and
 every worker thread gets at least two tasks); results stream back as tasks finish
 (``distributed.as_completed``). ``client=None`` starts an in-process cluster (one worker thread,
 the sweep on every core: nothing to start); a ``distributed.Client`` or a scheduler address
@@ -81,8 +81,8 @@ METRICS = ("feasible_fraction", "feasible_volume", "margin_min", "margin_median"
            "wrench_box", "tension_sum_mean", "trajectory_solved")
 #: columns that change from run to run
 RUN_COLUMNS = ("seconds", "worker")
-#: a task's target amount of sweep work (s): Dask's overhead per task is ~1 ms
-TASK_SECONDS = 0.2
+#: a task's target amount of work (s) on an idle core, far above what Dask adds per task (benchmarks/study_bench.py)
+TASK_SECONDS = 0.5
 #: the cost model of one design, for sizing tasks: seconds per LP of the sweep on one core, and
 #: seconds per design around it (building the robot, the metrics); benchmarks/study_bench.py checks it
 SECONDS_PER_SOLVE = 1.5e-6
