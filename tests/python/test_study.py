@@ -369,3 +369,21 @@ def test_cli_on_a_scheduler_started_by_hand(tmp_path):
         scheduler.terminate()
         worker.wait(timeout=30)
         scheduler.wait(timeout=30)
+
+
+def test_pulley_radius_and_expression_checks():
+    family = Family.from_dict({"base": "caroca-pulleys", "parameters": {"r": {"range": [0.02, 0.1], "count": 3}},
+                               "transforms": [{"pulley_radius": "r"}]})
+    small, large = family.robot({"r": 0.02}), family.robot({"r": 0.1})
+    assert {p["radius"] for p in small.to_dict()["pulleys"]} == {0.02}
+    home = small.home_position
+    assert not np.allclose(small.cable_lengths(home, np.eye(3)), large.cable_lengths(home, np.eye(3)))
+    with pytest.raises(FamilyError, match="has no pulleys to resize"):
+        Family.from_dict({"base": "ipanema-1", "parameters": {"r": {"range": [0.02, 0.1]}},
+                          "transforms": [{"pulley_radius": "r"}]})
+    for bad, message in (("frame_scale.real", "Attribute is not allowed"), ("__import__('os')", r"__import__\(\) is not"),
+                         ("frame_scale +", "not an expression"), ("'a'", "'a' is not a number")):
+        with pytest.raises(FamilyError, match=message):
+            Family.from_dict({**PAPER_FAMILY, "transforms": [{"scale_frame": bad}, {"scale_platform": "platform_scale"}]})
+    with pytest.raises(FamilyError, match="no transform uses it"):
+        Family.from_dict({**PAPER_FAMILY, "transforms": [{"scale_frame": "frame_scale"}]})
