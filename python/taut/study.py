@@ -70,7 +70,7 @@ from ._extras import require
 from .family import Family, FamilyError, InvalidDesign, _suggest
 from .kinematics import rotation_zyx
 from .robot import Robot
-from .solver import solve_batch
+from .solver import methods, solve_batch
 from .trajectory import solve_trajectory
 from .workspace import Grid, workspace, wrench_box
 
@@ -155,6 +155,14 @@ class Evaluation:
             raise StudyError("evaluation.grid: give lower and upper, or within: frame")
         if ("count" in grid) == ("step" in grid):
             raise StudyError("evaluation.grid: give count or step (one of them)")
+        if "within" in grid and "step" in grid:
+            raise StudyError("evaluation.grid: within: frame takes a count per axis (a step need not divide every "
+                             "design's frame)")
+        method = spec.get("method", "auto")
+        names = [m["name"] for m in methods()]
+        if method not in names:
+            raise StudyError(f"evaluation.method = {method!r}: not a method{_suggest(str(method), names)}; one of "
+                             f"{', '.join(names)}")
         for key in ("gravity", "margin", "closure", "degrees"):
             if key in spec and not isinstance(spec[key], bool):
                 raise StudyError(f"evaluation.{key} = {spec[key]!r}: true or false")
@@ -408,8 +416,9 @@ def evaluate_batch(family: Family, evaluation: Evaluation, batch: list, threads:
         try:
             robot = family.robot(values)
             row.update(evaluation.metrics(robot, threads))
-        except InvalidDesign as exc:
-            row.update({"valid": False, "reason": str(exc), **dict.fromkeys(METRICS, math.nan), "poses": 0})
+        except (InvalidDesign, ValueError) as exc:  # this design's robot, or its evaluation (a cable of zero length)
+            reason = str(exc) if isinstance(exc, InvalidDesign) else f"evaluation: {exc}"
+            row.update({"valid": False, "reason": reason, **dict.fromkeys(METRICS, math.nan), "poses": 0})
         row["seconds"] = time.perf_counter() - start
         row["worker"] = worker
         rows.append(row)

@@ -387,3 +387,16 @@ def test_pulley_radius_and_expression_checks():
             Family.from_dict({**PAPER_FAMILY, "transforms": [{"scale_frame": bad}, {"scale_platform": "platform_scale"}]})
     with pytest.raises(FamilyError, match="no transform uses it"):
         Family.from_dict({**PAPER_FAMILY, "transforms": [{"scale_frame": "frame_scale"}]})
+
+
+def test_a_design_whose_evaluation_fails_is_a_row_with_the_reason():
+    """A winch moved onto the platform's attachment at the reference pose: that design's row says so."""
+    family = {"base": "ouyang-shang-2016", "parameters": {"dx": {"values": [-0.1, 0.0, 0.1], "nominal": 0.1}},
+              "transforms": [{"move_anchors": {"cables": [0], "by": ["dx", 0, 0]}}]}
+    evaluation = {"grid": {"lower": [0.4] * 3, "upper": [0.6] * 3, "count": 2}, "wrenches": [W],
+                  "reference": {"position": [0.15, 0.10, 0.05], "box": [1, 1, 1, 0.1, 0.1, 0.1]}}
+    table = study(family, "grid", evaluation, client=False)
+    assert table["valid"].tolist() == [True, False, True]
+    assert table["reason"][1].startswith("evaluation: cable 0 has zero length at position [0.15, 0.1, 0.05]")
+    with pytest.raises(StudyError, match="evaluation.method = 'simplx': not a method .*did you mean 'simplex'"):
+        study(family, "grid", {**evaluation, "method": "simplx"}, client=False)
