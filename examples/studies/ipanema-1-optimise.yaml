@@ -17,12 +17,12 @@ designs:
   optimise:
     maximise: feasible_volume
     subject_to: {margin_min: {min: 5}}
-    population: 5                                   # 5 x 2 parameters = 10 designs per generation
+    population: 4                                   # 4 x 2 parameters = 8 designs per generation
     generations: 5
     seed: 3
 evaluation:
   grid: {lower: [-1.2, -0.8, 0.5], upper: [1.2, 0.8, 1.5], count: 7}
-  orientations: [[0, 0, 0], [0, 5, 0], [0, 0, 5]]
+  orientations: [[0, 0, 0], [0, 5, 0]]
   degrees: true
   wrench_box: {lower: [-10, -10, -10, -1, -1, -1], upper: [10, 10, 10, 1, 1, 1]}
 summary:

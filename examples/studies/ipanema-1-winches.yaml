@@ -17,7 +17,7 @@ family:
 designs: {sample: lhs, count: 32, seed: 1}
 evaluation:
   grid: {lower: [-1.2, -0.8, 0.5], upper: [1.2, 0.8, 1.5], count: 7}   # 343 positions
-  orientations: [[0, 0, 0], [0, 5, 0], [0, 0, 5]]                     # level, and tilted 5 degrees
+  orientations: [[0, 0, 0], [0, 5, 0]]                                # level, and tilted 5 degrees
   degrees: true
   wrench_box: {lower: [-10, -10, -10, -1, -1, -1], upper: [10, 10, 10, 1, 1, 1]}   # +- 10 N, +- 1 N.m, plus the weight
   reference: {position: [0, 0, 1], box: [10, 10, 10, 1, 1, 1]}

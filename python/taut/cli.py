@@ -746,14 +746,15 @@ def _cmd_study(args) -> int:
                   batch_size=args.batch_size or spec.get("batch_size"), threads=args.threads or spec.get("threads"),
                   progress=args.progress)
     written = [str(out / "results.parquet")]
-    if args.plot:
-        written += [str(p) for p in plot_study(table, out, column, tuple(pareto) if pareto else None)]
     info = table.attrs["taut.study"]
-    valid = table[table["valid"]]
+    kept = None
     if optimum:  # the designs that keep every constraint
         from .study import kept_constraints
 
-        valid = valid[kept_constraints(valid, spec["family"], optimum)]
+        kept = kept_constraints(table, spec["family"], optimum)
+    valid = table[table["valid"] if kept is None else kept]
+    if args.plot:
+        written += [str(p) for p in plot_study(table, out, column, tuple(pareto) if pareto else None, kept)]
     ranked = valid.sort_values(column, ascending=metric.startswith("-"), na_position="last").head(args.top)
     names = spec["family"].names
     if args.json:
@@ -765,7 +766,8 @@ def _cmd_study(args) -> int:
     print(f"taut {__version__} · study {spec['name']}: {spec['family'].name}, {len(table):,} designs "
           f"({', '.join(names)}), {info['engine']}")
     invalid = table[~table["valid"]]
-    print(f"designs          {len(valid):,} valid, {len(invalid):,} invalid"
+    kept_text = "" if kept is None else f" ({int(kept.sum()):,} keeping the constraints)"
+    print(f"designs          {int(table['valid'].sum()):,} valid{kept_text}, {len(invalid):,} invalid"
           + (f" (design {int(invalid['design'].iloc[0])}: {invalid['reason'].iloc[0]})" if len(invalid) else ""))
     print(f"evaluation       {int(table['poses'].max()):,} poses per design, {table['seconds'].sum():.2f} s of "
           f"evaluation in all")

@@ -398,12 +398,16 @@ def designs_of(family: Family, designs) -> list[dict]:
 # --- the work of one task --------------------------------------------------------------------------
 
 def _worker_name() -> str:
-    try:
-        from distributed import get_worker
-
-        return get_worker().name if isinstance(get_worker().name, str) else str(get_worker().address)
-    except (ImportError, ValueError):
+    """The Dask worker's name, "local" outside a worker (the serial engine need not import Dask)."""
+    if "distributed" not in sys.modules:
         return "local"
+    from distributed import get_worker
+
+    try:
+        worker = get_worker()
+    except ValueError:
+        return "local"
+    return worker.name if isinstance(worker.name, str) else str(worker.address)
 
 
 def evaluate_batch(family: Family, evaluation: Evaluation, batch: list, threads: int) -> list[dict]:
@@ -840,9 +844,10 @@ def pareto_front(table, first: str, second: str):
     return rows[keep].sort_values(a_name)
 
 
-def plot_study(table, out_dir, metric: str, pareto: tuple[str, str] | None = None) -> list[pathlib.Path]:
-    """Figures: ``metric`` against each parameter (study-PARAMETER.png, invalid designs marked) and
-    the Pareto front of two metrics (study-pareto.png)."""
+def plot_study(table, out_dir, metric: str, pareto: tuple[str, str] | None = None, kept=None) -> list[pathlib.Path]:
+    """Figures: ``metric`` against each parameter (study-parameters.png, invalid designs marked, and
+    with ``kept``, a (rows,) bool mask, the designs that break a constraint) and the Pareto front
+    of two metrics (study-pareto.png)."""
     from .figures import _pyplot
 
     plt = _pyplot("plot_study")
@@ -852,8 +857,13 @@ def plot_study(table, out_dir, metric: str, pareto: tuple[str, str] | None = Non
     valid = table["valid"].to_numpy()
     written = []
     fig, axes = plt.subplots(1, len(params), figsize=(4.2 * len(params), 3.8), squeeze=False, layout="constrained")
+    kept = valid if kept is None else valid & np.asarray(kept, dtype=bool)
     for ax, name in zip(axes[0], params):
-        ax.scatter(table[name][valid], table[metric][valid], s=14, c="#08519c", label="designs")
+        ax.scatter(table[name][kept], table[metric][kept], s=14, c="#08519c", label="designs")
+        if (valid & ~kept).any():
+            ax.scatter(table[name][valid & ~kept], table[metric][valid & ~kept], s=14, c="#bdbdbd",
+                       label="breaks a constraint")
+            ax.legend(fontsize=8)
         if (~valid).any():
             low = np.nanmin(table[metric][valid]) if valid.any() and np.isfinite(table[metric][valid]).any() else 0.0
             ax.scatter(table[name][~valid], np.full((~valid).sum(), low), s=22, marker="x", c="#cb181d",

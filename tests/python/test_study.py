@@ -323,6 +323,9 @@ def test_cli_study_resume_and_errors(tmp_path):
     assert again.returncode == 2 and "--resume" in again.stderr
     resumed = taut_study("--out", str(out), "--resume", "--json")
     assert resumed.returncode == 0 and json.loads(resumed.stdout)["designs"] == 12
+    sample = taut_study("--out", str(tmp_path / "sample"), "--designs", "lhs", "--count", "4", "--seed", "1",
+                        "--no-plot", "--json")
+    assert sample.returncode == 0 and json.loads(sample.stdout)["designs"] == 4
     bad = taut_study("--out", str(tmp_path / "other"), "--scheduler", "tcp://127.0.0.1:9")
     assert bad.returncode == 2 and "tcp://127.0.0.1:9" in bad.stderr and "Traceback" not in bad.stderr
 
