@@ -5,17 +5,18 @@ overhead per task against the C++ sweep time of the designs it carries.
 
 The study: the paper's robot with its frame scaled and its platform resized (a Latin-hypercube
 sample), each design swept over a count³ grid with margins. Every run is timed whole (wall), the
-sweep on one thread per task, on a LocalCluster of worker processes with one thread each, and the
-designs' own evaluation time (the ``seconds`` column: the robot, the C++ sweep, the metrics) is summed
-over the rows. With one worker the tasks run one after another, so what a run spends outside the
-evaluations, wall − Σ seconds, is Dask's share (sending the task, scheduling, the result back) plus
-the study's own (the checks, the table), which the serial run (client=False: the same study in this
-process, no Dask) measures alone. Dask's overhead = (wall − Σ seconds) − (the serial run's
-wall − Σ seconds): per task, and as a share of the wall. Both come from the same run's clocks, so
-a neighbour that slows the machine slows both sides. It is measured for one design per task and for
-the batch size taut.study chooses by itself (about TASK_SECONDS of work per task, and at least two
-tasks per worker thread), whose share must stay under 5 %. Medians of --repeat runs, after a
-warm-up run of each setup (imports, worker start).
+sweep on one thread per task, on a LocalCluster of worker processes with one thread each. The
+rows give the designs' own evaluation time (``seconds``: the robot, the C++ sweep, the metrics)
+and the C++ sweep's part of it (``sweep_seconds``), summed per run. With one worker the tasks run
+one after another, so what a run spends outside the evaluations, wall − Σ seconds, is Dask's share
+(sending the task, scheduling, the result back) plus the study's own (the checks, the table), which
+the serial run (client=False: the same study in this process, no Dask) measures alone. Dask's
+overhead = (wall − Σ seconds) − (the serial run's wall − Σ seconds): per task (beside the C++ sweep
+time per task), and as a share of the wall. Both come from the same run's clocks, so a neighbour
+that slows the machine slows both sides. It is measured for one design per task and for the batch
+size taut.study chooses by itself (about TASK_SECONDS of work per task, and at least two tasks per
+worker thread), whose share must stay under 5 %. Medians of --repeat runs, after a warm-up run of
+each setup (imports, worker start).
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ def timed(designs, spec, client, batch_size):
     table = study(FAMILY, designs, spec, client=client, batch_size=batch_size, threads=1, progress=False)
     wall = time.perf_counter() - start
     size = table.attrs["taut.study"]["batch_size"]
-    return wall, float(table["seconds"].sum()), math.ceil(len(table) / size), size
+    return wall, float(table["seconds"].sum()), math.ceil(len(table) / size), size, float(table["sweep_seconds"].sum())
 
 
 def median(runs, i):
@@ -70,9 +71,10 @@ def main(argv=None) -> int:
     timed({"sample": "lhs", "count": 4, "seed": 9}, spec, False, 4)  # warm up: imports
     serial = [timed(designs, spec, False, args.designs) for _ in range(args.repeat)]
     serial_wall = median(serial, 0)
-    serial_outside = statistics.median(w - s for w, s, _, _ in serial)
+    serial_outside = statistics.median(r[0] - r[1] for r in serial)
     print(f"serial (no Dask): {serial_wall:.3f} s, {args.designs / serial_wall:.1f} designs/s, "
-          f"{median(serial, 1) / args.designs * 1e3:.2f} ms of evaluation per design, "
+          f"{median(serial, 1) / args.designs * 1e3:.2f} ms of evaluation per design, of which the C++ sweep "
+          f"{median(serial, 4) / args.designs * 1e3:.2f} ms, "
           f"{serial_outside * 1e3:.1f} ms outside the evaluations")
 
     rows = []
@@ -82,17 +84,17 @@ def main(argv=None) -> int:
             timed({"sample": "lhs", "count": 4, "seed": 9}, spec, client, 1)  # warm the workers up
             for batch in (1, None):
                 runs = [timed(designs, spec, client, batch) for _ in range(args.repeat)]
-                outside = statistics.median(w - s for w, s, _, _ in runs)
+                outside = statistics.median(r[0] - r[1] for r in runs)
                 rows.append((workers, "auto" if batch is None else "fixed", runs[0][3], runs[0][2], median(runs, 0),
-                             max(outside - serial_outside, 0.0), median(runs, 1)))
+                             max(outside - serial_outside, 0.0), median(runs, 1), median(runs, 4)))
     print()
     print(f"{'workers':>7} {'designs/task':>12} {'tasks':>5} {'wall [s]':>9} {'Σ seconds':>10} {'designs/s':>10} "
-          f"{'Dask per task':>14} {'share':>7}")
-    for workers, how, size, tasks, wall, extra, work in rows:
+          f"{'Dask per task':>14} {'share':>7} {'C++ sweep per task':>19}")
+    for workers, how, size, tasks, wall, extra, work, sweep in rows:
         shown = f"{size} ({how})" if how == "auto" else str(size)
         line = f"{workers:>7} {shown:>12} {tasks:>5} {wall:>9.3f} {work:>10.3f} {args.designs / wall:>10.1f}"
         if workers == 1:  # tasks one after another: what is outside the evaluations is Dask's
-            line += f" {extra / tasks * 1e3:>11.2f} ms {100 * extra / wall:>6.1f} %"
+            line += f" {extra / tasks * 1e3:>11.2f} ms {100 * extra / wall:>6.1f} % {sweep / tasks * 1e3:>16.2f} ms"
         print(line)
     one = next(r for r in rows if r[0] == 1 and r[1] == "auto")
     two = next(r for r in rows if r[0] == 2 and r[1] == "auto")

@@ -43,8 +43,9 @@ Results: with ``out=DIR``, every finished batch is written at once as ``DIR/part
 the end ``DIR/results.parquet`` holds the table, with the study (family, evaluation, designs), taut's
 version and the machine in its metadata (key ``taut.study``, JSON; also ``DIR/study.json``).
 ``resume=True`` keeps the designs already in ``DIR/parts`` and evaluates only the others (a
-different study in DIR is an error). ``seconds`` (the design's evaluation time) and ``worker`` differ
-from run to run; every other column is the same on any engine.
+different study in DIR is an error). ``seconds`` (the design's evaluation time), ``sweep_seconds``
+(the C++ workspace sweep's part of it) and ``worker`` differ from run to run; every other column is
+the same on any engine.
 """
 
 from __future__ import annotations
@@ -79,8 +80,9 @@ __all__ = ["Evaluation", "StudyError", "METRICS", "study", "load_study", "design
 #: metric columns, in table order
 METRICS = ("feasible_fraction", "feasible_volume", "margin_min", "margin_median", "margin_mean", "closure_fraction",
            "wrench_box", "tension_sum_mean", "trajectory_solved")
-#: columns that change from run to run
-RUN_COLUMNS = ("seconds", "worker")
+#: columns that change from run to run: the design's whole evaluation time, the C++ workspace
+#: sweep's part of it (s), and the Dask worker that ran it
+RUN_COLUMNS = ("seconds", "sweep_seconds", "worker")
 #: a task's target amount of work (s) on an idle core, far above what Dask adds per task (benchmarks/study_bench.py)
 TASK_SECONDS = 0.5
 #: the cost model of one design, for sizing tasks: seconds per LP of the sweep on one core, and
@@ -301,6 +303,7 @@ class Evaluation:
         if "trajectory" in s:
             out["tension_sum_mean"], out["trajectory_solved"] = self.trajectory_tensions(robot)
         out["poses"] = result.poses
+        out["sweep_seconds"] = result.elapsed
         return out
 
     def wrench_box(self, robot: Robot, threads: int = 1) -> float:
@@ -422,7 +425,8 @@ def evaluate_batch(family: Family, evaluation: Evaluation, batch: list, threads:
             row.update(evaluation.metrics(robot, threads))
         except (InvalidDesign, ValueError) as exc:  # this design's robot, or its evaluation (a cable of zero length)
             reason = str(exc) if isinstance(exc, InvalidDesign) else f"evaluation: {exc}"
-            row.update({"valid": False, "reason": reason, **dict.fromkeys(METRICS, math.nan), "poses": 0})
+            row.update({"valid": False, "reason": reason, **dict.fromkeys(METRICS, math.nan), "poses": 0,
+                        "sweep_seconds": 0.0})
         row["seconds"] = time.perf_counter() - start
         row["worker"] = worker
         rows.append(row)
