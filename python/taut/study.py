@@ -465,9 +465,10 @@ class _Store:
             for path in existing:
                 self.done.extend(pd.read_parquet(path).to_dict("records"))
             self.count = len(existing)
-        self.parts.mkdir(parents=True, exist_ok=True)
 
     def write_meta(self, info: dict) -> None:
+        """Writes study.json (and makes the folder: nothing is made before the engine is up)."""
+        self.parts.mkdir(parents=True, exist_ok=True)
         (self.dir / "study.json").write_text(json.dumps(info, indent=2, default=str) + "\n")
 
     def add(self, rows: list[dict]) -> None:

@@ -293,13 +293,15 @@ def test_bad_evaluation_fails_before_any_work(tmp_path):
 def test_unreachable_scheduler_fails_before_any_work(tmp_path):
     with pytest.raises(StudyError, match="'tcp://127.0.0.1:9': no Dask scheduler answers there"):
         study(PAPER_FAMILY, "grid", EVALUATION, client="tcp://127.0.0.1:9", **no_work(tmp_path))
-    assert not (tmp_path / "never" / "parts").exists() or not list((tmp_path / "never" / "parts").iterdir())
+    assert not (tmp_path / "never").exists()
 
 
 # --- the command ------------------------------------------------------------------------------------
 
-def test_cli_study_resume_and_errors(tmp_path):
+def test_cli_study_resume_and_errors(tmp_path, capsys):
     import yaml
+
+    from taut.cli import main
 
     spec = {"family": PAPER_FAMILY, "designs": "grid", "evaluation": EVALUATION,
             "summary": {"metric": "margin_min", "pareto": ["wrench_box", "-tension_sum_mean"]}}
@@ -308,8 +310,9 @@ def test_cli_study_resume_and_errors(tmp_path):
     out = tmp_path / "out"
 
     def taut_study(*args):
-        return subprocess.run([sys.executable, "-m", "taut.cli", "study", str(path), *args], capture_output=True,
-                              text=True, timeout=300)
+        code = main(["study", str(path), *args])
+        out, err = capsys.readouterr()
+        return subprocess.CompletedProcess(args, code, out, err)
 
     run = taut_study("--out", str(out), "--progress")
     assert run.returncode == 0, run.stderr
@@ -330,7 +333,7 @@ def test_cli_study_resume_and_errors(tmp_path):
     assert bad.returncode == 2 and "tcp://127.0.0.1:9" in bad.stderr and "Traceback" not in bad.stderr
 
 
-def test_cli_on_a_scheduler_started_by_hand(tmp_path):
+def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
     """`dask scheduler` and `dask worker` on loopback, as on a real cluster, and `taut study --scheduler`."""
     import socket
 
@@ -360,10 +363,11 @@ def test_cli_on_a_scheduler_started_by_hand(tmp_path):
                 if time.monotonic() > deadline:
                     raise
                 time.sleep(0.5)
-        run = subprocess.run([sys.executable, "-m", "taut.cli", "study", str(path), "--out", str(tmp_path / "out"),
-                              "--scheduler", address, "--no-plot", "--json"], capture_output=True, text=True, timeout=300)
-        assert run.returncode == 0, run.stderr
-        assert json.loads(run.stdout)["designs"] == 12
+        from taut.cli import main
+
+        assert main(["study", str(path), "--out", str(tmp_path / "out"), "--scheduler", address, "--no-plot",
+                     "--json"]) == 0
+        assert json.loads(capsys.readouterr().out)["designs"] == 12
         table = pd.read_parquet(tmp_path / "out" / "results.parquet")
         assert "dask 1 worker thread(s)" == read_metadata(tmp_path / "out" / "results.parquet")["engine"]
         assert (table["worker"] != "local").all()
