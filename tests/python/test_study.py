@@ -266,10 +266,13 @@ def fewer_cables(cables):
     return robot
 
 
-def test_callable_family_with_too_few_cables():
+def test_callable_family_with_too_few_cables(tmp_path):
     family = Family.from_callable(fewer_cables, {"cables": {"values": [8, 7, 5]}})
+    evaluation = {"grid": {"lower": [0.4] * 3, "upper": [0.6] * 3, "count": 2}, "wrenches": [W]}
     with pytest.raises(FamilyError, match="cables = 5 .*needs at least 6 cables"):
-        family.check()
+        study(family, "grid", evaluation, client=False, **no_work(tmp_path))
+    enough = Family.from_callable(fewer_cables, {"cables": {"values": [8, 7]}})
+    assert study(enough, "grid", evaluation, client=False)["valid"].all()
 
 
 @pytest.mark.parametrize("designs, message", [
