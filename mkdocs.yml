@@ -37,6 +37,7 @@ nav:
   - Robot files: robot-files.md
   - Motion and dynamics: motion.md
   - Pictures and views: figures.md
+  - Design studies: studies.md
   - Command line: cli.md
   - C++ API: cpp.md
   - Python API reference: api.md

@@ -17,6 +17,8 @@ from .realtime import Solver
 from .polygon import FeasiblePolygon, PolygonKind, feasible_polygon
 from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence, solve_trajectory
 from .workspace import Grid, WorkspaceResult, WorkspaceTooLarge, plot_workspace, workspace, wrench_box
+from .family import Family, FamilyError, InvalidDesign
+from .study import Evaluation, StudyError, study  # dask, pandas and pyarrow are imported only when a study runs
 from . import figures  # matplotlib is imported only when a figure is drawn
 from . import html  # plotly is imported only when a view is written
 
@@ -27,9 +29,13 @@ __all__ = [
     "BatchResult",
     "CableRuns",
     "Continuity",
+    "Evaluation",
+    "Family",
+    "FamilyError",
     "FeasiblePolygon",
     "Grid",
     "Info",
+    "InvalidDesign",
     "Motion",
     "PolygonKind",
     "Result",
@@ -39,6 +45,7 @@ __all__ = [
     "Solver",
     "Spline",
     "Status",
+    "StudyError",
     "TrajectoryResult",
     "WorkspaceResult",
     "WorkspaceTooLarge",
@@ -57,6 +64,7 @@ __all__ = [
     "solve_sequence",
     "solve_trajectory",
     "status_message",
+    "study",
     "workspace",
     "wrench_box",
 ]
