@@ -19,8 +19,12 @@
 //              stage 2   min cᵀT   over the T of stage 1's optimum (‖S·(A·T − w)‖₁ = e*)
 //          as one LP on taut's engine (simplex.hpp), with A·T − w = e⁺ − e⁻ split:
 //              variables  T (m, in [t_min, t_max]),  e⁺, e⁻ (n each, in [0, big])
-//              rows       A·T − e⁺ + e⁻ = w;   stage 2 adds  Σ_i s_i (e⁺_i + e⁻_i) = e*
+//              rows       A·T − e⁺ + e⁻ = w;   stage 2 adds  Σ_i s_i (e⁺_i + e⁻_i) − u = e*
 //              costs      stage 1  Σ_i s_i (e⁺_i + e⁻_i);   stage 2  cᵀT
+//          u ∈ [−δ, δ], δ = feasibility_tolerance · max(S, e*), is stage 2's slack on its extra row:
+//          e* carries the rounding of stage 1, and the row held exactly at it can be infeasible by
+//          that rounding (it was, on ACROBOT at a pose just outside its workspace: a false
+//          INFEASIBLE from the relax LP); δ is the engine's own tolerance on a bound of that size.
 //          big = 2·(‖w‖∞ + Σ_j ‖a_j‖∞ max(|t_min_j|, |t_max_j|)) + 1 bounds |A·T − w| over the box,
 //          so it never binds. Stage 2 minimises the LP cost cᵀT for every method: for the LP methods
 //          (ouyang-shang, simplex, interval, auto) that is their own objective; for min-norm,
@@ -72,7 +76,7 @@ struct SolverOptions {
 namespace relax {
 
 constexpr int kRows = kMaxDof + 1;                  // n rows of A·T − e⁺ + e⁻ = w, and stage 2's row
-constexpr int kColumns = kMaxCables + 2 * kMaxDof;  // T, e⁺, e⁻
+constexpr int kColumns = kMaxCables + 2 * kMaxDof + 1;  // T, e⁺, e⁻, and stage 2's slack u
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kRows, kColumns>;
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
 using Basis = simplex::BasisOf<kRows, kColumns>;
@@ -122,9 +126,14 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
     double e_star = 0.0;
     for (int k = m; k < cols; ++k) e_star += z.cost1[k] * z.x[k];
 
-    z.E2.setZero(n + 1, cols);
-    z.E2.topRows(n) = z.E1;
+    z.E2.setZero(n + 1, cols + 1);
+    z.E2.topLeftCorner(n, cols) = z.E1;
     z.E2.row(n).segment(m, 2 * n) = Eigen::Map<const Eigen::RowVectorXd>(z.cost1 + m, 2 * n);
+    z.E2(n, cols) = -1.0;
+    const double delta = settings.feasibility_tolerance * max_of(scale, e_star);
+    z.lo[cols] = -delta;
+    z.hi[cols] = delta;
+    z.cost2[cols] = 0.0;
     z.f2.resize(n + 1);
     z.f2.head(n) = p.w;
     z.f2[n] = e_star;
@@ -160,6 +169,23 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
 }
 
 }  // namespace relax
+
+// How much the limits lack at a pose, in N: the least δ ≥ 0 such that widening every cable's limits
+// by δ on both sides, t_min − δ ≤ T ≤ t_max + δ, lets some T balance the wrench (A·T = w). That is
+// −s* of the max-margin LP (margin.hpp: s* = max s with t_min + s ≤ T ≤ t_max − s) where the
+// problem is infeasible, and 0 where it is feasible: a feasible pose lacks nothing (its positive
+// margin is max-margin's Result::margin). Feasible is decided as every solve decides it (the
+// tolerance τ of types.hpp; INFEASIBLE only with a checked Farkas certificate), so a pose feasible
+// within τ has shortfall 0, and an infeasible one has shortfall −s* > 0 (to the rounding of s*).
+// For fixed A it is a convex piecewise-linear function of w (s* is concave in w), growing from 0
+// at the edge of the wrench-feasible set. NaN when max-margin decides nothing (RANK_DEFICIENT, a numerical
+// failure, INVALID_INPUT: out.status says which). out: scratch, left holding max-margin's result.
+inline double limit_shortfall(const Problem& p, Result& out, const Settings& settings = Settings()) noexcept {
+    solve_untimed(p, Method::MAX_MARGIN, out, nullptr, settings);
+    if (succeeded(out.status)) return 0.0;
+    if (out.status == Status::INFEASIBLE && out.margin < 0.0) return -out.margin;
+    return NAN;
+}
 
 class Solver {
 public:
@@ -233,21 +259,29 @@ public:
     Status solve_loaded(Result& out) noexcept {
         if (!valid_options_) return invalid(out);
         attempt(out);
-        if (out.status == Status::INFEASIBLE && options_.on_infeasible == OnInfeasible::RELAX) {
-            relax::solve(problem_, options_.wrench_weights.data(), options_.settings, relax_, out);
-        } else if (options_.on_infeasible == OnInfeasible::HOLD && !succeeded(out.status) &&
-                   out.status != Status::INVALID_INPUT && have_last_) {
-            hold(out);
-        }
+        give_way(out);
         commit(out);
         return out.status;
     }
+
+    // Whether the sizes and options are usable (else every solve is INVALID_INPUT).
+    bool configured() const noexcept { return valid_options_; }
 
     // The lower level, for a caller that tries several limits per sample (solve_trajectory's rate
     // band): the normal solve of problem() with the warm starts, and no on_infeasible mode ...
     void attempt(Result& out) noexcept {
         out.wrench_error.resize(0);
         solve_untimed(problem_, options_.method, out, &basis_, options_.settings, &active_set_);
+    }
+    // ... then the on_infeasible mode on an attempt that failed (nothing on one that succeeded), on
+    // problem() as it stands ...
+    void give_way(Result& out) noexcept {
+        if (out.status == Status::INFEASIBLE && options_.on_infeasible == OnInfeasible::RELAX) {
+            relax::solve(problem_, options_.wrench_weights.data(), options_.settings, relax_, out);
+        } else if (options_.on_infeasible == OnInfeasible::HOLD && !succeeded(out.status) &&
+                   out.status != Status::INVALID_INPUT && have_last_) {
+            hold(out);
+        }
     }
     // ... then the carry-over: tensions that balance the wrench become the last valid ones and their
     // free cables the preferred ones; anything else forgets the warm starts.

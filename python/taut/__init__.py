@@ -12,7 +12,7 @@ from .kinematics import euler_zyx, rotation_zyx
 from .robot import CableRuns, Robot, RobotFileError, model_path, shipped_models
 from .sag import sag_min_tensions
 from .solver import BatchResult, Info, Result, Settings, Status, methods, solve, solve_batch, status_message
-from .realtime import Solver
+from .realtime import Solver, limit_shortfall
 from .polygon import FeasiblePolygon, PolygonKind, feasible_polygon
 from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence, solve_trajectory
 from .workspace import Grid, WorkspaceResult, WorkspaceTooLarge, plot_workspace, workspace, wrench_box
@@ -40,6 +40,7 @@ __all__ = [
     "continuity",
     "euler_zyx",
     "feasible_polygon",
+    "limit_shortfall",
     "figures",
     "methods",
     "model_path",

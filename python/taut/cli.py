@@ -657,16 +657,22 @@ def _cmd_trajectory(args) -> int:
         if values is not None and len(values) != robot.n_cables:
             raise CommandError(f"{name} needs {robot.n_cables} values for {robot.name}, got {len(values)}")
     _emit_warnings(args)
+    if args.wrench_weights is not None and len(args.wrench_weights) != robot.n_dof:
+        raise CommandError(f"--wrench-weights needs {robot.n_dof} values for {robot.name}, got {len(args.wrench_weights)}")
     res = solve_trajectory(robot, positions, orientations, wrenches, method=args.method, t_ref=args.t_ref,
-                           weights=args.weights, cost=_cost_option(robot, args.cost), max_rate=args.max_rate)
+                           weights=args.weights, cost=_cost_option(robot, args.cost), max_rate=args.max_rate,
+                           on_infeasible=args.on_infeasible, wrench_weights=args.wrench_weights)
     m = robot.n_cables
     out = None if to_stdout else Path(args.output or src.with_name(src.stem + "-tensions.csv"))
-    lines = ["sample,status," + ",".join(f"t{j + 1}" for j in range(m)) + ",margin,rate_exceeded"]
+    errors = res.wrench_error is not None  # relax or hold: A·T − w columns
+    lines = ["sample,status," + ",".join(f"t{j + 1}" for j in range(m)) + ",margin,rate_exceeded"
+             + "".join(f",e{i + 1}" for i in range(robot.n_dof) if errors)]
     for s in range(len(res)):
         status = Status(int(res.status[s])).name
         values = ",".join("" if not np.isfinite(t) else f"{t:.10g}" for t in res.tensions[s])
         margin = "" if not np.isfinite(res.margin[s]) else f"{res.margin[s]:.10g}"
-        lines.append(f"{s},{status},{values},{margin},{int(res.rate_exceeded[s])}")
+        error = "".join("," if not np.isfinite(e) else f",{e:.10g}" for e in res.wrench_error[s]) if errors else ""
+        lines.append(f"{s},{status},{values},{margin},{int(res.rate_exceeded[s])}{error}")
     text = "\n".join(lines) + "\n"
     if to_stdout:
         sys.stdout.write(text)
@@ -686,6 +692,8 @@ def _cmd_trajectory(args) -> int:
             "max_step": None if c.max_step_at < 0 else c.max_step, "max_step_at": c.max_step_at,
             "max_score": None if c.max_score_at < 0 else c.max_score, "jumps": [int(i) for i in c.jump_indices],
             "rate_exceeded": [int(i) for i in np.flatnonzero(res.rate_exceeded)],
+            "relaxed": [int(i) for i in np.flatnonzero(res.status == Status.RELAXED)],
+            "held": [int(i) for i in np.flatnonzero(res.status == Status.HELD)],
             "output": None if to_stdout else str(out), "html": args.html,
         }), file=report)
     else:
@@ -694,6 +702,11 @@ def _cmd_trajectory(args) -> int:
         print(f"solved       {ok} of {len(res)}" + (f" (failed at samples {', '.join(map(str, failed[:8]))}"
                                                    + (", …" if failed.size > 8 else "") + ")" if failed.size else ""),
               file=report)
+        for status, word in ((Status.RELAXED, "relaxed"), (Status.HELD, "held")):
+            at = np.flatnonzero(res.status == status)
+            if at.size:
+                print(f"{word:<12} {at.size} sample(s), the wrench not met: samples {', '.join(map(str, at[:8]))}"
+                      + (", …" if at.size > 8 else "") + " (columns e1 … en: A·T − w)", file=report)
         print(f"continuity   {c.summary()}", file=report)
         if args.max_rate is not None:
             over = np.flatnonzero(res.rate_exceeded)
@@ -823,7 +836,7 @@ def _parser() -> argparse.ArgumentParser:
                     "(margin: the smallest distance of the tensions to a limit, N). Then it prints a continuity "
                     "summary: the largest tension step, and the steps out of proportion to the motion, each step's "
                     "rate of change against its neighbours' (the test is defined in taut.trajectory). Exit code 1 "
-                    "when a sample has no solution.")
+                    "when a sample has no solution (RELAXED and HELD samples count as answered).")
     p.add_argument("input", metavar="INPUT.csv", help="the samples")
     p.add_argument("-o", "--output", metavar="FILE", help="output CSV (default INPUT-tensions.csv beside the input; - for stdout)")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
@@ -833,6 +846,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--t-ref", type=float, nargs="+", metavar="T", help="min-norm: reference tensions (m values, N)")
     p.add_argument("--weights", type=float, nargs="+", metavar="D", help="min-norm: weights (m values, > 0)")
     p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+    p.add_argument("--on-infeasible", choices=("fail", "relax", "hold"), default="fail",
+                   help="a sample without a solution: fail (default), relax (limits kept, the wrench gives way: least "
+                        "weighted l1 error, status RELAXED) or hold (the last valid tensions, HELD); relax and hold add "
+                        "the columns e1 … en = A·T − w")
+    p.add_argument("--wrench-weights", type=float, nargs="+", metavar="S",
+                   help="relax: per-DOF priorities of the wrench error (n values, > 0; default all ones)")
     p.add_argument("--json", action="store_true", help="the summary as JSON")
     p.add_argument("--html", metavar="FILE", help="an interactive view as one self-contained HTML file: the robot moving "
                                                   "under a time slider beside the tension plot (needs plotly: pip install "

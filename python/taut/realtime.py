@@ -14,6 +14,9 @@ At an infeasible pose (``on_infeasible``):
   INFEASIBLE is relaxed, so a feasible pose gets exactly the normal answer.
 * ``"hold"``: after any failed solve (not invalid input), the last valid tensions, status HELD and
   ``wrench_error`` = A·T − w; before any valid tensions, the normal result.
+
+``limit_shortfall(A, w, t_min, t_max)`` says, for analysis, how far an infeasible pose is from
+feasible: by how many newtons every limit would have to widen.
 """
 
 from __future__ import annotations
@@ -23,11 +26,47 @@ import numpy as np
 from . import _core
 from ._checks import limits, real_array
 from .kinematics import ROTATION_TOLERANCE
-from .solver import Result, Status, _cost, _method, _objective_options, _preferred_free_cables, _settings
+from .solver import Result, Status, _cost, _method, _objective_options, _preferred_free_cables, _settings, _sizes
 
 _MODES = {"fail": 0, "relax": 1, "hold": 2}
 _NO_POINTS = np.zeros((0, 3))
 _EMPTY = np.zeros(0)
+
+
+def _on_infeasible_options(on_infeasible: str, wrench_weights, n: int) -> tuple[int, np.ndarray]:
+    """The core's mode code and the (n,) wrench weights, checked."""
+    if on_infeasible not in _MODES:
+        raise ValueError(f"on_infeasible must be one of {', '.join(map(repr, _MODES))}, got {on_infeasible!r}")
+    if wrench_weights is None:
+        return _MODES[on_infeasible], np.ones(n)
+    s = real_array("wrench_weights", wrench_weights, shape=(n,))
+    low = np.flatnonzero(s <= 0)
+    if low.size:
+        raise ValueError(f"wrench_weights[{int(low[0])}] = {s[low[0]]}: wrench weights must be positive")
+    return _MODES[on_infeasible], s
+
+
+def limit_shortfall(A, w, t_min, t_max, *, settings=None) -> float:
+    """How much the limits lack at a pose, in N (C++ ``taut::limit_shortfall``, solver.hpp).
+
+    The least δ ≥ 0 such that widening every cable's limits by δ on both sides,
+    t_min − δ ≤ T ≤ t_max + δ, lets some tensions balance the wrench (A·T = w): −s* of the
+    max-margin LP (s* = max s with t_min + s ≤ T ≤ t_max − s, ``taut.solve(..., method="max-margin")``'s
+    ``margin``) where the pose is infeasible, and **0 where it is feasible** (a feasible pose lacks
+    nothing; its positive margin is max-margin's). Feasibility is decided as ``taut.solve`` decides
+    it, within the feasibility tolerance, so a pose feasible within it has shortfall 0. For a fixed A
+    the shortfall is a convex piecewise-linear function of w, growing from 0 at the edge of the
+    wrench-feasible set.
+
+    A: (n, m). w: (n,). t_min, t_max: scalars or (m,). settings: a ``taut.Settings`` or None.
+    Returns NaN when max-margin decides nothing (A of rank < n, a numerical failure).
+    """
+    A = real_array("A", A, ndim=2)
+    n, m = _sizes(A)
+    w = real_array("w", w, shape=(n,))
+    lo, hi = limits(t_min, t_max, m)
+    value, _status = _core.limit_shortfall(A, w, lo, hi, *_settings(settings)._core_args)
+    return float(value)
 
 
 class Solver:
@@ -64,8 +103,6 @@ class Solver:
                                  f"n ≤ m ≤ {_core.MAX_CABLES}")
             if t_min is None or t_max is None:
                 raise ValueError("t_min and t_max are required when robot_or_sizes is (n, m)")
-        if on_infeasible not in _MODES:
-            raise ValueError(f"on_infeasible must be one of {', '.join(map(repr, _MODES))}, got {on_infeasible!r}")
         lo, hi = limits(t_min, t_max, m)
         bad = np.flatnonzero(lo > hi)
         if bad.size:
@@ -75,17 +112,11 @@ class Solver:
         chosen = _method(method, n, m)
         d, ref = _objective_options(method, chosen, weights, t_ref, m)
         preferred = _preferred_free_cables(prefer_free_cables, n, m)
-        if wrench_weights is None:
-            s = np.ones(n)
-        else:
-            s = real_array("wrench_weights", wrench_weights, shape=(n,))
-            low = np.flatnonzero(s <= 0)
-            if low.size:
-                raise ValueError(f"wrench_weights[{int(low[0])}] = {s[low[0]]}: wrench weights must be positive")
+        mode, s = _on_infeasible_options(on_infeasible, wrench_weights, n)
         config = _settings(settings)
         geometry = (True, _CORE_KIND[robot.kind], robot._anchors3, robot._attachments3, robot._pulleys7) if robot is not None else \
             (False, _core.PlatformKind.SPATIAL, _NO_POINTS, _NO_POINTS, np.empty((0, 7)))
-        self._core = _core.Solver(n, lo, hi, c, chosen, _MODES[on_infeasible], s, d, ref, *preferred,
+        self._core = _core.Solver(n, lo, hi, c, chosen, mode, s, d, ref, *preferred,
                                   *config._core_args, *geometry)
         self._robot = robot
         self._n, self._m = n, m

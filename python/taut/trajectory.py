@@ -5,6 +5,10 @@
 free cables while they stay well conditioned (so the plane coordinates of r = 2 methods do not
 change without reason), warm-starts the QP of min-norm for r ≠ 2, and with ``max_rate`` keeps each
 step within T_prev ± max_rate when it can. ``solve_sequence`` does the same from structure matrices.
+With ``on_infeasible="relax"`` or ``"hold"`` a sample without a solution gets the answer of
+``taut.Solver`` (status RELAXED or HELD, ``wrench_error`` = A·T − w); relaxed tensions enter and
+leave an infeasible stretch without a jump (include/taut/trajectory.hpp says why, and where the
+ℓ₁ problem itself must jump: where the DOFs that absorb the error change).
 
 Continuity (``Continuity``). For consecutive samples s − 1, s that both succeeded:
 
@@ -37,6 +41,7 @@ import numpy as np
 from . import _core
 from ._checks import limits, real_array, real_scalar
 from ._text import status_summary
+from .realtime import _on_infeasible_options
 from .solver import Status, _cost, _method, _objective_options, _preferred_free_cables, _settings, _sizes
 
 DEFAULT_JUMP_FACTOR = 3.0
@@ -106,9 +111,11 @@ class TrajectoryResult:
     tensions: np.ndarray        # (k, m), NaN rows where not ok
     free_cables: np.ndarray     # (k, 2) the plane's cables for r = 2 methods, −1 otherwise
     margin: np.ndarray          # (k,) smallest distance to a limit [N] (max-margin: s*, also when < 0)
-    rate_exceeded: np.ndarray   # (k,) bool: max_rate could not be kept at this sample (solved without it)
+    rate_exceeded: np.ndarray   # (k,) bool: max_rate could not be kept at this sample (solved without it;
+                                # RELAXED and HELD: their step exceeds it)
     method: str
     continuity: Continuity
+    wrench_error: np.ndarray | None = None  # (k, n) A·T − w at RELAXED and HELD samples, NaN elsewhere
 
     @property
     def ok(self) -> np.ndarray:
@@ -200,7 +207,7 @@ def _sample_limits(t_min, t_max, k: int, m: int):
 
 def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weights=None, t_ref=None,
                    max_rate=None, prefer_free_cables=None, jump_factor: float = DEFAULT_JUMP_FACTOR,
-                   settings=None) -> TrajectoryResult:
+                   settings=None, on_infeasible: str = "fail", wrench_weights=None) -> TrajectoryResult:
     """``solve_trajectory`` from the structure matrices: k samples solved in order.
 
     A: (k, n, m). w: (k, n), or (n,) for every sample. t_min, t_max: scalars or (m,) for every
@@ -208,7 +215,8 @@ def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weigh
     cost: (m,) or None. weights: min-norm only, scalar or (m,). t_ref: min-norm only, (m,) for every
     sample or (k, m). max_rate: None or N per sample (> 0). prefer_free_cables: the first sample's
     free cables (r = 2), None for taut's choice; later samples keep the previous sample's.
-    settings: a ``taut.Settings``, None for the defaults.
+    settings: a ``taut.Settings``, None for the defaults. on_infeasible ("fail", "relax", "hold") and
+    wrench_weights ((n,) > 0): as ``taut.Solver``, for the samples whose own limits have no solution.
     """
     A = real_array("A", A, ndim=3)
     k = A.shape[0]
@@ -235,14 +243,17 @@ def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weigh
         if not rate > 0:
             raise ValueError(f"max_rate must be positive (N per sample), got {rate}")
     first = _preferred_free_cables(prefer_free_cables, n, m)
+    mode, s = _on_infeasible_options(on_infeasible, wrench_weights, n)
     status = np.empty(k, dtype=np.int32)
     tensions = np.empty((k, m))
     free = np.empty((k, 2), dtype=np.int32)
     margin = np.empty(k)
     exceeded = np.empty(k, dtype=np.uint8)
+    error = np.empty((k, n))
     if k:
         _core.solve_trajectory(A, w, lo, hi, c, d, np.ascontiguousarray(ref_rows), chosen, rate, *first,
-                               status, tensions, free, margin, exceeded, *_settings(settings)._core_args)
+                               status, tensions, free, margin, exceeded, *_settings(settings)._core_args,
+                               mode, s, error)
     ok = status >= 0
     return TrajectoryResult(
         status=status,
@@ -252,19 +263,21 @@ def solve_sequence(A, w, t_min, t_max, method: str = "auto", *, cost=None, weigh
         rate_exceeded=exceeded.astype(bool),
         method=_core.method_name(chosen),
         continuity=continuity(A, w, tensions, ok, jump_factor),
+        wrench_error=error if on_infeasible != "fail" else None,
     )
 
 
 def solve_trajectory(robot, positions, orientations, wrenches, method: str = "auto", *, t_ref=None, max_rate=None,
                      weights=None, cost=None, prefer_free_cables=None,
                      jump_factor: float = DEFAULT_JUMP_FACTOR, t_min=None, t_max=None,
-                     settings=None) -> TrajectoryResult:
+                     settings=None, on_infeasible: str = "fail", wrench_weights=None) -> TrajectoryResult:
     """Tensions for k samples of a robot's trajectory, solved in order, with continuity diagnostics.
 
     robot: a ``taut.Robot``. positions: (k, dim) [m]. orientations: as ``Robot.structure_matrices``
     (spatial: (k, 3, 3), one (3, 3) or None; planar: (k,) angles [rad], a scalar or None; point
     masses: None). wrenches: (k, n) or (n,), the wrench w the cables supply at each sample.
-    method, t_ref, max_rate, weights, cost, prefer_free_cables, jump_factor, settings: as ``solve_sequence``.
+    method, t_ref, max_rate, weights, cost, prefer_free_cables, jump_factor, settings, on_infeasible,
+    wrench_weights: as ``solve_sequence``.
     t_min, t_max: the robot's limits unless given, as ``solve_sequence`` takes them ((k, m) for a row
     per sample, e.g. ``taut.sag_min_tensions(robot, positions, orientations, ...)``).
     """
@@ -278,4 +291,4 @@ def solve_trajectory(robot, positions, orientations, wrenches, method: str = "au
     hi = robot.t_max if t_max is None else t_max
     return solve_sequence(A, w, lo, hi, method, cost=cost, weights=weights, t_ref=t_ref,
                           max_rate=max_rate, prefer_free_cables=prefer_free_cables, jump_factor=jump_factor,
-                          settings=settings)
+                          settings=settings, on_infeasible=on_infeasible, wrench_weights=wrench_weights)

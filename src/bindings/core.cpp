@@ -325,6 +325,17 @@ NB_MODULE(_core, mod) {
                                   info_tuple(r.info));
         });
 
+    // limit_shortfall (solver.hpp): (shortfall, status of the max-margin solve that decided it).
+    mod.def("limit_shortfall",
+            [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, double feasibility,
+               double residual, double rank, int iterations) {
+                Problem p = make_problem(A, w, t_min, t_max, t_max);  // any cost of m values ...
+                p.cost.setOnes(p.n_cables());                          // ... max-margin ignores it
+                Result r;
+                const double value = limit_shortfall(p, r, make_settings(feasibility, residual, rank, iterations));
+                return nb::make_tuple(value, r.status);
+            });
+
     // The real-time solver object (solver.hpp). Outputs go to two arrays owned by the Python object
     // (tensions (m,), wrench_error (n,)), so a call allocates nothing; each solve returns
     // (status, method, objective, residual, free cable 0, free cable 1, margin).
@@ -478,7 +489,8 @@ NB_MODULE(_core, mod) {
            nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<2>> free_cables,
            Out<nb::ndim<1>> margin,
            nb::ndarray<unsigned char, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> rate_exceeded,
-           double feasibility, double residual, double rank, int iterations) {
+           double feasibility, double residual, double rank, int iterations, int on_infeasible,
+           In<nb::ndim<1>> wrench_weights, Out<nb::ndim<2>> wrench_error) {
             const std::size_t k = A.shape(0), n = A.shape(1), m = A.shape(2);
             if (n < 1 || n > static_cast<std::size_t>(kMaxDof) || m < 1 || m > static_cast<std::size_t>(kMaxCables) ||
                 w.shape(0) != k || w.shape(1) != n || (t_min.shape(0) != m && t_min.shape(0) != k * m) ||
@@ -486,7 +498,9 @@ NB_MODULE(_core, mod) {
                 (weights.shape(0) != 0 && weights.shape(0) != m) || t_ref.shape(1) != m ||
                 (t_ref.shape(0) > 1 && t_ref.shape(0) != k) || status.shape(0) != k || tensions.shape(0) != k ||
                 tensions.shape(1) != m || free_cables.shape(0) != k || free_cables.shape(1) != 2 ||
-                margin.shape(0) != k || rate_exceeded.shape(0) != k)
+                margin.shape(0) != k || rate_exceeded.shape(0) != k ||
+                (wrench_weights.shape(0) != 0 && wrench_weights.shape(0) != n) || wrench_error.shape(0) != k ||
+                wrench_error.shape(1) != n || on_infeasible < 0 || on_infeasible > 2)
                 throw nb::value_error("solve_trajectory: inconsistent array shapes");
             TrajectoryInput in;
             in.k = static_cast<std::ptrdiff_t>(k);
@@ -506,8 +520,10 @@ NB_MODULE(_core, mod) {
             in.first_free_cables[0] = first0;
             in.first_free_cables[1] = first1;
             in.settings = make_settings(feasibility, residual, rank, iterations);
+            in.on_infeasible = static_cast<OnInfeasible>(on_infeasible);
+            in.wrench_weights = wrench_weights.shape(0) ? wrench_weights.data() : nullptr;
             const TrajectoryOutput out{status.data(), tensions.data(), free_cables.data(), margin.data(),
-                                       rate_exceeded.data()};
+                                       rate_exceeded.data(), wrench_error.data()};
             nb::gil_scoped_release release;
             solve_trajectory(in, out);
         });
