@@ -17,14 +17,17 @@
 //   RELAX  the tension limits stay hard and the wrench gives way, lexicographically:
 //              stage 1   e* = min ‖S·(A·T − w)‖₁   over t_min ≤ T ≤ t_max,   S = diag(wrench_weights) > 0
 //              stage 2   min cᵀT   over the T of stage 1's optimum (‖S·(A·T − w)‖₁ = e*)
-//          as one LP on taut's engine (simplex.hpp), with A·T − w = e⁺ − e⁻ split:
+//          on taut's engine (simplex.hpp), with A·T − w = e⁺ − e⁻ split:
 //              variables  T (m, in [t_min, t_max]),  e⁺, e⁻ (n each, in [0, big])
-//              rows       A·T − e⁺ + e⁻ = w;   stage 2 adds  Σ_i s_i (e⁺_i + e⁻_i) − u = e*
+//              rows       A·T − e⁺ + e⁻ = w
 //              costs      stage 1  Σ_i s_i (e⁺_i + e⁻_i);   stage 2  cᵀT
-//          u ∈ [−δ, δ], δ = feasibility_tolerance · max(S, e*), is stage 2's slack on its extra row:
-//          e* carries the rounding of stage 1, and the row held exactly at it can be infeasible by
-//          that rounding (it was, on ACROBOT at a pose just outside its workspace: a false
-//          INFEASIBLE from the relax LP); δ is the engine's own tolerance on a bound of that size.
+//          Stage 2 runs on stage 1's optimal face, not on an extra row Σ s_i (e⁺_i + e⁻_i) = e*: with
+//          the multipliers π = B⁻ᵀ c_B of stage 1's optimal basis, complementary slackness says the
+//          optimal set is exactly the feasible x with every x_j whose reduced cost c_j − πᵀE_j is
+//          not zero held on its bound, so stage 2 fixes those (a reduced cost is zero within
+//          kFaceTolerance of its terms) and starts from stage 1's basis, already feasible. (The row
+//          held at e* was infeasible by rounding at poses just outside the workspace of ACROBOT,
+//          COGIRO and the Cable Robot Simulator: false INFEASIBLE answers.)
 //          big = 2·(‖w‖∞ + Σ_j ‖a_j‖∞ max(|t_min_j|, |t_max_j|)) + 1 bounds |A·T − w| over the box,
 //          so it never binds. Stage 2 minimises the LP cost cᵀT for every method: for the LP methods
 //          (ouyang-shang, simplex, interval, auto) that is their own objective; for min-norm,
@@ -76,7 +79,8 @@ struct SolverOptions {
 namespace relax {
 
 constexpr int kRows = kMaxDof + 1;                  // n rows of A·T − e⁺ + e⁻ = w, and stage 2's row
-constexpr int kColumns = kMaxCables + 2 * kMaxDof + 1;  // T, e⁺, e⁻, and stage 2's slack u
+constexpr int kColumns = kMaxCables + 2 * kMaxDof;  // T, e⁺, e⁻
+constexpr double kFaceTolerance = 1e-9;             // a reduced cost this small (relative) is zero
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kRows, kColumns>;
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
 using Basis = simplex::BasisOf<kRows, kColumns>;
@@ -84,11 +88,11 @@ using Basis = simplex::BasisOf<kRows, kColumns>;
 // The relax LP's arrays, kept by the Solver so that a solve builds nothing on the stack but the
 // engine's own locals.
 struct Scratch {
-    Matrix E1, E2;  // stage 1 (n rows) and stage 2 (n + 1 rows)
-    Vector f1, f2;
-    double lo[kColumns], hi[kColumns], cost1[kColumns], cost2[kColumns], x[kColumns];
+    Matrix E;  // A·T − e⁺ + e⁻ (n rows)
+    Vector f;
+    double lo[kColumns], hi[kColumns], lo2[kColumns], hi2[kColumns], cost1[kColumns], cost2[kColumns], x[kColumns];
     TableauOf<kRows, kColumns> tableau;
-    Basis basis1, basis2;  // warm starts of the two stages
+    Basis basis1, basis2;  // stage 1's warm start (kept between solves); stage 2's start
 };
 
 // The lexicographic LP of the header comment for p (A, w, limits, cost) and weights s (n values),
@@ -99,12 +103,12 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
     for (int j = 0; j < m; ++j)
         big += p.A.col(j).cwiseAbs().maxCoeff() * max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j]));
     big = 2.0 * big + 1.0;
-    z.E1.setZero(n, cols);
-    z.E1.leftCols(m) = p.A;
-    z.f1 = p.w;
+    z.E.setZero(n, cols);
+    z.E.leftCols(m) = p.A;
+    z.f = p.w;
     for (int i = 0; i < n; ++i) {
-        z.E1(i, m + i) = -1.0;
-        z.E1(i, m + n + i) = 1.0;
+        z.E(i, m + i) = -1.0;
+        z.E(i, m + n + i) = 1.0;
     }
     for (int j = 0; j < m; ++j) {
         z.lo[j] = p.t_min[j];
@@ -120,25 +124,28 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
     }
     const double scale = tension_tolerance(p, settings).scale;
     const simplex::Outcome<kRows> first =
-        simplex::run(z.E1, z.f1, z.lo, z.hi, z.cost1, scale, settings, z.tableau, z.x, &z.basis1);
+        simplex::run(z.E, z.f, z.lo, z.hi, z.cost1, scale, settings, z.tableau, z.x, &z.basis1);
     out.info.iterations += first.iterations;
     if (first.status != Status::OPTIMAL) return detail::fail(first.status, m, out, Evidence::METHOD);
-    double e_star = 0.0;
-    for (int k = m; k < cols; ++k) e_star += z.cost1[k] * z.x[k];
 
-    z.E2.setZero(n + 1, cols + 1);
-    z.E2.topLeftCorner(n, cols) = z.E1;
-    z.E2.row(n).segment(m, 2 * n) = Eigen::Map<const Eigen::RowVectorXd>(z.cost1 + m, 2 * n);
-    z.E2(n, cols) = -1.0;
-    const double delta = settings.feasibility_tolerance * max_of(scale, e_star);
-    z.lo[cols] = -delta;
-    z.hi[cols] = delta;
-    z.cost2[cols] = 0.0;
-    z.f2.resize(n + 1);
-    z.f2.head(n) = p.w;
-    z.f2[n] = e_star;
+    // Stage 1's optimal face: the nonbasic columns with a reduced cost stay on their bounds.
+    double c_basic[kRows], pi[kRows];
+    for (int k = 0; k < n; ++k) c_basic[k] = z.cost1[z.tableau.basic_of_row[k]];
+    if (!solve_transposed<kRows>(z.E, z.tableau.basic_of_row, c_basic, pi))
+        return detail::fail(Status::NUMERICAL_ERROR, m, out, Evidence::METHOD);
+    for (int k = 0; k < cols; ++k) {
+        double d = z.cost1[k], size = std::fabs(z.cost1[k]);
+        for (int i = 0; i < n; ++i) {
+            d -= pi[i] * z.E(i, k);
+            size += std::fabs(pi[i] * z.E(i, k));
+        }
+        const bool on_face_boundary = !z.tableau.is_basic(k) && std::fabs(d) > kFaceTolerance * size;
+        z.lo2[k] = on_face_boundary ? z.x[k] : z.lo[k];
+        z.hi2[k] = on_face_boundary ? z.x[k] : z.hi[k];
+    }
+    z.basis2 = z.basis1;
     const simplex::Outcome<kRows> second =
-        simplex::run(z.E2, z.f2, z.lo, z.hi, z.cost2, max_of(scale, e_star), settings, z.tableau, z.x, &z.basis2);
+        simplex::run(z.E, z.f, z.lo2, z.hi2, z.cost2, scale, settings, z.tableau, z.x, &z.basis2);
     out.info.iterations += second.iterations;
     if (second.status != Status::OPTIMAL) return detail::fail(second.status, m, out, Evidence::METHOD);
 

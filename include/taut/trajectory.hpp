@@ -44,11 +44,16 @@
 //     lexicographic ℓ₁ problem's, as an LP optimum's at a dual tie. The first kind leaves A·T − w
 //     continuous (the jump is an internal tension change along the null space, often hundreds of
 //     N). At the tie itself stage 2 takes the cheaper end (the simplex ends on a vertex): one
-//     side's limit, never a point in between. Differing wrench_weights move such samples, they do
-//     not remove them; max_rate does not bound them either (a relaxed sample is solved on its own limits; rate_exceeded flags a step beyond max_rate).
-//     tests/python/test_trajectory_relax.py measures this: on trajectories of the shipped models
-//     through an infeasible stretch, every step in proportion to the sampling except where HiGHS,
-//     bisecting the step a million-fold, finds the lexicographic optimum itself jumping.
+//     side's limit, never a point in between.
+//   * A tie of stage 2. Where stage 1's optimal set is a whole face (the error absorbed by some
+//     DOFs leaves the other cables a set to choose from), stage 2's min cᵀT jumps where c meets a
+//     tie along that face, exactly as the normal LP methods do inside the workspace (the
+//     continuity diagnostics of trajectory.py flag both); a strictly convex stage 2 would not.
+//   Differing wrench_weights move such samples, they do not remove them; max_rate does not bound
+//   them either (a relaxed sample is solved on its own limits; rate_exceeded flags its step).
+// tests/python/test_trajectory_relax.py measures this: on trajectories of the shipped models
+// through an infeasible stretch, every step shrinks in proportion to the sampling (bisected a
+// million-fold) except where HiGHS finds the lexicographic optimum itself jumping, never in or out.
 //
 // Layout as in batch.hpp: A holds k row-major n × m matrices, w k rows of n, t_ref k rows of m
 // (t_ref_stride = m) or one row for all (stride 0) or none (null); t_min and t_max one row of m for

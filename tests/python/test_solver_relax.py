@@ -36,21 +36,30 @@ def size_of(A, w, t_min, t_max) -> float:
     return 1.0 + np.max(np.abs(w)) + np.max(np.abs(A).sum(axis=1)) * max(np.max(np.abs(t_min)), np.max(np.abs(t_max)))
 
 
+def highs(*args, **kwargs):
+    """linprog with HiGHS at the tight options of problems.py, retried with HiGHS's defaults, then its
+    interior point, when it ends without a verdict (status 4: HiGHS's own numerical trouble)."""
+    result = linprog(*args, method="highs", options=HIGHS_OPTIONS, **kwargs)
+    for method in ("highs", "highs-ipm"):
+        if result.status != 4:
+            break
+        result = linprog(*args, method=method, **kwargs)
+    assert result.status == 0, result.message
+    return result
+
+
 def highs_lexicographic(A, w, t_min, t_max, cost, s):
     """(f₁, f₂) of the module docstring, by HiGHS."""
     n, m = A.shape
     E = np.hstack([A, -np.eye(n), np.eye(n)])
     bounds = [(lo, hi) for lo, hi in zip(np.broadcast_to(t_min, (m,)), np.broadcast_to(t_max, (m,)))] + [(0, None)] * (2 * n)
     c1 = np.concatenate([np.zeros(m), s, s])
-    first = linprog(c1, A_eq=E, b_eq=w, bounds=bounds, method="highs", options=HIGHS_OPTIONS)
-    assert first.status == 0, first.message
+    first = highs(c1, A_eq=E, b_eq=w, bounds=bounds)
     # Stage 2 keeps stage 1's optimum up to its rounding: an equality row at exactly f₁ can be
     # infeasible for HiGHS by 1e-16 relative, so the row is Σ s(e⁺ + e⁻) ≤ f₁ + SLACK·size.
     c2 = np.concatenate([cost, np.zeros(2 * n)])
     slack = STAGE2_SLACK * size_of(A, w, t_min, t_max)
-    second = linprog(c2, A_ub=c1[np.newaxis], b_ub=[first.fun + slack], A_eq=E, b_eq=w, bounds=bounds, method="highs",
-                     options=HIGHS_OPTIONS)
-    assert second.status == 0, second.message
+    second = highs(c2, A_ub=c1[np.newaxis], b_ub=[first.fun + slack], A_eq=E, b_eq=w, bounds=bounds)
     # f₂ at f₁ itself: along the slack, f₂ is linear with slope the row's multiplier (≤ 0) while the
     # slack stays below the first breakpoint, which so small a slack does.
     return float(first.fun), float(second.fun) - float(second.ineqlin.marginals[0]) * slack

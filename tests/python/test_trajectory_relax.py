@@ -8,10 +8,13 @@ gives 1e-6); a step that does not shrink is a jump. Then:
 
 * no jump where a sample goes in or out of the infeasible stretch (the bracket's two ends are both
   balanced or both RELAXED; include/taut/trajectory.hpp says why);
-* every jump inside the stretch is the lexicographic ℓ₁ problem's own, certified by HiGHS: from each
-  end of the final bracket (1e-6 of a sample apart) the stage-1 optimal set lies at ℓ₁ distance at
-  least half the jump from the other end's tensions, so no rule choosing among stage 1's minimisers
-  could have avoided it (trajectory.hpp: a tie in stage 1).
+* every jump inside the stretch is the lexicographic problem's, by HiGHS: at one end at least of
+  the final bracket (1e-6 of a sample apart) the lexicographic optimal set lies at ℓ₁ distance at
+  least half the jump from the other end's tensions. Counted by kind (trajectory.hpp): forced both
+  ways (each side's optimum unique and far from the other's) by a tie of stage 1 (its optimal set
+  is that far too: no rule among its minimisers avoids the jump) or by stage 2's cost among stage
+  1's minimisers; or at a tie of the whole lexicographic problem (one end's optimal set holds both
+  ends' tensions: a rule choosing among optima, which taut does not have, could move the jump).
 
 RELAXED samples of the warm-started trajectory equal the HiGHS lexicographic LP
 (``test_solver_relax.check_relaxed``), with per-DOF wrench weights on every other model.
@@ -23,11 +26,10 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from scipy.optimize import linprog
 
 import taut
 from problems import HIGHS_OPTIONS
-from test_solver_relax import check_relaxed, size_of
+from test_solver_relax import check_relaxed, highs, highs_lexicographic, size_of
 
 SAMPLES = 400
 HALVINGS = 20
@@ -68,23 +70,25 @@ def wrench_weights_of(robot, index):
     return s
 
 
-def stage1_distance(A, w, t_min, t_max, s, target):
-    """min ‖T − target‖₁ over stage 1's optimal set {T in the box: Σ s|A·T − w| = f₁} (HiGHS; f₁
-    kept up to 1e-11 of the size of the terms)."""
+def distance_to_optimal_set(A, w, t_min, t_max, s, target, stages):
+    """min ‖T − target‖₁ over the optimal set of stage 1 (stages = 1: every T in the box with
+    Σ s|A·T − w| = f₁) or of the whole lexicographic problem (stages = 2: and cᵀT = f₂, c = 1), by
+    HiGHS, each optimum kept up to 1e-9 of the size of its terms (a larger set: a smaller distance)."""
     n, m = A.shape
     E = np.hstack([A, -np.eye(n), np.eye(n)])
     box = [(lo, hi) for lo, hi in zip(t_min, t_max)]
     c1 = np.concatenate([np.zeros(m), s, s])
-    first = linprog(c1, A_eq=E, b_eq=w, bounds=box + [(0, None)] * (2 * n), method="highs", options=HIGHS_OPTIONS)
-    assert first.status == 0, first.message
-    # Variables T, e⁺, e⁻, d⁺, d⁻: A·T − e⁺ + e⁻ = w, T − d⁺ + d⁻ = target, Σ s(e⁺ + e⁻) ≤ f₁ + slack.
+    f1, f2 = highs_lexicographic(A, w, t_min, t_max, np.ones(m), s)
+    # Variables T, e⁺, e⁻, d⁺, d⁻: A·T − e⁺ + e⁻ = w, T − d⁺ + d⁻ = target, min Σ(d⁺ + d⁻).
     eq = np.block([[E, np.zeros((n, 2 * m))], [np.eye(m), np.zeros((m, 2 * n)), -np.eye(m), np.eye(m)]])
-    row = np.concatenate([c1, np.zeros(2 * m)])
+    rows = [np.concatenate([c1, np.zeros(2 * m)])]
+    bounds = [f1 + 1e-9 * size_of(A, w, t_min, t_max)]
+    if stages == 2:
+        rows.append(np.concatenate([np.ones(m), np.zeros(2 * n + 2 * m)]))
+        bounds.append(f2 + 1e-9 * (1.0 + np.sum(np.maximum(np.abs(t_min), np.abs(t_max)))))
     cost = np.concatenate([np.zeros(m + 2 * n), np.ones(2 * m)])
-    slack = 1e-11 * size_of(A, w, t_min, t_max)
-    near = linprog(cost, A_ub=row[np.newaxis], b_ub=[first.fun + slack], A_eq=eq, b_eq=np.concatenate([w, target]),
-                   bounds=box + [(0, None)] * (2 * n + 2 * m), method="highs", options=HIGHS_OPTIONS)
-    assert near.status == 0, near.message
+    near = highs(cost, A_ub=np.array(rows), b_ub=bounds, A_eq=eq, b_eq=np.concatenate([w, target]),
+                 bounds=box + [(0, None)] * (2 * n + 2 * m))
     return float(near.fun)
 
 
@@ -140,7 +144,8 @@ def test_relaxed_trajectory_is_continuous_in_and_out_and_jumps_only_where_forced
 
     # Continuity by refinement.
     fresh = Fresh(robot, w, s)
-    crossings, forced, continuous = 0, 0, 0
+    crossings, continuous = 0, 0
+    kinds = {"stage 1": 0, "stage 2": 0, "tie": 0}  # the jumps inside, by kind (module docstring)
     problems = []
     for i in range(1, SAMPLES):
         crossing = (status[i] == taut.Status.RELAXED) != (status[i - 1] == taut.Status.RELAXED)
@@ -159,15 +164,20 @@ def test_relaxed_trajectory_is_continuous_in_and_out_and_jumps_only_where_forced
             continue  # a jump of the normal method inside the workspace: not this test's subject
         size = float(np.sum(np.abs(T1 - T0)))
         A0, A1 = (robot.structure_matrices(*out_and_back(robot, [x]))[0] for x in (u0, u1))
-        d0 = stage1_distance(A0, w, robot.t_min, robot.t_max, s, T1)
-        d1 = stage1_distance(A1, w, robot.t_min, robot.t_max, s, T0)
-        if min(d0, d1) >= FORCED * size:
-            forced += 1
+        apart = [distance_to_optimal_set(A0, w, robot.t_min, robot.t_max, s, T1, 2),
+                 distance_to_optimal_set(A1, w, robot.t_min, robot.t_max, s, T0, 2)]
+        if max(apart) < FORCED * size:
+            problems.append(f"{label}: neither side's tensions are far from the other's optimal set ({apart[0]:.3g} "
+                            f"and {apart[1]:.3g} N, jump {size:.3g} N in ℓ₁): a choice between optima that jumps")
+        elif min(apart) < FORCED * size:
+            kinds["tie"] += 1  # one end's optimal set holds both ends' tensions
         else:
-            problems.append(f"{label}: not forced (stage-1 sets {d0:.3g} and {d1:.3g} N from the other side, "
-                            f"jump {size:.3g} N in ℓ₁)")
+            stage1 = min(distance_to_optimal_set(A0, w, robot.t_min, robot.t_max, s, T1, 1),
+                         distance_to_optimal_set(A1, w, robot.t_min, robot.t_max, s, T0, 1))
+            kinds["stage 1" if stage1 >= FORCED * size else "stage 2"] += 1
     report(f"relaxed trajectory: {name}", [
         f"{len(relaxed)} of {SAMPLES} samples RELAXED ({len(relaxed[::stride])} checked against HiGHS), "
         f"{crossings} crossings in or out, {continuous} of {SAMPLES - 1} steps shrink with the bisection, "
-        f"{forced} forced jumps inside (stage-1 ties, certified by HiGHS)"])
+        f"jumps inside: {kinds['stage 1']} forced at a tie of stage 1, {kinds['stage 2']} forced by stage 2's cost, "
+        f"{kinds['tie']} at a tie of the lexicographic problem (one end's optimal set holds both)"])
     assert not problems, "\n".join(problems[:10])
