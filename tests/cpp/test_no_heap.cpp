@@ -133,6 +133,9 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
     const Problem r4 = random_problem(rng, 6, 10);
     const Problem r1 = random_problem(rng, 6, 7);
     const Problem far = random_problem(rng, 6, 10, 1.0);  // infeasible
+    const Problem r2_far = paper_robot(0.45, 0.52, 0.55, 200.0 * table1_wrench());  // infeasible, r = 2
+    Problem r1_far = r1;
+    r1_far.w *= 1000.0;
     struct Case {
         const Problem* first;
         const Problem* second;
@@ -156,6 +159,17 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
         {&r4, &far, Method::MIN_NORM, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
         {&r4, &far, Method::MAX_MARGIN, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
         {&r4, &far, Method::SIMPLEX, OnInfeasible::HOLD, Status::OPTIMAL, Status::HELD},
+        // Relaxed answers on every method that certifies INFEASIBLE (the closed forms cannot: METHOD_FAILED).
+        {&r2, &r2_far, Method::AUTO, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::OUYANG_SHANG, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::FEASIBLE_CENTER, OnInfeasible::RELAX, Status::FEASIBLE, Status::RELAXED},
+        {&r2, &r2_far, Method::CENTROID, OnInfeasible::RELAX, Status::FEASIBLE, Status::RELAXED},
+        {&r2, &r2_far, Method::MIN_NORM, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::MAX_MARGIN, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2_far, &r2_far, Method::SIMPLEX, OnInfeasible::RELAX, Status::RELAXED, Status::RELAXED},
+        {&r2, &r2_far, Method::IMPROVED_CLOSED_FORM, OnInfeasible::RELAX, Status::FEASIBLE, Status::METHOD_FAILED},
+        {&r1, &r1_far, Method::INTERVAL, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::OUYANG_SHANG, OnInfeasible::HOLD, Status::OPTIMAL, Status::HELD},
     };
     for (const Case& c : cases) {
         SolverOptions options;
@@ -173,6 +187,50 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
         EXPECT_EQ(first, c.expected_first) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
         EXPECT_EQ(second, c.expected_second) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
     }
+}
+
+TEST(NoHeap, RelaxedTrajectoryAndShortfallWithoutAllocating) {
+    // The paper robot along x = y = z out of its workspace (the wrench grows past what it holds):
+    // solve_trajectory with RELAX, and limit_shortfall at the last sample.
+    constexpr int k = 40, n = 6, m = 8;
+    static double A[k * n * m], w[k * n], tensions[k * m], margin[k], error[k * n];
+    static int status[k], free_cables[2 * k];
+    static unsigned char exceeded[k];
+    Problem last;
+    for (int s = 0; s < k; ++s) {
+        last = paper_robot(0.45 + 0.002 * s, 0.45 + 0.002 * s, 0.45 + 0.002 * s, (1.0 + 3.0 * s) * table1_wrench());
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < m; ++j) A[s * n * m + i * m + j] = last.A(i, j);
+            w[s * n + i] = last.w[i];
+        }
+    }
+    TrajectoryInput in;
+    in.k = k;
+    in.n = n;
+    in.m = m;
+    in.A = A;
+    in.w = w;
+    in.t_min = last.t_min.data();
+    in.t_max = last.t_max.data();
+    in.cost = last.cost.data();
+    in.on_infeasible = OnInfeasible::RELAX;
+    const TrajectoryOutput out{status, tensions, free_cables, margin, exceeded, error};
+    Result scratch;
+    double shortfall = NAN;
+    const long allocations = without_heap([&] {
+        solve_trajectory(in, out);
+        shortfall = limit_shortfall(last, scratch);
+    });
+    EXPECT_EQ(allocations, 0);
+    int relaxed = 0;
+    for (int s = 0; s < k; ++s) {
+        EXPECT_TRUE(status[s] == static_cast<int>(Status::OPTIMAL) || status[s] == static_cast<int>(Status::RELAXED)) << s;
+        relaxed += status[s] == static_cast<int>(Status::RELAXED);
+    }
+    EXPECT_GT(relaxed, 0);
+    EXPECT_EQ(status[0], static_cast<int>(Status::OPTIMAL));
+    EXPECT_EQ(status[k - 1], static_cast<int>(Status::RELAXED));
+    EXPECT_GT(shortfall, 0.0);
 }
 
 TEST(NoHeap, TheCounterSeesAnAllocation) {
