@@ -181,3 +181,21 @@ def test_relaxed_trajectory_is_continuous_in_and_out_and_jumps_only_where_forced
         f"jumps inside: {kinds['stage 1']} forced at a tie of stage 1, {kinds['stage 2']} forced by stage 2's cost, "
         f"{kinds['tie']} at a tie of the lexicographic problem (one end's optimal set holds both)"])
     assert not problems, "\n".join(problems[:10])
+
+
+@pytest.mark.parametrize("name,u", [("acrobot", 0.589523121827), ("cable-robot-simulator", 0.734548427706),
+                                    ("ouyang-shang-2016", 1.19508e-07)])
+def test_stage_two_holds_stage_one_optimum_without_rounding_trouble(name, u):
+    """Poses just outside the workspace where the relax LP's stage 2, then a row held at e*, was
+    infeasible (a false INFEASIBLE) or failed its check (NUMERICAL_ERROR) by rounding; stage 2 now
+    runs on stage 1's optimal face (solver.hpp)."""
+    index = taut.shipped_models().index(name)
+    robot = taut.Robot.load(taut.model_path(name))
+    w, s = wrench_of(robot), wrench_weights_of(robot, index)
+    status, tensions = Fresh(robot, w, s)(u)
+    positions, orientations = out_and_back(robot, [u])
+    A = robot.structure_matrices(positions, orientations)[0]
+    failures = []
+    result = SimpleNamespace(status=status, tensions=tensions, wrench_error=A @ tensions - w)
+    check_relaxed(f"{name} at u = {u}", A, w, robot.t_min, robot.t_max, np.ones(robot.n_cables), s, result, failures)
+    assert not failures, "\n".join(failures)
