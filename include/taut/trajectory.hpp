@@ -49,6 +49,10 @@
 //     DOFs leaves the other cables a set to choose from), stage 2's min cᵀT jumps where c meets a
 //     tie along that face, exactly as the normal LP methods do inside the workspace (the
 //     continuity diagnostics of trajectory.py flag both); a strictly convex stage 2 would not.
+//   * A tie of the whole lexicographic problem (c constant along a face of stage 1's optimal set,
+//     e.g. c = 1 and a symmetric robot): the simplex's vertex decides, and where that face shrinks
+//     to its other end the answer jumps; a rule choosing among the optima could move such a jump.
+//     taut has none yet (the test counts these separately).
 //   Differing wrench_weights move such samples, they do not remove them; max_rate does not bound
 //   them either (a relaxed sample is solved on its own limits; rate_exceeded flags its step).
 // tests/python/test_trajectory_relax.py measures this: on trajectories of the shipped models

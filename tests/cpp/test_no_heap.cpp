@@ -35,6 +35,10 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
+// The C ABI's own source, compiled here under the guard: its calls after taut_solver_create must
+// not allocate either (the shared library taut_c is the same code without the guard).
+#include "../../src/c/taut_c.cpp"
+
 using namespace taut;
 using namespace taut_test;
 
@@ -231,6 +235,52 @@ TEST(NoHeap, RelaxedTrajectoryAndShortfallWithoutAllocating) {
     EXPECT_EQ(status[0], static_cast<int>(Status::OPTIMAL));
     EXPECT_EQ(status[k - 1], static_cast<int>(Status::RELAXED));
     EXPECT_GT(shortfall, 0.0);
+}
+
+TEST(NoHeap, CApiWithoutAllocatingAfterCreate) {
+    const Problem inside = paper_robot(0.45, 0.52, 0.55, table1_wrench());
+    const Problem outside = paper_robot(0.45, 0.52, 0.55, 200.0 * table1_wrench());
+    const Geometry g = paper_geometry();
+    double anchors[24], attachments[24];
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 3; ++i) {
+            anchors[3 * j + i] = g.anchors(i, j);
+            attachments[3 * j + i] = g.attachments(i, j);
+        }
+    double A_in[48], A_out[48], R[9], T[8], error[6];
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 8; ++j) A_in[i * 8 + j] = inside.A(i, j), A_out[i * 8 + j] = outside.A(i, j);
+    const double deg = 3.14159265358979323846 / 180.0;
+    taut_rotation_zyx(2 * deg, 3 * deg, 1 * deg, R);
+    const double position[3] = {0.45, 0.52, 0.55};
+    taut_options relax, hold;
+    taut_default_options(&relax);
+    taut_default_options(&hold);
+    relax.on_infeasible = TAUT_ON_INFEASIBLE_RELAX;
+    hold.on_infeasible = TAUT_ON_INFEASIBLE_HOLD;
+    taut_solver* plain = taut_solver_create(6, 8, inside.t_min.data(), inside.t_max.data(), nullptr, &relax);
+    taut_solver* posed = taut_solver_create_geometry(TAUT_SPATIAL, 8, anchors, attachments, inside.t_min.data(),
+                                                     inside.t_max.data(), nullptr, &hold);
+    ASSERT_NE(plain, nullptr);
+    ASSERT_NE(posed, nullptr);
+    int status[6];
+    taut_info info;
+    const long allocations = without_heap([&] {
+        status[0] = taut_solve(plain, A_in, inside.w.data(), T, error);
+        status[1] = taut_solve(plain, A_out, outside.w.data(), T, error);
+        taut_solver_info(plain, &info);
+        taut_solver_reset(plain);
+        status[2] = taut_solve(plain, A_out, outside.w.data(), T, nullptr);
+        status[3] = taut_solve_pose(posed, position, R, inside.w.data(), T, error);
+        status[4] = taut_solve_pose(posed, position, R, outside.w.data(), T, error);
+        status[5] = taut_solve(plain, nullptr, inside.w.data(), T, error);
+    });
+    EXPECT_EQ(allocations, 0);
+    const int expected[6] = {TAUT_OPTIMAL, TAUT_RELAXED, TAUT_RELAXED, TAUT_OPTIMAL, TAUT_HELD, TAUT_INVALID_INPUT};
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(status[k], expected[k]) << k;
+    EXPECT_EQ(info.status, TAUT_RELAXED);
+    taut_solver_destroy(plain);
+    taut_solver_destroy(posed);
 }
 
 TEST(NoHeap, TheCounterSeesAnAllocation) {
