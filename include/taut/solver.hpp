@@ -78,7 +78,7 @@ struct SolverOptions {
 
 namespace relax {
 
-constexpr int kRows = kMaxDof + 1;                  // n rows of A·T − e⁺ + e⁻ = w, and stage 2's row
+constexpr int kRows = kMaxDof + 1;                  // the n rows of A·T − e⁺ + e⁻ = w (one to spare)
 constexpr int kColumns = kMaxCables + 2 * kMaxDof;  // T, e⁺, e⁻
 constexpr double kFaceTolerance = 1e-9;             // a reduced cost this small (relative) is zero
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kRows, kColumns>;
@@ -185,8 +185,9 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
 // tolerance τ of types.hpp; INFEASIBLE only with a checked Farkas certificate), so a pose feasible
 // within τ has shortfall 0, and an infeasible one has shortfall −s* > 0 (to the rounding of s*).
 // For fixed A it is a convex piecewise-linear function of w (s* is concave in w), growing from 0
-// at the edge of the wrench-feasible set. NaN when max-margin decides nothing (RANK_DEFICIENT, a numerical
-// failure, INVALID_INPUT: out.status says which). out: scratch, left holding max-margin's result.
+// at the edge of the wrench-feasible set. NaN when max-margin decides nothing (RANK_DEFICIENT, a
+// numerical failure, INVALID_INPUT: out.status says which). out: scratch, left holding max-margin's
+// result. tests/python/test_limit_shortfall.py compares it with HiGHS.
 inline double limit_shortfall(const Problem& p, Result& out, const Settings& settings = Settings()) noexcept {
     solve_untimed(p, Method::MAX_MARGIN, out, nullptr, settings);
     if (succeeded(out.status)) return 0.0;
