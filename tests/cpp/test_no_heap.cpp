@@ -30,10 +30,21 @@ void* operator new(std::size_t size) {
     throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {  // the C ABI's create uses it
+    ++g_allocations;
+    return std::malloc(size ? size : 1);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+// The C ABI's own source, compiled here under the guard: its calls after taut_solver_create must
+// not allocate either (the shared library taut_c is the same code without the guard).
+#include "../../src/c/taut_c.cpp"
 
 using namespace taut;
 using namespace taut_test;
@@ -133,6 +144,9 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
     const Problem r4 = random_problem(rng, 6, 10);
     const Problem r1 = random_problem(rng, 6, 7);
     const Problem far = random_problem(rng, 6, 10, 1.0);  // infeasible
+    const Problem r2_far = paper_robot(0.45, 0.52, 0.55, 200.0 * table1_wrench());  // infeasible, r = 2
+    Problem r1_far = r1;
+    r1_far.w *= 1000.0;
     struct Case {
         const Problem* first;
         const Problem* second;
@@ -156,6 +170,17 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
         {&r4, &far, Method::MIN_NORM, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
         {&r4, &far, Method::MAX_MARGIN, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
         {&r4, &far, Method::SIMPLEX, OnInfeasible::HOLD, Status::OPTIMAL, Status::HELD},
+        // Relaxed answers on every method that certifies INFEASIBLE (the closed forms cannot: METHOD_FAILED).
+        {&r2, &r2_far, Method::AUTO, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::OUYANG_SHANG, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::FEASIBLE_CENTER, OnInfeasible::RELAX, Status::FEASIBLE, Status::RELAXED},
+        {&r2, &r2_far, Method::CENTROID, OnInfeasible::RELAX, Status::FEASIBLE, Status::RELAXED},
+        {&r2, &r2_far, Method::MIN_NORM, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::MAX_MARGIN, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2_far, &r2_far, Method::SIMPLEX, OnInfeasible::RELAX, Status::RELAXED, Status::RELAXED},
+        {&r2, &r2_far, Method::IMPROVED_CLOSED_FORM, OnInfeasible::RELAX, Status::FEASIBLE, Status::METHOD_FAILED},
+        {&r1, &r1_far, Method::INTERVAL, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
+        {&r2, &r2_far, Method::OUYANG_SHANG, OnInfeasible::HOLD, Status::OPTIMAL, Status::HELD},
     };
     for (const Case& c : cases) {
         SolverOptions options;
@@ -173,6 +198,96 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
         EXPECT_EQ(first, c.expected_first) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
         EXPECT_EQ(second, c.expected_second) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
     }
+}
+
+TEST(NoHeap, RelaxedTrajectoryAndShortfallWithoutAllocating) {
+    // The paper robot along x = y = z out of its workspace (the wrench grows past what it holds):
+    // solve_trajectory with RELAX, and limit_shortfall at the last sample.
+    constexpr int k = 40, n = 6, m = 8;
+    static double A[k * n * m], w[k * n], tensions[k * m], margin[k], error[k * n];
+    static int status[k], free_cables[2 * k];
+    static unsigned char exceeded[k];
+    Problem last;
+    for (int s = 0; s < k; ++s) {
+        last = paper_robot(0.45 + 0.002 * s, 0.45 + 0.002 * s, 0.45 + 0.002 * s, (1.0 + 3.0 * s) * table1_wrench());
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < m; ++j) A[s * n * m + i * m + j] = last.A(i, j);
+            w[s * n + i] = last.w[i];
+        }
+    }
+    TrajectoryInput in;
+    in.k = k;
+    in.n = n;
+    in.m = m;
+    in.A = A;
+    in.w = w;
+    in.t_min = last.t_min.data();
+    in.t_max = last.t_max.data();
+    in.cost = last.cost.data();
+    in.on_infeasible = OnInfeasible::RELAX;
+    const TrajectoryOutput out{status, tensions, free_cables, margin, exceeded, error};
+    Result scratch;
+    double shortfall = NAN;
+    const long allocations = without_heap([&] {
+        solve_trajectory(in, out);
+        shortfall = limit_shortfall(last, scratch);
+    });
+    EXPECT_EQ(allocations, 0);
+    int relaxed = 0;
+    for (int s = 0; s < k; ++s) {
+        EXPECT_TRUE(status[s] == static_cast<int>(Status::OPTIMAL) || status[s] == static_cast<int>(Status::RELAXED)) << s;
+        relaxed += status[s] == static_cast<int>(Status::RELAXED);
+    }
+    EXPECT_GT(relaxed, 0);
+    EXPECT_EQ(status[0], static_cast<int>(Status::OPTIMAL));
+    EXPECT_EQ(status[k - 1], static_cast<int>(Status::RELAXED));
+    EXPECT_GT(shortfall, 0.0);
+}
+
+TEST(NoHeap, CApiWithoutAllocatingAfterCreate) {
+    const Problem inside = paper_robot(0.45, 0.52, 0.55, table1_wrench());
+    const Problem outside = paper_robot(0.45, 0.52, 0.55, 200.0 * table1_wrench());
+    const Geometry g = paper_geometry();
+    double anchors[24], attachments[24];
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 3; ++i) {
+            anchors[3 * j + i] = g.anchors(i, j);
+            attachments[3 * j + i] = g.attachments(i, j);
+        }
+    double A_in[48], A_out[48], R[9], T[8], error[6];
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 8; ++j) A_in[i * 8 + j] = inside.A(i, j), A_out[i * 8 + j] = outside.A(i, j);
+    const double deg = 3.14159265358979323846 / 180.0;
+    taut_rotation_zyx(2 * deg, 3 * deg, 1 * deg, R);
+    const double position[3] = {0.45, 0.52, 0.55};
+    taut_options relax, hold;
+    taut_default_options(&relax);
+    taut_default_options(&hold);
+    relax.on_infeasible = TAUT_ON_INFEASIBLE_RELAX;
+    hold.on_infeasible = TAUT_ON_INFEASIBLE_HOLD;
+    taut_solver* plain = taut_solver_create(6, 8, inside.t_min.data(), inside.t_max.data(), nullptr, &relax);
+    taut_solver* posed = taut_solver_create_geometry(TAUT_SPATIAL, 8, anchors, attachments, inside.t_min.data(),
+                                                     inside.t_max.data(), nullptr, &hold);
+    ASSERT_NE(plain, nullptr);
+    ASSERT_NE(posed, nullptr);
+    int status[6];
+    taut_info info;
+    const long allocations = without_heap([&] {
+        status[0] = taut_solve(plain, A_in, inside.w.data(), T, error);
+        status[1] = taut_solve(plain, A_out, outside.w.data(), T, error);
+        taut_solver_info(plain, &info);
+        taut_solver_reset(plain);
+        status[2] = taut_solve(plain, A_out, outside.w.data(), T, nullptr);
+        status[3] = taut_solve_pose(posed, position, R, inside.w.data(), T, error);
+        status[4] = taut_solve_pose(posed, position, R, outside.w.data(), T, error);
+        status[5] = taut_solve(plain, nullptr, inside.w.data(), T, error);
+    });
+    EXPECT_EQ(allocations, 0);
+    const int expected[6] = {TAUT_OPTIMAL, TAUT_RELAXED, TAUT_RELAXED, TAUT_OPTIMAL, TAUT_HELD, TAUT_INVALID_INPUT};
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(status[k], expected[k]) << k;
+    EXPECT_EQ(info.status, TAUT_RELAXED);
+    taut_solver_destroy(plain);
+    taut_solver_destroy(posed);
 }
 
 TEST(NoHeap, TheCounterSeesAnAllocation) {
