@@ -3,6 +3,8 @@
 
 #include "taut/batch.hpp"
 #include "taut/closed_form.hpp"
+#include "taut/forward_kinematics.hpp"
+#include "taut/interference.hpp"
 #include "taut/interval.hpp"
 #include "taut/kinematics.hpp"
 #include "taut/margin.hpp"

@@ -175,6 +175,43 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
     }
 }
 
+TEST(NoHeap, ForwardKinematicsAndInterferenceWithoutAllocating) {
+    Geometry g = paper_geometry();
+    Geometry pulleys = g;
+    pulleys.has_pulleys = true;
+    for (int i = 0; i < 8; ++i)
+        pulleys.pulleys[i] = Pulley{(Eigen::Vector3d::Constant(0.5) - g.anchors.col(i)).normalized(),
+                                    (Eigen::Vector3d::Constant(0.5) - g.anchors.col(i)).normalized().unitOrthogonal(), 0.03};
+    const Eigen::Vector3d p(0.45, 0.52, 0.55), p0(0.48, 0.5, 0.52);
+    const Eigen::Matrix3d R = rotation_zyx(0.05, -0.03, 0.02);
+    CableLengths measured, measured_pulleys;
+    ASSERT_EQ(cable_lengths(g, p, R, measured), -1);
+    ASSERT_EQ(cable_lengths(pulleys, p, R, measured_pulleys), -1);
+    PlatformShape box;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int sign : {-1, 1}) {
+            box.normals[box.n_faces] = sign * Eigen::Vector3d::Unit(axis);
+            box.offsets[box.n_faces++] = g.attachments.col(7)[axis];
+        }
+    InterferenceQuery q;
+    q.geometry = pulleys;
+    q.diameter = 0.01;
+    q.shape = &box;
+    skip_shared_ends(q);
+    ForwardKinematicsResult out, out_pulleys;
+    InterferenceReport report;
+    const long allocations = without_heap([&] {
+        forward_kinematics(g, measured, p0, Eigen::Matrix3d::Identity(), out);
+        forward_kinematics(pulleys, measured_pulleys, p0, Eigen::Matrix3d::Identity(), out_pulleys);
+        interference(q, p, R, report);
+    });
+    EXPECT_EQ(allocations, 0);
+    EXPECT_EQ(out.status, ForwardKinematicsStatus::CONVERGED);
+    EXPECT_EQ(out_pulleys.status, ForwardKinematicsStatus::CONVERGED);
+    EXPECT_EQ(report.kind, InterferenceKind::NONE);
+    EXPECT_GT(report.clearance, 0.01);
+}
+
 TEST(NoHeap, TheCounterSeesAnAllocation) {
     const long allocations = without_heap([] {
         void* p = ::operator new(64);  // a call, not a new-expression: the compiler may not elide it
