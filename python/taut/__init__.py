@@ -16,6 +16,8 @@ from .realtime import Solver
 from .polygon import FeasiblePolygon, PolygonKind, feasible_polygon
 from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence, solve_trajectory
 from .workspace import Grid, WorkspaceResult, WorkspaceTooLarge, plot_workspace, workspace, wrench_box
+from .kinematics import ForwardKinematicsResult, ForwardKinematicsStatus, forward_kinematics
+from .interference import InterferenceResult, interference
 from . import figures  # matplotlib is imported only when a figure is drawn
 from . import html  # plotly is imported only when a view is written
 
@@ -25,8 +27,11 @@ __all__ = [
     "CableRuns",
     "Continuity",
     "FeasiblePolygon",
+    "ForwardKinematicsResult",
+    "ForwardKinematicsStatus",
     "Grid",
     "Info",
+    "InterferenceResult",
     "PolygonKind",
     "Result",
     "Robot",
@@ -41,6 +46,8 @@ __all__ = [
     "euler_zyx",
     "feasible_polygon",
     "figures",
+    "forward_kinematics",
+    "interference",
     "methods",
     "model_path",
     "plot_workspace",

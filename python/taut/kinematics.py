@@ -1,4 +1,4 @@
-"""Platform orientation: Z-Y-X Euler angles and rotation matrices.
+"""Platform orientation (Z-Y-X Euler angles and rotation matrices) and forward kinematics.
 
 The orientation of the platform frame P with respect to the base frame O is the rotation matrix
 (Ouyang & Shang 2016, section 2)::
@@ -17,13 +17,17 @@ platform frame, r^p, is R·r^p in the base frame.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import _core
 from ._checks import real_array, real_scalar
 
-__all__ = ["rotation_zyx", "euler_zyx", "check_rotation", "ROTATION_TOLERANCE"]
+__all__ = [
+    "rotation_zyx", "euler_zyx", "check_rotation", "ROTATION_TOLERANCE", "forward_kinematics", "ForwardKinematicsResult",
+    "ForwardKinematicsStatus",
+]
 
 #: Largest accepted deviation of a user's rotation matrix from a rotation: max |RᵀR − I| and |det R − 1|.
 ROTATION_TOLERANCE = 1e-9
@@ -143,3 +147,103 @@ def euler_zyx(R) -> tuple[float, float, float]:
 def _half_open(angle: float) -> float:
     """atan2 gives −π for a negative zero; report that angle as +π, so the range is (−π, π]."""
     return math.pi if angle == -math.pi else angle
+
+
+ForwardKinematicsStatus = _core.ForwardKinematicsStatus
+
+
+@dataclass(frozen=True)
+class ForwardKinematicsResult:
+    """What ``forward_kinematics`` found. With one sample of lengths: ``position`` (dim,),
+    ``orientation`` as the robot takes it (spatial: (3, 3); planar: θ [rad]; point masses: None),
+    ``status`` a ``ForwardKinematicsStatus``, the others floats / ints. With k samples: arrays with a
+    leading axis k (``orientation`` (k, 3, 3) or (k,) angles; ``status`` (k,) int32 codes)."""
+
+    position: np.ndarray
+    orientation: object
+    status: object
+    residual: object      # max_i |L_i(pose) − lengths_i| [m] at the pose returned
+    conditioning: object  # σ_min/σ_max of Aᵀ at the pose returned
+    iterations: object
+
+    @property
+    def converged(self):
+        """True (or a (k,) bool array) where the lengths were matched to the tolerance and fix the pose."""
+        return np.asarray(self.status) == int(ForwardKinematicsStatus.CONVERGED) if np.ndim(self.status) else (
+            self.status == ForwardKinematicsStatus.CONVERGED)
+
+    @property
+    def message(self) -> str:
+        """The status in words (one sample), or how many samples ended with each status."""
+        if np.ndim(self.status) == 0:
+            return _core.forward_kinematics_message(self.status)
+        values, counts = np.unique(self.status, return_counts=True)
+        return ", ".join(f"{ForwardKinematicsStatus(int(v)).name}: {c}" for v, c in zip(values, counts))
+
+
+def forward_kinematics(robot, lengths, initial_position, initial_orientation=None, *, tolerance: float = 1e-12,
+                       iteration_limit: int = 100, step_tolerance: float = 1e-15,
+                       rank_tolerance: float = 1e-9) -> ForwardKinematicsResult:
+    """The platform pose whose cable lengths are ``lengths``: damped Gauss–Newton (Levenberg–Marquardt)
+    on the length residuals L(pose) − lengths over all cables (least squares for a redundant robot),
+    with A as the Jacobian (A = −∂L/∂pose), from a start pose, in C++ (the maths and the statuses are
+    in ``include/taut/forward_kinematics.hpp``). The lengths are those of ``robot.cable_lengths``:
+    with pulleys, the free length plus the wound arc.
+
+    lengths: (m,) one measurement, or (k, m) samples in time order: each sample starts from the
+    previous one's result (the first from the start pose), as a controller warm-starts from its last
+    pose. initial_position: (dim,) [m]. initial_orientation: as in ``robot.structure_matrix`` (spatial:
+    a (3, 3) rotation matrix, None for the identity; planar: θ [rad]; point masses: None).
+    tolerance: converged when every |L_i − lengths_i| ≤ tolerance [m] (the default 1e-12 m asks for
+    exact lengths: with measured lengths, give the encoders' resolution; a redundant robot's noisy
+    lengths otherwise end STATIONARY, at the best fit). iteration_limit: steps; step_tolerance:
+    stationary when a step is below this · (1 + |x|); rank_tolerance: SINGULAR when σ_min/σ_max of
+    Aᵀ at the solution is below it.
+
+    The result's status is CONVERGED only with residual ≤ tolerance; far from the workspace, or
+    from a start too far away, it is STATIONARY or NOT_CONVERGED and the pose is the last iterate.
+    """
+    from .robot import _CORE_KIND
+
+    m, dim = robot.n_cables, robot.dim
+    L = real_array("lengths", lengths)
+    single = L.ndim == 1
+    if L.ndim not in (1, 2) or L.shape[-1] != m:
+        raise ValueError(f"lengths must have shape ({m},) or (k, {m}) for {robot.name} ({m} cables), got {L.shape}")
+    L = np.ascontiguousarray(L.reshape(-1, m))
+    negative = np.argwhere(L < 0)
+    if negative.size:
+        index = tuple(int(i) for i in negative[0])
+        where = f"lengths[{index[1]}]" if single else f"lengths[{index[0]}, {index[1]}]"
+        raise ValueError(f"{where} = {float(L[index])!r}: cable lengths are non-negative")
+    p0 = real_array("initial_position", initial_position)
+    if p0.shape != (dim,):
+        raise ValueError(f"initial_position must have shape ({dim},) for a {robot.kind!r} robot, got shape {p0.shape}")
+    R0 = np.ascontiguousarray(robot._rotation(initial_orientation, "initial_orientation"))
+    tol = real_scalar("tolerance", tolerance)
+    if tol < 0:
+        raise ValueError(f"tolerance = {tol!r}: must be non-negative")
+    if isinstance(iteration_limit, bool) or not isinstance(iteration_limit, (int, np.integer)) or iteration_limit < 0:
+        raise ValueError(f"iteration_limit = {iteration_limit!r}: must be a non-negative integer")
+    step = real_scalar("step_tolerance", step_tolerance)
+    rank = real_scalar("rank_tolerance", rank_tolerance)
+    k = L.shape[0]
+    positions, rotations = np.empty((k, 3)), np.empty((k, 3, 3))
+    status, iterations = np.empty(k, dtype=np.int32), np.empty(k, dtype=np.int32)
+    residual, conditioning = np.empty(k), np.empty(k)
+    _core.forward_kinematics(_CORE_KIND[robot.kind], robot._anchors3, robot._attachments3, robot._pulleys7, L,
+                             np.pad(p0, (0, 3 - dim)), R0, tol, int(iteration_limit), step, rank, positions, rotations,
+                             status, iterations, residual, conditioning)
+    if robot.kind == "spatial":
+        orientation = rotations
+    elif robot.kind == "planar":
+        orientation = np.arctan2(rotations[:, 1, 0], rotations[:, 0, 0])
+    else:
+        orientation = None
+    positions = positions[:, :dim]
+    if single:
+        return ForwardKinematicsResult(
+            positions[0], None if orientation is None else (orientation[0] if robot.kind == "spatial" else float(orientation[0])),
+            ForwardKinematicsStatus(int(status[0])), float(residual[0]), float(conditioning[0]), int(iterations[0]),
+        )
+    return ForwardKinematicsResult(positions, orientation, status, residual, conditioning, iterations)

@@ -60,6 +60,10 @@ YAML (``.yaml``, ``.yml``) or JSON (``.json``) holding one mapping with these ke
     mass: 2.5                      # optional, kg, > 0; without it gravity contributes nothing
     center_of_mass: [0, 0, 0.01]   # optional, platform frame, m; default the reference point
     gravity: [0, 0, -9.81]         # optional, m/s²; default see above
+    platform_shape:                # optional: the platform's body for cable–platform interference,
+      vertices:                    #   the convex hull of these points (platform frame, m; up to 32);
+        - [-0.15, -0.10, -0.05]    #   default the hull of the attachments. No attachment may lie
+        - ...                      #   inside it (its cable would always enter the body)
     home_pose:                     # optional: the model's reference pose, the CLI's default
       position: [0, 0, 1]          #   m
       orientation: [0, 0, 0]       #   spatial: Z-Y-X Euler angles (α, β, γ), rad; planar: θ, rad
@@ -140,7 +144,7 @@ _REQUIRED = ("name", "kind", "frame_anchors", "tension_limits")
 # every key of a robot file, in the order to_dict writes them
 _KEYS = (
     "name", "description", "source", "kind", "frame_anchors", "platform_attachments", "attachment_reference", "pulleys",
-    "tension_limits", "mass", "center_of_mass", "gravity", "home_pose", "provenance",
+    "tension_limits", "mass", "center_of_mass", "gravity", "home_pose", "provenance", "platform_shape",
 )
 # what platform_attachments are measured from
 _REFERENCES = ("reference_point", "center_of_mass")
@@ -395,6 +399,7 @@ def _validate(d) -> dict:
 
     out["pulleys"] = _pulleys(d.get("pulleys"), kind, m)
     out["home_pose"] = _home_pose(d.get("home_pose"), kind)
+    out["platform_shape"] = _platform_shape(d.get("platform_shape"), kind, out["platform_attachments"])
     out["provenance"] = _provenance(d.get("provenance"))
     return out
 
@@ -488,6 +493,36 @@ def _home_pose(value, kind: str):
         else:
             _fail(f"home_pose.orientation = {_show(orientation)}: a point mass ({kind!r}) has no orientation")
     return {"position": position.tolist(), "orientation": orientation}
+
+
+#: At most this many vertices in platform_shape (the hull then has at most 60 faces, within the core's 64).
+MAX_SHAPE_VERTICES = 32
+
+
+def _platform_shape(value, kind: str, attachments: np.ndarray):
+    """platform_shape.vertices as an (k, dim) array, or None; checked against the attachments."""
+    if value is None:
+        return None
+    if kind in ("point2", "point3"):
+        _fail(f"platform_shape = {_show(value)}: a point mass ({kind!r}) has no body")
+    _mapping("platform_shape", value, ("vertices",), required=("vertices",))
+    vertices = _points("platform_shape.vertices", value["vertices"], kind)
+    if len(vertices) > MAX_SHAPE_VERTICES:
+        _fail(f"platform_shape.vertices has {len(vertices)} points: at most {MAX_SHAPE_VERTICES}")
+    from .interference import convex_body  # the hull; imported here, as interference.py imports this module
+
+    try:
+        body = convex_body(vertices)
+    except ValueError as exc:
+        _fail(f"platform_shape.vertices: {exc}")
+    inside = body.depths(attachments)
+    deepest = int(np.argmax(inside))
+    if inside[deepest] > body.tolerance:
+        _fail(
+            f"platform_attachments[{deepest}] = {_show(attachments[deepest])} lies {inside[deepest]:.3g} m inside "
+            f"platform_shape: its cable would always enter the platform's body; attachments lie on its surface or outside"
+        )
+    return vertices
 
 
 def _provenance(value):
@@ -719,6 +754,8 @@ class Robot:
             if f["home_pose"]["orientation"] is not None:
                 home["orientation"] = f["home_pose"]["orientation"]
             d["home_pose"] = home
+        if f["platform_shape"] is not None:
+            d["platform_shape"] = {"vertices": f["platform_shape"].tolist()}
         if f["provenance"] is not None:
             d["provenance"] = {k: (list(v) if isinstance(v, list) else v) for k, v in f["provenance"].items()}
         return d
@@ -837,6 +874,20 @@ class Robot:
         if self.kind == "spatial":
             return rotation_zyx(*home["orientation"])
         return home["orientation"]
+
+    @property
+    def platform_shape(self) -> np.ndarray | None:
+        """(k, dim) the vertices of the platform's declared body (platform frame), None when not
+        declared: interference then uses the convex hull of the attachments."""
+        shape = self._f["platform_shape"]
+        return None if shape is None else shape.copy()
+
+    def forward_kinematics(self, lengths, initial_position, initial_orientation=None, **options):
+        """The pose whose cable lengths are ``lengths``, found from the start pose given (usually the
+        previous one): ``taut.forward_kinematics(self, ...)``, see there."""
+        from .kinematics import forward_kinematics
+
+        return forward_kinematics(self, lengths, initial_position, initial_orientation, **options)
 
     @property
     def provenance(self) -> dict | None:

@@ -8,6 +8,9 @@ of positions or a ``Grid``), whether the robot is
 * with a **margin** (``margin=True``, the default): the smallest over the set of the max-margin
   value, the largest distance from the limits that some balancing tensions keep (N; negative where
   infeasible: how much the limits lack);
+* **interference-free** (``interference=True``): for every orientation, no two cables closer than
+  ``diameter`` and no cable through the platform's body (``taut.interference``; the rules are in
+  ``python/taut/interference.py``);
 * **wrench-closure** (``closure=True``): for every orientation, the cables can balance every wrench
   with positive tensions and no upper limit: rank A = n and some T > 0 has A·T = 0. The test is the
   closure ratio ρ = max{s : A·T = 0, s ≤ T ≤ 1}, computed exactly, and closure is ρ > 1e-9
@@ -178,6 +181,7 @@ class WorkspaceResult:
     threads: int
     grid: Grid | None = None
     robot_name: str = ""
+    interference: object = None  # an InterferenceSweep (taut.interference) when asked for, else None
 
     def __len__(self) -> int:
         return len(self.status)
@@ -195,6 +199,11 @@ class WorkspaceResult:
     def feasible(self) -> np.ndarray:
         """(k,) bool: wrench-feasible for every orientation and wrench of the set."""
         return self.status >= 0
+
+    @property
+    def interference_free(self) -> np.ndarray | None:
+        """(k,) bool: no interference at any orientation of the set (None unless asked)."""
+        return None if self.interference is None else self.interference.free
 
     @property
     def closure(self) -> np.ndarray | None:
@@ -256,6 +265,9 @@ class WorkspaceResult:
         if self.closure_ratio is not None:
             out["closure"] = self.closure
             out["closure_ratio"] = self.closure_ratio
+        if self.interference is not None:
+            out["interference_free"] = self.interference.free
+            out["clearance"] = self.interference.clearance
         return out
 
     def save(self, path) -> Path:
@@ -441,6 +453,8 @@ def workspace(
     progress: bool | Callable[[int, int], None] | None = None,
     sag: dict | None = None,
     settings=None,
+    interference: bool = False,
+    diameter: float = 0.0,
 ) -> WorkspaceResult:
     """Wrench-feasibility (and optionally wrench-closure) of ``robot`` at every position of ``where``.
 
@@ -459,6 +473,9 @@ def workspace(
     A sweep whose results would take more than half the free memory is refused before it starts
     (``WorkspaceTooLarge``, a ValueError, saying how many positions fit).
     settings: a ``taut.Settings`` for every solve, None for the defaults.
+    interference: also check cable–cable and cable–platform interference at every position and
+    orientation (``result.interference``, ``result.interference_free``); diameter: the cables'
+    diameter [m] for it.
     sag: None, or the keyword arguments of ``taut.sag_min_tensions`` (linear_density, max_sag,
     max_relative_sag, min_frequency, gravity) as a dict: the lower limits then follow each cable's
     sag at every position and orientation.
@@ -497,11 +514,17 @@ def workspace(
                         robot._pulleys7, *sag_arguments, *config._core_args)
         if report is not None:
             report(end, k)
+    sweep = None
+    if interference:
+        from .interference import interference_sweep
+
+        sweep = interference_sweep(robot, np.pad(positions, ((0, 0), pad)), rotations, diameter=diameter,
+                                   threads=threads)
     elapsed = time.perf_counter() - start
     if bar is not None:
         bar.done()
     return WorkspaceResult(positions, status, margins if margin else None, ratio if closure else None, rotations, w,
-                           _core.method_name(chosen), elapsed, threads, grid, robot.name)
+                           _core.method_name(chosen), elapsed, threads, grid, robot.name, sweep)
 
 
 def _boundary(inside: np.ndarray) -> np.ndarray:

@@ -115,6 +115,24 @@ static void load_solver_problem(Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>>
     p.w = Vec(w.data(), static_cast<Eigen::Index>(n));
 }
 
+// The platform body for interference.hpp: faces (f, 4) rows [n (3), c] with n·x ≤ c in the platform
+// frame, plane [n (3), c] read when flat; no faces: no platform check.
+static PlatformShape make_platform_shape(In<nb::ndim<2>> faces, bool flat, In<nb::shape<4>> plane, double tolerance) {
+    if (faces.shape(1) != 4 || faces.shape(0) > static_cast<std::size_t>(kMaxShapeFaces))
+        throw nb::value_error("platform shape: inconsistent array shape");
+    PlatformShape shape;
+    shape.n_faces = static_cast<int>(faces.shape(0));
+    for (int k = 0; k < shape.n_faces; ++k) {
+        shape.normals[k] = Eigen::Vector3d(faces(k, 0), faces(k, 1), faces(k, 2));
+        shape.offsets[k] = faces(k, 3);
+    }
+    shape.flat = flat;
+    shape.plane_normal = Eigen::Vector3d(plane(0), plane(1), plane(2));
+    shape.plane_offset = plane(3);
+    shape.tolerance = tolerance;
+    return shape;
+}
+
 NB_MODULE(_core, mod) {
     mod.attr("__version__") = kVersion;
     mod.attr("MAX_DOF") = kMaxDof;
@@ -250,6 +268,139 @@ NB_MODULE(_core, mod) {
                 if (bad_pose >= 0) return nb::make_tuple(bad_pose, bad_cable);
                 return nb::none();
             });
+
+    // Forward kinematics (forward_kinematics.hpp) for k length samples in order, each warm-started
+    // from the previous result (the first from p0, R0). Outputs: positions (k, 3), rotations (k, 3, 3),
+    // status, iterations (k) int, residual, conditioning (k).
+    nb::enum_<ForwardKinematicsStatus>(mod, "ForwardKinematicsStatus", nb::is_arithmetic(),
+                                       "Outcome of forward kinematics; values are stable (append-only). >= 0 is success.")
+        .value("CONVERGED", ForwardKinematicsStatus::CONVERGED)
+        .value("SINGULAR", ForwardKinematicsStatus::SINGULAR)
+        .value("NOT_RUN", ForwardKinematicsStatus::NOT_RUN)
+        .value("NOT_CONVERGED", ForwardKinematicsStatus::NOT_CONVERGED)
+        .value("STATIONARY", ForwardKinematicsStatus::STATIONARY)
+        .value("NO_DIRECTION", ForwardKinematicsStatus::NO_DIRECTION)
+        .value("INVALID_INPUT", ForwardKinematicsStatus::INVALID_INPUT);
+    mod.def("forward_kinematics_message", [](ForwardKinematicsStatus s) { return forward_kinematics_message(s); });
+    mod.def("forward_kinematics",
+            [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<2>> pulleys,
+               In<nb::ndim<2>> lengths, In<nb::shape<3>> p0, In<nb::shape<3, 3>> R0, double length_tolerance,
+               int iteration_limit, double step_tolerance, double rank_tolerance, Out<nb::ndim<2>> positions,
+               Out<nb::ndim<3>> rotations, Ints status, Ints iterations, Out<nb::ndim<1>> residual,
+               Out<nb::ndim<1>> conditioning) {
+                const std::size_t m = anchors.shape(0), k = lengths.shape(0);
+                if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 ||
+                    attachments.shape(0) != m || attachments.shape(1) != 3 || lengths.shape(1) != m ||
+                    positions.shape(0) != k || positions.shape(1) != 3 || rotations.shape(0) != k ||
+                    rotations.shape(1) != 3 || rotations.shape(2) != 3 || status.shape(0) != k ||
+                    iterations.shape(0) != k || residual.shape(0) != k || conditioning.shape(0) != k)
+                    throw nb::value_error("forward_kinematics: inconsistent array shapes");
+                const Geometry g = make_geometry(kind, anchors, attachments, pulleys);
+                ForwardKinematicsSettings settings;
+                settings.length_tolerance = length_tolerance;
+                settings.iteration_limit = iteration_limit;
+                settings.step_tolerance = step_tolerance;
+                settings.rank_tolerance = rank_tolerance;
+                nb::gil_scoped_release release;
+                Eigen::Vector3d p(p0(0), p0(1), p0(2));
+                Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R0.data());
+                ForwardKinematicsResult out;
+                for (std::size_t s = 0; s < k; ++s) {
+                    const CableLengths measured =
+                        Eigen::Map<const Eigen::VectorXd>(lengths.data() + m * s, static_cast<Eigen::Index>(m));
+                    forward_kinematics(g, measured, p, R, out, settings);
+                    status(s) = static_cast<int>(out.status);
+                    iterations(s) = out.iterations;
+                    residual(s) = out.residual;
+                    conditioning(s) = out.conditioning;
+                    for (std::size_t i = 0; i < 3; ++i) {
+                        positions(s, i) = out.position[i];
+                        for (std::size_t j = 0; j < 3; ++j) rotations(s, i, j) = out.orientation(i, j);
+                    }
+                    if (out.position.allFinite() && out.orientation.allFinite()) {  // the next sample starts here
+                        p = out.position;
+                        R = out.orientation;
+                    }
+                }
+            });
+
+    // Interference (interference.hpp) at one pose: distances (m(m−1)/2) per pair, NaN when not
+    // checked; platform (m) 1 where the cable enters the platform. Returns (kind, cable a, cable b,
+    // pairs closer than the diameter, clearance).
+    nb::enum_<InterferenceKind>(mod, "InterferenceKind", nb::is_arithmetic())
+        .value("NONE", InterferenceKind::NONE)
+        .value("CABLE_CABLE", InterferenceKind::CABLE_CABLE)
+        .value("CABLE_PLATFORM", InterferenceKind::CABLE_PLATFORM)
+        .value("NO_DIRECTION", InterferenceKind::NO_DIRECTION);
+    const auto interference_query = [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments,
+                                       In<nb::ndim<2>> pulleys, double diameter) {
+        const std::size_t m = anchors.shape(0);
+        if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 || attachments.shape(0) != m ||
+            attachments.shape(1) != 3)
+            throw nb::value_error("interference: inconsistent array shapes");
+        InterferenceQuery q;
+        q.geometry = make_geometry(kind, anchors, attachments, pulleys);
+        q.diameter = diameter;
+        skip_shared_ends(q);
+        return q;
+    };
+    mod.def("interference",
+            [interference_query](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments,
+                                 In<nb::ndim<2>> pulleys, double diameter, In<nb::ndim<2>> faces, bool flat,
+                                 In<nb::shape<4>> plane, double tolerance, In<nb::shape<3>> position,
+                                 In<nb::shape<3, 3>> rotation, Out<nb::ndim<1>> distances,
+                                 nb::ndarray<unsigned char, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> platform) {
+                InterferenceQuery q = interference_query(kind, anchors, attachments, pulleys, diameter);
+                const PlatformShape shape = make_platform_shape(faces, flat, plane, tolerance);
+                q.shape = &shape;
+                const int m = q.geometry.n_cables();
+                if (distances.shape(0) != static_cast<std::size_t>(m * (m - 1) / 2) ||
+                    platform.shape(0) != static_cast<std::size_t>(m))
+                    throw nb::value_error("interference: inconsistent array shapes");
+                InterferenceReport report;
+                interference(q, Eigen::Vector3d(position(0), position(1), position(2)),
+                             Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data()), report);
+                for (int k = 0; k < m * (m - 1) / 2; ++k) distances(k) = report.distances[k];
+                for (int i = 0; i < m; ++i) platform(i) = (report.platform_cables >> i) & 1u;
+                return nb::make_tuple(report.kind, report.cable_a, report.cable_b, report.cable_pairs, report.clearance);
+            });
+    // The sweep over k positions (k, 3) × q orientations (q, 3, 3), on `threads` threads.
+    mod.def("interference_sweep",
+            [interference_query](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments,
+                                 In<nb::ndim<2>> pulleys, double diameter, In<nb::ndim<2>> faces, bool flat,
+                                 In<nb::shape<4>> plane, double tolerance, In<nb::ndim<2>> positions,
+                                 In<nb::ndim<3>> rotations, int threads, Ints kinds, Ints orientation, Ints cable_a,
+                                 Ints cable_b, Out<nb::ndim<1>> clearance) {
+                InterferenceQuery q = interference_query(kind, anchors, attachments, pulleys, diameter);
+                const PlatformShape shape = make_platform_shape(faces, flat, plane, tolerance);
+                q.shape = &shape;
+                const std::size_t k = positions.shape(0);
+                if (positions.shape(1) != 3 || rotations.shape(0) < 1 || rotations.shape(1) != 3 ||
+                    rotations.shape(2) != 3 || kinds.shape(0) != k || orientation.shape(0) != k ||
+                    cable_a.shape(0) != k || cable_b.shape(0) != k || clearance.shape(0) != k)
+                    throw nb::value_error("interference_sweep: inconsistent array shapes");
+                const InterferenceSweepOutput out{kinds.data(), orientation.data(), cable_a.data(), cable_b.data(),
+                                                  clearance.data()};
+                nb::gil_scoped_release release;
+                interference_sweep(q, static_cast<std::ptrdiff_t>(k), positions.data(),
+                                   static_cast<int>(rotations.shape(0)), rotations.data(), threads, out);
+            });
+    // Segment distances (interference.hpp) for k segment pairs (a, b) and (c, d), each (k, 3); out (k, 3):
+    // distance, s, t.
+    mod.def("segment_distances", [](In<nb::ndim<2>> a, In<nb::ndim<2>> b, In<nb::ndim<2>> c, In<nb::ndim<2>> d,
+                                    Out<nb::ndim<2>> out) {
+        const std::size_t k = a.shape(0);
+        if (a.shape(1) != 3 || b.shape(0) != k || b.shape(1) != 3 || c.shape(0) != k || c.shape(1) != 3 ||
+            d.shape(0) != k || d.shape(1) != 3 || out.shape(0) != k || out.shape(1) != 3)
+            throw nb::value_error("segment_distances: inconsistent array shapes");
+        const auto row = [](const In<nb::ndim<2>>& x, std::size_t i) { return Eigen::Vector3d(x(i, 0), x(i, 1), x(i, 2)); };
+        for (std::size_t i = 0; i < k; ++i) {
+            const SegmentDistance r = segment_distance(row(a, i), row(b, i), row(c, i), row(d, i));
+            out(i, 0) = r.distance;
+            out(i, 1) = r.s;
+            out(i, 2) = r.t;
+        }
+    });
 
     // Sag limits (sag.hpp) at k poses into out (k, m). Returns None, or (pose, cable) of the first
     // cable with no direction.
