@@ -136,7 +136,14 @@ def _draw_figures(out: Path) -> list[str]:
                             status=f"{result.status.name} ({result.method})")
     taut.figures.plot_polygon(A, w, robot.t_min, robot.t_max, out / "polygon.png")
     figures = taut.figures.paper_figures(out / "paper")
-    return ["robot.png", "polygon.png"] + [f"paper/{f['file']}" for f in figures.values()]
+    drawn = ["robot.png", "polygon.png"] + [f"paper/{f['file']}" for f in figures.values()]
+    # interference: IPAnema 2 turned ±15° about z, 10 mm cables
+    ipanema = taut.Robot.load(taut.model_path("ipanema-2"))
+    turns = np.stack([taut.rotation_zyx(np.radians(a), 0.0, 0.0) for a in (-15.0, 0.0, 15.0)])
+    grid = taut.Grid.from_count([-3.5, -2.5, 1.5], [3.5, 2.5, 4.5], [57, 41, 6])
+    sweep = taut.workspace(ipanema, grid, turns, interference=True, diameter=0.01)
+    taut.plot_workspace(sweep, out / "interference.png", ipanema)
+    return drawn + ["interference.png"]
 
 
 _state: dict = {}

@@ -565,6 +565,9 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     title = f"{result.robot_name or 'robot'}: wrench-feasible {100 * result.fraction:.1f} % of {len(result):,} positions"
     if closure is not None:
         title += f", wrench-closure {100 * result.closure_fraction:.1f} %"
+    if result.interference is not None:
+        title += (f"; interference (red, cable diameter {1000 * result.interference.diameter:g} mm) at "
+                  f"{100 * (1 - result.interference_free.mean()):.1f} %")
     # Categories when there is no margin: 0 neither, 1 closure only, 2 feasible.
     categories = feasible.astype(int) * 2
     if closure is not None:
@@ -613,6 +616,14 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
                     ax.set_xlim(extent[0] - pad, extent[1] + pad)
                     ax.set_ylim(extent[2] - pad, extent[3] + pad)
             share = feasible.reshape(shape)[:, :, level].mean()
+            free = result.interference_free
+            if free is not None:  # interfering positions hatched in red over the slice
+                clash = ~free.reshape(shape)[:, :, level].T
+                ax.contourf(np.linspace(extent[0], extent[1], clash.shape[1] + 1)[:-1] + grid.step[0] / 2,
+                            np.linspace(extent[2], extent[3], clash.shape[0] + 1)[:-1] + grid.step[1] / 2,
+                            clash.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxx"]) if clash.any() else None
+                ax.imshow(np.ma.masked_where(~clash, clash), origin="lower", extent=extent, cmap=ListedColormap(["#d62728"]),
+                          alpha=0.45, interpolation="nearest", vmin=0, vmax=1)
             if not planar:
                 ax.set_title(f"z = {zs[level]:.3g} m · {100 * share:.0f} % feasible", fontsize=11)
             ax.set_aspect("equal")

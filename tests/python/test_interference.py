@@ -240,3 +240,16 @@ def test_bad_input_names_the_argument():
         taut.interference(robot, [0.5, 0.5])
     with pytest.raises(ValueError, match="cable 0 has zero length"):
         taut.interference(robot, robot.anchors[0] - robot.attachments[0])
+
+
+def test_the_readme_example_runs():
+    import os
+
+    readme = open(os.path.join(os.path.dirname(__file__), "..", "..", "README.md"), encoding="utf-8").read()
+    block = readme.split("## Forward kinematics and interference")[1].split("```python")[1].split("```")[0]
+    names = {"np": np, "taut": taut}
+    exec(block, names)
+    assert names["fk"].status == taut.ForwardKinematicsStatus.CONVERGED
+    assert (names["track"].status == 0).all()
+    assert names["hit"].kind == "none"
+    assert 0 < names["ws"].interference_free.mean() <= 1
