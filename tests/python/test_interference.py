@@ -253,3 +253,14 @@ def test_the_readme_example_runs():
     assert (names["track"].status == 0).all()
     assert names["hit"].kind == "none"
     assert 0 < names["ws"].interference_free.mean() <= 1
+
+
+def test_workspace_figure_marks_the_interfering_positions(tmp_path):
+    pytest.importorskip("matplotlib")
+    robot = taut.Robot.load(taut.model_path("ipanema-2"))
+    turns = np.stack([taut.rotation_zyx(a, 0.0, 0.0) for a in np.radians([-15.0, 15.0])])
+    grid = taut.Grid.from_count([-3.5, -2.5, 2.0], [3.5, 2.5, 3.0], [15, 11, 2])
+    result = taut.workspace(robot, grid, turns, interference=True, diameter=0.01)
+    assert 0 < result.interference_free.mean() < 1
+    path = taut.plot_workspace(result, tmp_path / "ws.png", robot)
+    assert path.read_bytes()[:4] == b"\x89PNG"
