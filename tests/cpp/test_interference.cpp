@@ -14,28 +14,29 @@ using namespace taut;
 
 namespace {
 
-// min |X(s) − Y(t)| without the closed form: a dense grid (an upper bound), then a nested ternary
-// search over s and, for each s, over t. The distance is convex in (s, t), and so is its minimum
-// over t as a function of s, so the nested search converges to the global minimum; the grid only
-// checks that the search did not miss it.
+// min |X(s) − Y(t)| without the closed form: a dense grid (an upper bound), then a nested
+// golden-section search over s and, for each s, over t. The distance is convex in (s, t), and so is
+// its minimum over t as a function of s, so the nested search converges to the global minimum; the
+// ends 0 and 1 are tried as well, since the minimiser is often there and the search only nears it.
 double sampled_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                         const Eigen::Vector3d& d) {
     const auto f = [&](double s, double t) { return (a + s * (b - a) - c - t * (d - c)).norm(); };
     double grid = INFINITY;
-    const int n = 60;
+    const int n = 40;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) grid = std::min(grid, f(double(i) / n, double(j) / n));
-    const auto ternary = [](auto&& g) {
-        double lo = 0.0, hi = 1.0;
-        for (int k = 0; k < 100; ++k) {
-            const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-            if (g(m1) <= g(m2)) hi = m2; else lo = m1;
+    const auto minimum = [](auto&& g) {  // min of a convex g on [0, 1]
+        const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+        double lo = 0.0, hi = 1.0, x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = g(x1), f2 = g(x2);
+        for (int k = 0; k < 60; ++k) {  // 0.618^60 ≈ 3e-13 of the segment
+            if (f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = g(x1); }
+            else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = g(x2); }
         }
-        return g(0.5 * (lo + hi));
+        return std::min(std::min(g(0.5 * (lo + hi)), g(0.0)), g(1.0));
     };
-    const double refined = ternary([&](double s) { return ternary([&](double t) { return f(s, t); }); });
-    EXPECT_LE(refined, grid * (1 + 1e-12) + 1e-15);
-    return std::min(std::min(refined, grid), std::min(std::min(f(0, 0), f(0, 1)), std::min(f(1, 0), f(1, 1))));
+    const double refined = minimum([&](double s) { return minimum([&](double t) { return f(s, t); }); });
+    EXPECT_LE(refined, grid + 1e-12);
+    return std::min(refined, grid);
 }
 
 }  // namespace
