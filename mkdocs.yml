@@ -38,6 +38,7 @@ nav:
   - Motion and dynamics: motion.md
   - Pictures and views: figures.md
   - Design studies: studies.md
+  - Forward kinematics and interference: kinematics-interference.md
   - Command line: cli.md
   - C++ API: cpp.md
   - Python API reference: api.md

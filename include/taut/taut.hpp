@@ -4,6 +4,8 @@
 #include "taut/batch.hpp"
 #include "taut/closed_form.hpp"
 #include "taut/dynamics.hpp"
+#include "taut/forward_kinematics.hpp"
+#include "taut/interference.hpp"
 #include "taut/interval.hpp"
 #include "taut/kinematics.hpp"
 #include "taut/margin.hpp"

@@ -19,6 +19,8 @@ from .trajectory import Continuity, TrajectoryResult, continuity, solve_sequence
 from .workspace import Grid, WorkspaceResult, WorkspaceTooLarge, plot_workspace, workspace, wrench_box
 from .family import Family, FamilyError, InvalidDesign
 from .study import Evaluation, StudyError, study  # dask, pandas and pyarrow are imported only when a study runs
+from .kinematics import ForwardKinematicsResult, ForwardKinematicsStatus, forward_kinematics
+from .interference import InterferenceResult, interference
 from . import figures  # matplotlib is imported only when a figure is drawn
 from . import html  # plotly is imported only when a view is written
 
@@ -33,10 +35,13 @@ __all__ = [
     "Family",
     "FamilyError",
     "FeasiblePolygon",
+    "ForwardKinematicsResult",
+    "ForwardKinematicsStatus",
     "Grid",
     "Info",
     "InvalidDesign",
     "Motion",
+    "InterferenceResult",
     "PolygonKind",
     "Result",
     "Robot",
@@ -54,6 +59,8 @@ __all__ = [
     "feasible_polygon",
     "limit_shortfall",
     "figures",
+    "forward_kinematics",
+    "interference",
     "methods",
     "model_path",
     "plot_workspace",
