@@ -11,6 +11,7 @@
 #pragma once
 
 #include "taut/closed_form.hpp"
+#include "taut/closest_point.hpp"
 #include "taut/interval.hpp"
 #include "taut/margin.hpp"
 #include "taut/ouyang_shang.hpp"
@@ -251,6 +252,26 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
             exact.smallest_pivot = pivot;
             return exact;
         };
+        if (method == Method::MIN_NORM) {
+            // The closest point on the plane (closest_point.hpp); a point far out (a limit of 1e12 N
+            // for "none") has lost the digits of its small tensions: the QP, exact at any scale.
+            const closest_point::Closest c = closest_point::min_norm(red, d2, ref);
+            const double far = simplex::kFarBound * red.tolerance.scale;
+            if (c.point.status == Status::OPTIMAL && (std::fabs(c.point.x) > far || std::fabs(c.point.y) > far))
+                return by_qp();
+            if (c.point.status == Status::OPTIMAL || c.point.status == Status::INFEASIBLE) {
+                answer.status = c.point.status;
+                answer.tolerance = red.tolerance;
+                answer.iterations = c.steps;
+                answer.smallest_pivot = pivot;
+                if (c.point.status == Status::INFEASIBLE)
+                    answer.has_certificate = closest_point::certificate(red, p, c.weights, answer.certificate);
+                else
+                    for (int j = 0; j < m; ++j) out.tensions[j] = red.tension(j, c.point.x, c.point.y);
+                return answer;
+            }
+            // A set that exists only within rounding: on the clipped polygon, below.
+        }
         FeasiblePolygon poly;
         polygon::build(red, poly);
         if (method == Method::CENTROID) {

@@ -3,6 +3,7 @@
 
 #include "taut/batch.hpp"
 #include "taut/closed_form.hpp"
+#include "taut/closest_point.hpp"
 #include "taut/interval.hpp"
 #include "taut/kinematics.hpp"
 #include "taut/margin.hpp"
