@@ -35,6 +35,11 @@
 // (by more than 10⁻³·τ); otherwise, or when the point found fails Reduced::contains, or the steps run
 // past kMaxSteps, the status is NOT_RUN and the caller decides on the clipped polygon (polygon.hpp):
 // a set that exists only within rounding.
+// A third side within kDegenerateSlack·S of its limit at the answer (S the tension scale) means several
+// lines meet there: the polygon may be a point or a sliver that rounding in the reduction has moved by
+// more than the final check's tolerance on the objective. The answer is then flagged `degenerate`, and
+// the caller asks the QP on the problem itself (qp.hpp), which is exact at any scale, keeping this
+// answer if the QP gives none.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"
@@ -47,10 +52,12 @@ namespace closest_point {
 
 constexpr double kAddTolerance = 1e-3;  // a side violated by less than this · τ is not added
 constexpr int kMaxSteps = 64;           // beyond these (rounding in a degenerate corner): NOT_RUN
+constexpr double kDegenerateSlack = 1e-6;  // · S: a third side this near the answer makes it degenerate
 
 struct Closest {
     ouyang_shang::PlanePoint point;  // OPTIMAL, INFEASIBLE, or NOT_RUN (header comment)
     int steps = 0;                   // full and partial steps
+    bool degenerate = false;         // OPTIMAL at a point where more sides meet than are active
     double weights[kMaxCables];      // INFEASIBLE: μ_j (+ on an upper side, − on a lower one), Σ_j μ_j n_j = 0
 };
 
@@ -116,15 +123,18 @@ inline Closest min_norm(const ouyang_shang::Reduced& red, const double* d2, cons
             u[1] = max_of(0.0, (vx * gy(s) - vy * gx(s)) / det);
         }
     };
+    double nearest = INFINITY;  // the smallest slack of a side outside W, newtons
     while (true) {
         // The most violated side outside W.
         int p = -1;
         double violation = 0.0;
+        nearest = INFINITY;
         for (int j = 0; j < m; ++j) {
             const double t = mx[j] * vx + my[j] * vy;
             const double over = t - above[j], under = below[j] - t;
             const bool held = (count > 0 && active[0] >> 1 == j) || (count > 1 && active[1] >> 1 == j);
             if (held) continue;
+            nearest = min_of(nearest, -max_of(over, under));
             if (over > kAddTolerance * red.tol_hi[j] && over > violation) { violation = over; p = 2 * j + 1; }
             if (under > kAddTolerance * red.tol_low && under > violation) { violation = under; p = 2 * j; }
         }
@@ -185,6 +195,7 @@ inline Closest min_norm(const ouyang_shang::Reduced& red, const double* d2, cons
     const double dy = vy / r22, dx = (vx - r12 * dy) / r11;
     const double x = ux + dx, y = uy + dy;
     if (red.contains(x, y)) out.point = {Status::OPTIMAL, x, y};
+    out.degenerate = count > 0 && nearest <= kDegenerateSlack * red.tolerance.scale;
     return out;
 }
 

@@ -259,6 +259,12 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
             const double far = simplex::kFarBound * red.tolerance.scale;
             if (c.point.status == Status::OPTIMAL && (std::fabs(c.point.x) > far || std::fabs(c.point.y) > far))
                 return by_qp();
+            // Where more lines meet than are active, the reduction's rounding can move the corner: the
+            // QP, keeping the plane's answer if it gives none.
+            if (c.point.status == Status::OPTIMAL && c.degenerate) {
+                const Answer exact = by_qp();
+                if (exact.status == Status::OPTIMAL) return exact;
+            }
             if (c.point.status == Status::OPTIMAL || c.point.status == Status::INFEASIBLE) {
                 answer.status = c.point.status;
                 answer.tolerance = red.tolerance;
