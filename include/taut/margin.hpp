@@ -26,12 +26,15 @@
 // share the margin s* (often: the narrowest cable held at its mid-range leaves a segment of optima),
 // and taut returns the one closest to the mid-range (t_min + t_max)/2 in the 2-norm among them: the
 // min-norm QP of qp.hpp with the limits shrunk by s*, whose tolerance (kQpTolerance × τ) absorbs the
-// rounding of s*. That point is unique, does not depend on the free cables and moves continuously
-// with the problem where the optimal set does. Either way the margin is s* up to rounding.
+// rounding of s*. For r = 2 the same point is the closest one of the plane's strips shrunk by s*
+// (closest_point.hpp), tried first; where several lines meet at it (closest_point's `degenerate`), or
+// it fails the check below, the QP decides. That point is unique, does not depend on the free cables
+// and moves continuously with the problem where the optimal set does. Either way the margin is s* up to rounding.
 // Feasibility within the tolerance (−τ ≲ s* < 0) is decided as for every other method: the
 // vertex is handed to the final check, which accepts it when it is within τ of its limits.
 #pragma once
 
+#include "taut/closest_point.hpp"
 #include "taut/ouyang_shang.hpp"
 #include "taut/qp.hpp"
 #include "taut/simplex.hpp"
@@ -178,9 +181,10 @@ inline Status plane_margin(const ouyang_shang::Reduced& red, const Problem& p, d
 namespace detail {
 
 // The tie rule: the tensions closest to mid-range among those with margin ≥ s_star, i.e. the QP of
-// qp.hpp with the limits shrunk by s_star (its tolerance absorbs the rounding of s_star).
+// qp.hpp with the limits shrunk by s_star (its tolerance absorbs the rounding of s_star); with `plane`
+// (r = 2), the closest point of its strips so shrunk instead, false where that is degenerate.
 inline bool closest_to_mid_range(const Problem& p, double s_star, const Tolerance& tolerance, double* T,
-                                 const Settings& settings) noexcept {
+                                 const Settings& settings, const ouyang_shang::Reduced* plane = nullptr) noexcept {
     const int m = p.n_cables();
     double lo[kMaxCables], hi[kMaxCables], mid[kMaxCables], ones[kMaxCables];
     for (int j = 0; j < m; ++j) {
@@ -188,6 +192,20 @@ inline bool closest_to_mid_range(const Problem& p, double s_star, const Toleranc
         hi[j] = p.t_max[j] - s_star;
         mid[j] = 0.5 * (p.t_min[j] + p.t_max[j]);
         ones[j] = 1.0;
+    }
+    if (plane) {
+        ouyang_shang::Reduced shrunk = *plane;
+        for (int j = 0; j < m; ++j) {
+            shrunk.lo[j] = lo[j] - plane->g[j];
+            shrunk.hi[j] = hi[j] - plane->g[j];
+            shrunk.tol_hi[j] *= kQpTolerance;
+        }
+        shrunk.tol_low *= kQpTolerance;
+        shrunk.tolerance.relative *= kQpTolerance;
+        const closest_point::Closest c = closest_point::min_norm(shrunk, ones, mid);
+        if (c.point.status != Status::OPTIMAL || c.degenerate) return false;
+        for (int j = 0; j < m; ++j) T[j] = plane->tension(j, c.point.x, c.point.y);
+        return true;
     }
     const qp::MinNorm q{&p.A, &p.w, lo, hi, ones, mid};
     Tolerance qp_tol = tolerance;
@@ -198,7 +216,7 @@ inline bool closest_to_mid_range(const Problem& p, double s_star, const Toleranc
 // From the LP's optimum to the answer: the vertex or the tie rule's tensions (T, m values), or the
 // certificate when s* < 0 and the vertex is not within the tolerance of its limits.
 inline Answer finish(const Problem& p, const NullSpace& ns, const Optimum& o, const Tolerance& tolerance,
-                     const Settings& settings, double* T) noexcept {
+                     const Settings& settings, double* T, const ouyang_shang::Reduced* plane = nullptr) noexcept {
     Answer answer;
     answer.tolerance = tolerance;
     answer.iterations = o.iterations;
@@ -208,11 +226,16 @@ inline Answer finish(const Problem& p, const NullSpace& ns, const Optimum& o, co
     answer.status = Status::OPTIMAL;
     // The tie rule's tensions, unless rounding cost them margin or balance (limits far apart put
     // their size into the QP's reference); the LP's vertex is optimal either way.
-    if (!o.unique && o.s_star >= 0.0 && closest_to_mid_range(p, o.s_star, tolerance, T, settings)) {
+    // On the plane first (r = 2), then by the QP.
+    const auto keeps_margin_and_balance = [&]() {
         double kept = INFINITY;
         for (int j = 0; j < m; ++j) kept = min_of(kept, min_of(T[j] - p.t_min[j], p.t_max[j] - T[j]));
-        const Balance b = balance(p, T);
-        if (kept >= o.s_star - tolerance.base() && b.within(settings.residual_tolerance)) return answer;
+        return kept >= o.s_star - tolerance.base() && balance(p, T).within(settings.residual_tolerance);
+    };
+    if (!o.unique && o.s_star >= 0.0) {
+        if (plane && closest_to_mid_range(p, o.s_star, tolerance, T, settings, plane) && keeps_margin_and_balance())
+            return answer;
+        if (closest_to_mid_range(p, o.s_star, tolerance, T, settings) && keeps_margin_and_balance()) return answer;
     }
     for (int j = 0; j < m; ++j) T[j] = ns.tension(j, o.p);
     if (o.s_star >= 0.0) return answer;
@@ -237,7 +260,7 @@ inline Answer plane_max_margin(const ouyang_shang::Reduced& red, const Problem& 
     null_space_of(red, ns);
     const Optimum o = solve_lp(ns, p.t_min.data(), p.t_max.data(), settings);
     s_star = o.s_star;
-    return detail::finish(p, ns, o, red.tolerance, settings, T);
+    return detail::finish(p, ns, o, red.tolerance, settings, T, &red);
 }
 
 // Any r: s* and the max-margin tensions T (m values).
