@@ -2,11 +2,11 @@
 // building the polygon: the point of a convex polygon closest to the unconstrained minimiser.
 //
 // On the plane, T_j = g_j + n_j·p with n_j = (a_j, b_j) and p = (x, y), and the objective of types.hpp is
-//     q(p) = ½ Σ_j d_j (g_j − ref_j + n_j·p)² = ½ |R (p − u)|² + const,
-// a least-squares problem in the rows √d_j n_j: R (2 × 2, upper triangular, RᵀR = H = Σ_j d_j n_j n_jᵀ)
+//     q(p) = ½ Σ_j d_j² (g_j − ref_j + n_j·p)² = ½ |R (p − u)|² + const,
+// a least-squares problem in the rows d_j n_j: R (2 × 2, upper triangular, RᵀR = H = Σ_j d_j² n_j n_jᵀ)
 // and u, the unconstrained minimiser, come from Gram–Schmidt on its two columns, never from H, so u is
-// as accurate as cond(√D·N) allows rather than its square. The free cables' rows are √d·(1, 0) and
-// √d·(0, 1), so N has full column rank for every reduction and H is positive definite: min-norm on the
+// as accurate as cond(D·N) allows rather than its square. The free cables' rows are d·(1, 0) and
+// d·(0, 1), so N has full column rank for every reduction and H is positive definite: min-norm on the
 // plane is never unbounded (rank(A) < n is RANK_DEFICIENT before the plane exists).
 //
 // In v = R(p − u) the objective is ½|v|², and strip j reads  lo_j − n_j·u ≤ m_j·v ≤ hi_j − n_j·u  with
@@ -61,13 +61,13 @@ struct Closest {
     double weights[kMaxCables];      // INFEASIBLE: μ_j (+ on an upper side, − on a lower one), Σ_j μ_j n_j = 0
 };
 
-// The minimiser of ½ Σ_j d2_j (T_j − ref_j)² on the plane (header comment). d2 (the squared weights) and
-// ref point at red.m values.
+// The minimiser of ½ Σ_j d2_j (T_j − ref_j)² on the plane (header comment). d2 (the squared weights d_j²)
+// and ref point at red.m values.
 inline Closest min_norm(const ouyang_shang::Reduced& red, const double* d2, const double* ref) noexcept {
     const int m = red.m;
     Closest out;
     out.point.status = Status::NOT_RUN;
-    // Gram–Schmidt on the columns c1 = √d·a, c2 = √d·b of  min |c1·x + c2·y + r|²,  r = √d·(g − ref).
+    // Gram–Schmidt on the columns c1 = d·a, c2 = d·b of  min |c1·x + c2·y + r|²,  r = d·(g − ref).
     double c1[kMaxCables], c2[kMaxCables], r[kMaxCables];
     double s11 = 0.0, s12 = 0.0, s1r = 0.0;
     for (int j = 0; j < m; ++j) {

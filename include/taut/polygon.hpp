@@ -37,6 +37,8 @@
 // convex polygon is −H⁻¹f when that lies inside; otherwise it lies on the boundary and is the best
 // of the minimisers of q on the edges, each a clamped 1-D quadratic. Exact, O(m + vertices), for a
 // POLYGON; a POINT or SEGMENT is only as exact as its widening, and solve() gives those to qp.hpp.
+// solve() finds min-norm without the polygon (closest_point.hpp) and comes here only for a set that
+// exists only within rounding.
 #pragma once
 
 #include "taut/ouyang_shang.hpp"

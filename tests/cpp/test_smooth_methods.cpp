@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "problems.hpp"
@@ -74,6 +75,62 @@ TEST(MinNorm, PolygonAndGeneralQpAgreeForTwoRedundantCables) {
         check_kkt(p, on_polygon.tensions, d2, ref);
         EXPECT_NEAR(on_polygon.margin, tension_margin(p, on_polygon.tensions), 0.0);
     }
+}
+
+// closest_point.hpp on its own against the general QP (qp.hpp) on the problem itself, on random,
+// degenerate (half the cables of T0 on limits; a cable with t_min = t_max, which makes the polygon a
+// segment) and infeasible problems: OPTIMAL agrees with the QP, INFEASIBLE carries a certificate
+// that checks on the problem's data, and NOT_RUN (left to the clipped polygon) stays rare.
+TEST(MinNorm, ClosestPointOnThePlaneMatchesTheGeneralQp) {
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    int optimal = 0, infeasible = 0, not_run = 0, segments = 0, degenerate = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const int n = 2 + trial % 5, m = n + 2;
+        const int kind = trial / 5 % 4;  // 0 random, 1 vertices on limits, 2 a segment, 3 pushed out
+        Problem p = taut_test::random_problem(rng, n, m, kind == 3 ? 0.3 * uniform(rng) : 0.0, kind == 1);
+        if (kind == 2) {
+            const Result any = solve(p, Method::OUYANG_SHANG);
+            ASSERT_EQ(any.status, Status::OPTIMAL);
+            const int j = trial % m;
+            p.t_min[j] = p.t_max[j] = any.tensions[j];
+        }
+        double d2[kMaxCables], ref[kMaxCables];
+        for (int j = 0; j < m; ++j) {
+            d2[j] = trial % 2 ? 0.25 + uniform(rng) : 1.0;
+            ref[j] = trial % 3 ? 0.0 : p.t_min[j] + (p.t_max[j] - p.t_min[j]) * uniform(rng);
+        }
+        ouyang_shang::Reduced red;
+        ASSERT_EQ(ouyang_shang::reduce(p, red), Status::OPTIMAL);
+        const closest_point::Closest c = closest_point::min_norm(red, d2, ref);
+        Tensions T;
+        const Status general = general_min_norm(p, d2, ref, T).status;
+        const double scale = 1.0 + p.t_max.cwiseAbs().maxCoeff();
+        if (c.point.status == Status::OPTIMAL) {
+            ++optimal;
+            segments += kind == 2;
+            degenerate += c.degenerate;
+            ASSERT_TRUE(red.contains(c.point.x, c.point.y)) << "trial " << trial;
+            ASSERT_EQ(general, Status::OPTIMAL) << "trial " << trial;
+            for (int j = 0; j < m; ++j)
+                EXPECT_NEAR(red.tension(j, c.point.x, c.point.y), T[j], 1e-7 * scale) << "trial " << trial << " cable " << j;
+        } else if (c.point.status == Status::INFEASIBLE) {
+            ++infeasible;
+            double y[kMaxDof];
+            ASSERT_TRUE(closest_point::certificate(red, p, c.weights, y)) << "trial " << trial;
+            EXPECT_GT(certify_infeasible(p, y), 0.0) << "trial " << trial;
+            EXPECT_NE(general, Status::OPTIMAL) << "trial " << trial;
+        } else {
+            ASSERT_EQ(c.point.status, Status::NOT_RUN) << "trial " << trial;
+            ++not_run;
+        }
+    }
+    EXPECT_GT(optimal, 1500);
+    EXPECT_GT(infeasible, 300);
+    EXPECT_GT(segments, 500);
+    EXPECT_LT(not_run, 30);
+    std::printf("closest point: %d optimal (%d on a segment, %d degenerate), %d infeasible, %d not run\n", optimal,
+                segments, degenerate, infeasible, not_run);
 }
 
 TEST(MinNorm, GeneralQpMeetsTheOptimalityConditionsForEveryRedundancy) {
