@@ -3,6 +3,7 @@
 
 #include "taut/batch.hpp"
 #include "taut/closed_form.hpp"
+#include "taut/closest_point.hpp"
 #include "taut/dynamics.hpp"
 #include "taut/forward_kinematics.hpp"
 #include "taut/interference.hpp"
