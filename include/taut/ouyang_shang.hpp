@@ -200,37 +200,74 @@ struct Extreme {
 namespace detail {
 
 // Fourier–Motzkin projection along d (header comment), of the strips widened by widen·τ when
-// kWidened; the plain projection is the hot path and computes no widening.
-template <bool kWidened>
-inline Extreme project_strips(const Reduced& red, double dx, double dy, double widen) noexcept {
-    Extreme e;
-    const int m = red.m;
+// kWidened; the plain projection is the hot path and computes no widening. kM is m when known at
+// compile time (0: red.m).
+//
+// Straight-line code: every pair's bound is computed independently (a pair of (nearly) parallel
+// strips gives −∞ instead of being skipped, the picked sides are loads at an index), then reduced
+// with max, and the first pair attaining the largest is looked up; only where that search stops
+// depends on the data (on random problems the branches of a loop that skips and compares
+// mispredict about half the time). The winner is exactly the pair, with the same arithmetic, of a loop that keeps
+// the first strictly larger bound.
+template <bool kWidened, int kM>
+inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, double widen) noexcept {
+    const int m = kM > 0 ? kM : red.m;
     const double low = kWidened ? widen * red.tol_low : 0.0;
+    double side[kMaxCables][2], size[kMaxCables];  // side[j][1] the upper side, side[j][0] the lower
+    for (int j = 0; j < m; ++j) {
+        side[j][0] = red.lo[j] - low;
+        side[j][1] = kWidened ? red.hi[j] + widen * red.tol_hi[j] : red.hi[j];
+        size[j] = std::fabs(red.a[j]) + std::fabs(red.b[j]);
+    }
+    constexpr int kPairs = (kM > 0 ? kM : kMaxCables) * ((kM > 0 ? kM : kMaxCables) - 1) / 2;
+    double bound[kPairs];
+    int first_of[kPairs], second_of[kPairs];
+    int count = 0;
     for (int i = 0; i < m; ++i) {
-        const double ai = red.a[i], bi = red.b[i];
-        const double ni = std::fabs(ai) + std::fabs(bi);
-        const double hi_i = kWidened ? red.hi[i] + widen * red.tol_hi[i] : red.hi[i], lo_i = red.lo[i] - low;
-        for (int j = i + 1; j < m; ++j) {
+        const double ai = red.a[i], bi = red.b[i], parallel_i = kParallelTolerance * size[i];
+        for (int j = i + 1; j < m; ++j, ++count) {
             const double aj = red.a[j], bj = red.b[j];
             const double D = ai * bj - bi * aj;
-            if (!(std::fabs(D) > kParallelTolerance * ni * (std::fabs(aj) + std::fabs(bj)))) continue;
-            const double inv_D = 1.0 / D;
+            const bool crossing = std::fabs(D) > parallel_i * size[j];  // false for NaN
+            const double inv_D = 1.0 / (crossing ? D : 1.0);
             const double alpha = (dy * aj - dx * bj) * inv_D;
             const double beta = (dx * bi - dy * ai) * inv_D;
-            const double si = alpha >= 0.0 ? hi_i : lo_i;
-            const double sj = beta >= 0.0 ? (kWidened ? red.hi[j] + widen * red.tol_hi[j] : red.hi[j]) : red.lo[j] - low;
-            const double bound = -(alpha * si + beta * sj);
-            if (bound > e.value) {
-                e.value = bound;
-                e.strip[0] = i; e.strip[1] = j;
-                e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
-                e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
-                e.x = (si * bj - bi * sj) * inv_D;
-                e.y = (ai * sj - si * aj) * inv_D;
-            }
+            const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];  // an index, not a jump
+            bound[count] = crossing ? -(alpha * si + beta * sj) : -INFINITY;
+            first_of[count] = i;
+            second_of[count] = j;
         }
     }
+    double best = -INFINITY;  // NaN bounds are never chosen
+    for (int k = 0; k < count; ++k) best = max_of(bound[k], best);
+    Extreme e;
+    if (!(best > -INFINITY)) return e;
+    int winner = 0;  // the first pair attaining it: one jump that the data decide
+    while (bound[winner] != best) ++winner;
+    // The winner's lines, with the arithmetic that gave its bound.
+    const int i = first_of[winner], j = second_of[winner];
+    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
+    const double inv_D = 1.0 / (ai * bj - bi * aj);
+    const double alpha = (dy * aj - dx * bj) * inv_D;
+    const double beta = (dx * bi - dy * ai) * inv_D;
+    const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];
+    e.value = best;
+    e.strip[0] = i; e.strip[1] = j;
+    e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
+    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
+    e.x = (si * bj - bi * sj) * inv_D;
+    e.y = (ai * sj - si * aj) * inv_D;
     return e;
+}
+
+template <bool kWidened>
+inline Extreme project_strips(const Reduced& red, double dx, double dy, double widen) noexcept {
+    switch (red.m) {  // the common robots' sizes, with loops the compiler can unroll
+        case 8: return project_strips_sized<kWidened, 8>(red, dx, dy, widen);
+        case 5: return project_strips_sized<kWidened, 5>(red, dx, dy, widen);
+        case 4: return project_strips_sized<kWidened, 4>(red, dx, dy, widen);
+        default: return project_strips_sized<kWidened, 0>(red, dx, dy, widen);
+    }
 }
 
 }  // namespace detail
@@ -265,6 +302,10 @@ inline Projection project_axes(const Reduced& red) noexcept {
 struct PlanePoint {
     Status status = Status::NOT_RUN;
     double x = NAN, y = NAN;
+    // INFEASIBLE from decide()'s y-range: the widened projections whose lines certificate()
+    // combines, so that it need not project again (has_range false: not known).
+    bool has_range = false;
+    Extreme bottom, top;
 };
 
 // Exact fallback: every vertex of the polygon is the intersection of two lines of different strips.
@@ -336,8 +377,9 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
 // polygon with its strips widened by τ is non-empty.
 inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
-    const double y_min = project(red, 0.0, 1.0, 1.0).value, y_max = -project(red, 0.0, -1.0, 1.0).value;
-    if (y_min > y_max + 1e-3 * red.tolerance.base()) return {Status::INFEASIBLE, NAN, NAN};
+    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0)};
+    const double y_min = empty.bottom.value, y_max = -empty.top.value;
+    if (y_min > y_max + 1e-3 * red.tolerance.base()) return empty;
     const PlanePoint exact = enumerate_vertices(red, theorem1);
     if (exact.status != Status::INFEASIBLE) return exact;
     // Empty, or non-empty only within the tolerance: a point of the widened polygon, if any.
@@ -347,8 +389,9 @@ inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
 // The Farkas certificate of an empty plane (header comment), into y (n values): from the pairs of
 // lines at the widened y_min and y_max. False when the projection has no such pairs or the basic
 // columns are singular; certify_infeasible() then says whether y proves anything.
-inline bool certificate(const Reduced& red, const Problem& p, double* y) noexcept {
-    const Extreme bottom = project(red, 0.0, 1.0, 1.0), top = project(red, 0.0, -1.0, 1.0);
+// bottom and top: the widened projections along +e_y and −e_y.
+inline bool certificate(const Reduced& red, const Problem& p, const Extreme& bottom, const Extreme& top,
+                        double* y) noexcept {
     if (bottom.strip[0] < 0 || top.strip[0] < 0) return false;
     double mu[kMaxCables];
     for (int j = 0; j < red.m; ++j) mu[j] = 0.0;
@@ -360,6 +403,12 @@ inline bool certificate(const Reduced& red, const Problem& p, double* y) noexcep
     for (int j = 0; j < red.m; ++j)
         if (j != red.free_cables[0] && j != red.free_cables[1]) { basic[n] = j; v[n] = mu[j]; ++n; }
     return solve_transposed(p.A, basic, v, y);
+}
+
+// The same, for a verdict pt on the plane (its projections when decide() kept them).
+inline bool certificate(const Reduced& red, const Problem& p, const PlanePoint& pt, double* y) noexcept {
+    if (pt.has_range) return certificate(red, p, pt.bottom, pt.top, y);
+    return certificate(red, p, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0), y);
 }
 
 // λ below this (relative to the cost's size) is zero: every feasible point is optimal.

@@ -186,7 +186,7 @@ inline Answer plane_answer(const Problem& p, const ouyang_shang::Reduced& red, c
     Answer answer;
     answer.status = pt.status;
     answer.tolerance = red.tolerance;
-    if (pt.status == Status::INFEASIBLE) answer.has_certificate = ouyang_shang::certificate(red, p, answer.certificate);
+    if (pt.status == Status::INFEASIBLE) answer.has_certificate = ouyang_shang::certificate(red, p, pt, answer.certificate);
     if (!succeeded(pt.status)) return answer;
     out.tensions.resize(p.n_cables());
     for (int j = 0; j < p.n_cables(); ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
@@ -296,14 +296,19 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
 // Solves without timing (the batch loop uses this); out.solve_time is left alone. basis: the
 // simplex's warm start in and its final basis out (see simplex.hpp); active_set: the QP's (min-norm
 // with r ≠ 2, see qp.hpp); other methods ignore them.
-inline void solve_untimed(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,
-                          const Settings& settings = Settings(), qp::ActiveSet* active_set = nullptr) noexcept {
+namespace detail {
+
+// solve_untimed() with the input check already done: valid_input is check_problem(p) passing (a
+// batch whose items share everything but A and w makes it of check_shared() once and check_pose()
+// per item).
+inline void solve_checked(const Problem& p, bool valid_input, Method method, Result& out, simplex::Basis* basis,
+                          const Settings& settings, qp::ActiveSet* active_set) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     out.free_cables[0] = out.free_cables[1] = -1;
     out.info = Info();
     const Method chosen = resolve_method(method, n, m);
     out.method = chosen;
-    if (check_problem(p).error != InputError::NONE || chosen == Method::AUTO || !redundancy_range(chosen).contains(m - n))
+    if (!valid_input || chosen == Method::AUTO || !redundancy_range(chosen).contains(m - n))
         return detail::fail(Status::INVALID_INPUT, m > 0 && m <= kMaxCables ? m : 0, out, Evidence::INPUT_CHECK);
     Answer answer;
     double s_star = NAN;
@@ -322,6 +327,13 @@ inline void solve_untimed(const Problem& p, Method method, Result& out, simplex:
     detail::finish(p, answer, chosen, out, settings);
     if (chosen == Method::MAX_MARGIN && out.status == Status::INFEASIBLE) out.margin = s_star;
     if (active_set && !succeeded(out.status)) active_set->m = 0;
+}
+
+}  // namespace detail
+
+inline void solve_untimed(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,
+                          const Settings& settings = Settings(), qp::ActiveSet* active_set = nullptr) noexcept {
+    detail::solve_checked(p, check_problem(p).error == InputError::NONE, method, out, basis, settings, active_set);
 }
 
 inline void solve(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,

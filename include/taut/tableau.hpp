@@ -25,6 +25,7 @@
 #include "taut/types.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 namespace taut {
@@ -131,20 +132,31 @@ inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t
                 if (v > best) { best = v; best_row = i; }
             }
         } else {
-            for (int i = k; i < n; ++i)
-                for (int c = k; c < m; ++c) {
-                    const double v = std::fabs(L[i][c]);
-                    if (v > best) { best = v; best_row = i; best_col = c; }
-                }
+            // The largest entry, then where it first occurs in the scan order (rows, then columns):
+            // the pivot of a scan that keeps the first strictly larger entry, found without the
+            // compare-and-jump per entry (which mispredicts about once in four on random A) and with
+            // short dependency chains (a running maximum per row). NaN entries are never chosen.
+            double row_best[R];
+            for (int i = k; i < n; ++i) {
+                double b = -1.0;
+                for (int c = k; c < m; ++c) b = max_of(std::fabs(L[i][c]), b);
+                row_best[i] = b;
+            }
+            for (int i = k; i < n; ++i) best = max_of(row_best[i], best);
+            // One jump that the data decide per step: where the search below stops.
+            [&] {
+                for (int i = k; i < n; ++i)
+                    for (int c = k; c < m; ++c)
+                        if (std::fabs(L[i][c]) == best) { best_row = i; best_col = c; return; }
+            }();
         }
         if (!(best > threshold)) return false;
         if (smallest_pivot) *smallest_pivot = k == 0 ? best : min_of(*smallest_pivot, best);
-        if (best_row != k)
-            for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
-        if (best_col != k) {
-            for (int i = 0; i < n; ++i) std::swap(L[i][k], L[i][best_col]);
-            std::swap(cable[k], cable[best_col]);
-        }
+        // Swapped unconditionally (a row or column swapped with itself is unchanged): cheaper than
+        // a branch that the data decides.
+        for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
+        for (int i = 0; i < n; ++i) std::swap(L[i][k], L[i][best_col]);
+        std::swap(cable[k], cable[best_col]);
         const double inv_pivot = 1.0 / L[k][k];
         for (int i = k + 1; i < n; ++i) {
             const double f = L[i][k] * inv_pivot;
@@ -200,7 +212,10 @@ inline bool solve_transposed(const Matrix& A, const int* columns, const double* 
         rhs[k] = v[k];
     }
     TableauOf<R, R> t;
-    if (!eliminate_sized<0, 0>(Bt, rhs, t, nullptr, nullptr, 1e-15)) return false;
+    const bool solved = n == 6   ? eliminate_sized<6, 6>(Bt, rhs, t, nullptr, nullptr, 1e-15)
+                        : n == 3 ? eliminate_sized<3, 3>(Bt, rhs, t, nullptr, nullptr, 1e-15)
+                                 : eliminate_sized<0, 0>(Bt, rhs, t, nullptr, nullptr, 1e-15);
+    if (!solved) return false;
     for (int k = 0; k < n; ++k) y[t.basic_of_row[k]] = t.rhs(k);
     return true;
 }

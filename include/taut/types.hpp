@@ -111,6 +111,12 @@ inline const char* status_message(Status s) noexcept {
 // max/min for finite values: unlike std::fmax these inline to one instruction.
 inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
 inline double min_of(double a, double b) noexcept { return a < b ? a : b; }
+// c ? a : b without a jump: compilers turn several ternaries on one condition into a branch,
+// which mispredicts when the data decide it (pivot and pair searches).
+inline int select_index(bool c, int a, int b) noexcept {
+    const int mask = -static_cast<int>(c);
+    return (a & mask) | (b & ~mask);
+}
 
 inline bool succeeded(Status s) noexcept { return static_cast<int>(s) >= 0; }
 
@@ -250,32 +256,49 @@ struct InputCheck {
     int index = -1;             // flat index of the offending entry, or -1
 };
 
-inline InputCheck check_problem(const Problem& p) noexcept {
+// x·0 is 0 for a finite x and NaN otherwise, so one sum decides whether count entries are all
+// finite; four independent sums, since one running sum is a chain of dependent adds as long as the
+// data.
+inline bool all_finite(const double* x, int count) noexcept {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int k = 0;
+    for (; k + 4 <= count; k += 4) {
+        s0 += x[k] * 0.0;
+        s1 += x[k + 1] * 0.0;
+        s2 += x[k + 2] * 0.0;
+        s3 += x[k + 3] * 0.0;
+    }
+    for (; k < count; ++k) s0 += x[k] * 0.0;
+    return (s0 + s1) + (s2 + s3) == 0.0;
+}
+
+// The checks of check_problem() on A and w alone, sizes assumed right: what varies between the
+// items of a batch that shares everything else (check_shared()).
+inline InputCheck check_pose(const Problem& p) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (all_finite(p.A.data(), n * m) && all_finite(p.w.data(), n)) return {};
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j)
+            if (!std::isfinite(p.A(i, j))) return {InputError::NOT_FINITE, "A", i * m + j};
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(p.w[i])) return {InputError::NOT_FINITE, "w", i};
+    return {};
+}
+
+// check_problem() without the finiteness of A and w: the sizes, and the data a batch shares.
+inline InputCheck check_shared(const Problem& p) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables) return {InputError::BAD_SIZE, "A", -1};
     if (p.w.size() != n) return {InputError::BAD_SIZE, "w", -1};
     if (p.t_min.size() != m) return {InputError::BAD_SIZE, "t_min", -1};
     if (p.t_max.size() != m) return {InputError::BAD_SIZE, "t_max", -1};
     if (p.cost.size() != m) return {InputError::BAD_SIZE, "cost", -1};
-    // x·0 is 0 for a finite x and NaN otherwise: one pass decides, the scan below names the culprit.
-    double probe = 0.0;
-    for (int j = 0; j < m; ++j) {
-        for (int i = 0; i < n; ++i) probe += p.A(i, j) * 0.0;
-        probe += (p.cost[j] + p.t_min[j] + p.t_max[j]) * 0.0;
-    }
-    for (int i = 0; i < n; ++i) probe += p.w[i] * 0.0;
-    if (probe != 0.0) {
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j < m; ++j)
-                if (!std::isfinite(p.A(i, j))) return {InputError::NOT_FINITE, "A", i * m + j};
-        for (int i = 0; i < n; ++i)
-            if (!std::isfinite(p.w[i])) return {InputError::NOT_FINITE, "w", i};
+    if (!(all_finite(p.cost.data(), m) && all_finite(p.t_min.data(), m) && all_finite(p.t_max.data(), m)))
         for (int j = 0; j < m; ++j) {
             if (!std::isfinite(p.cost[j])) return {InputError::NOT_FINITE, "cost", j};
             if (!std::isfinite(p.t_min[j])) return {InputError::NOT_FINITE, "t_min", j};
             if (!std::isfinite(p.t_max[j])) return {InputError::NOT_FINITE, "t_max", j};
         }
-    }
     for (int j = 0; j < m; ++j)
         if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
     if (p.weights.size() != 0 && p.weights.size() != m) return {InputError::BAD_SIZE, "weights", -1};
@@ -290,6 +313,18 @@ inline InputCheck check_problem(const Problem& p) noexcept {
     if (f0 != -1 || f1 != -1)
         if (f0 < 0 || f0 >= m || f1 < 0 || f1 >= m || f0 == f1) return {InputError::BAD_INDEX, "preferred_free_cables", -1};
     return {};
+}
+
+inline InputCheck check_problem(const Problem& p) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables) return {InputError::BAD_SIZE, "A", -1};
+    if (p.w.size() != n) return {InputError::BAD_SIZE, "w", -1};
+    if (p.t_min.size() != m) return {InputError::BAD_SIZE, "t_min", -1};
+    if (p.t_max.size() != m) return {InputError::BAD_SIZE, "t_max", -1};
+    if (p.cost.size() != m) return {InputError::BAD_SIZE, "cost", -1};
+    // A and w first, then the rest in check_shared()'s order: the first wrong argument is named.
+    const InputCheck pose = check_pose(p);
+    return pose.error != InputError::NONE ? pose : check_shared(p);
 }
 
 // Sets tensions within τ outside [t_min, t_max] onto the limit: rounding, not a violation. Every
