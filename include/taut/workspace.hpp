@@ -44,7 +44,8 @@
 // tension that keeps each cable's sag (or eigenfrequency) within bounds at that pose.
 //
 // Every position is evaluated by evaluate_pose() without touching the heap; workspace() runs the
-// positions on several threads (parallel_for) with one scratch per thread.
+// positions on several threads (parallel_for) with one scratch per thread. The limits are checked
+// once per scratch (per pose with sag), A and w per solve.
 #pragma once
 
 #include "taut/kinematics.hpp"
@@ -100,6 +101,7 @@ struct WorkspaceScratch {
     Problem closure_problem;  // A, w = 0 and limits [0, 2]: ρ for r ≠ 2
     Result result;
     Result margin_result;
+    bool limits_valid = false;  // check_shared() of problem, made once (per pose with sag)
 };
 
 // ρ of the header comment from the reduction of A·T = 0 (red.g = 0), r = 2.
@@ -136,6 +138,7 @@ inline void prepare_scratch(const WorkspaceQuery& query, WorkspaceScratch& scrat
     p.t_min = query.t_min;
     p.t_max = query.t_max;
     p.cost.setOnes(m);
+    scratch.limits_valid = check_shared(p).error == InputError::NONE;
     Problem& c = scratch.closure_problem;
     c.w.setZero(n);
     c.t_min.setZero(m);
@@ -201,6 +204,7 @@ inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vecto
             verdict.status = Status::INVALID_INPUT;
             return verdict;
         }
+        if (query.sag) scratch.limits_valid = check_shared(p).error == InputError::NONE;
         if (query.closure && !closure_lost) {
             const double rho = closure_ratio_at(scratch, query.settings);
             if (std::isnan(rho)) closure_lost = true;
@@ -211,7 +215,8 @@ inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vecto
         for (int j = 0; j < query.n_wrenches; ++j, w += n) {
             for (int i = 0; i < n; ++i) p.w[i] = w[i];
             if (verdict.status == Status::NOT_RUN || succeeded(verdict.status)) {
-                solve_untimed(p, query.method, scratch.result, nullptr, query.settings);
+                const bool valid = scratch.limits_valid && check_pose(p).error == InputError::NONE;
+                detail::solve_checked(p, valid, query.method, scratch.result, nullptr, query.settings, nullptr);
                 verdict.status = scratch.result.status;
             }
             if (query.margin && !margin_lost) {

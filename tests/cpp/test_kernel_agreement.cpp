@@ -6,11 +6,13 @@
 // size, parallel and repeated strips, zero rows, one huge limit), so every status and tension of
 // the kernel is what the plain loops gave.
 #include "problems.hpp"
+#include "taut/batch.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -246,6 +248,71 @@ TEST(KernelAgreement, PaperGridReducesAsThePlainScan) {
                                     reference_project(red, red.lambda[0], red.lambda[1], 0.0), poses);
             }
     EXPECT_EQ(poses, 11 * 11 * 11);
+}
+
+// solve_batch checks the shared limits once and each item's A and w: the same statuses and tensions
+// as solve() item by item, INVALID_INPUT exactly where check_problem() fails.
+TEST(KernelAgreement, BatchChecksAsSolveDoes) {
+    Wrench w(6);
+    w << 5.0, 5.5, 5.0, 0.5, 0.4, 0.5;
+    std::vector<Problem> items;
+    for (int k = 0; k < 12; ++k) items.push_back(paper_robot(0.4 + 0.02 * k, 0.5, 0.6 - 0.015 * k, w));
+    items[3].A(2, 5) = NAN;
+    items[7].w[4] = INFINITY;
+    items[9].w << 5000.0, 0.0, 0.0, 0.0, 0.0, 0.0;  // more than 8 cables of 540 N can pull: infeasible
+    const int k = static_cast<int>(items.size());
+    std::vector<double> A(48 * k), wrenches(6 * k), tensions(8 * k), objective(k), residual(k);
+    for (int item = 0; item < k; ++item)
+        for (int i = 0; i < 6; ++i) {
+            wrenches[6 * item + i] = items[item].w[i];
+            for (int j = 0; j < 8; ++j) A[48 * item + 8 * i + j] = items[item].A(i, j);
+        }
+    const Problem& first = items[0];
+    for (const bool bad_limits : {false, true}) {
+        Tensions t_max = first.t_max;
+        if (bad_limits) t_max[6] = 0.5;  // below t_min
+        std::vector<int> status(k);
+        solve_batch(k, 6, 8, A.data(), wrenches.data(), 6, first.t_min.data(), t_max.data(), first.cost.data(),
+                    Method::OUYANG_SHANG, 2, BatchOutput{status.data(), tensions.data(), objective.data(), residual.data()});
+        for (int item = 0; item < k; ++item) {
+            Problem p = items[item];
+            p.t_max = t_max;
+            const Result r = solve(p, Method::OUYANG_SHANG);
+            ASSERT_EQ(status[item], static_cast<int>(r.status)) << "item " << item;
+            EXPECT_EQ(r.status == Status::INVALID_INPUT, check_problem(p).error != InputError::NONE) << "item " << item;
+            if (succeeded(r.status))
+                for (int j = 0; j < 8; ++j) EXPECT_TRUE(same_bits(tensions[8 * item + j], r.tensions[j])) << "item " << item;
+        }
+        EXPECT_EQ(status[3], static_cast<int>(Status::INVALID_INPUT));
+        EXPECT_EQ(status[7], static_cast<int>(Status::INVALID_INPUT));
+        EXPECT_EQ(status[9], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::INFEASIBLE));
+        EXPECT_EQ(status[0], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::OPTIMAL));
+    }
+}
+
+// check_problem() names the same argument and entry as before it was split into check_pose() and
+// check_shared().
+TEST(KernelAgreement, InputCheckNamesTheFirstBadArgument) {
+    Wrench w(6);
+    w << 5.0, 5.5, 5.0, 0.5, 0.4, 0.5;
+    Problem p = paper_robot(0.5, 0.5, 0.5, w);
+    EXPECT_EQ(check_problem(p).error, InputError::NONE);
+    p.t_max[2] = NAN;
+    p.w[5] = NAN;
+    p.A(1, 3) = INFINITY;
+    InputCheck c = check_problem(p);
+    EXPECT_STREQ(c.argument, "A");
+    EXPECT_EQ(c.index, 1 * 8 + 3);
+    p.A(1, 3) = 0.0;
+    c = check_problem(p);
+    EXPECT_STREQ(c.argument, "w");
+    EXPECT_EQ(c.index, 5);
+    p.w[5] = 0.0;
+    c = check_problem(p);
+    EXPECT_STREQ(c.argument, "t_max");
+    EXPECT_EQ(c.index, 2);
+    EXPECT_EQ(check_pose(p).error, InputError::NONE);
+    EXPECT_EQ(check_shared(p).error, InputError::NOT_FINITE);
 }
 
 }  // namespace
