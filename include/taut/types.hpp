@@ -286,13 +286,21 @@ inline InputCheck check_pose(const Problem& p) noexcept {
 }
 
 // check_problem() without the finiteness of A and w: the sizes, and the data a batch shares.
-inline InputCheck check_shared(const Problem& p) noexcept {
+// The sizes of A, w, the limits and the cost: what every other check indexes by.
+inline InputCheck check_sizes(const Problem& p) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables) return {InputError::BAD_SIZE, "A", -1};
     if (p.w.size() != n) return {InputError::BAD_SIZE, "w", -1};
     if (p.t_min.size() != m) return {InputError::BAD_SIZE, "t_min", -1};
     if (p.t_max.size() != m) return {InputError::BAD_SIZE, "t_max", -1};
     if (p.cost.size() != m) return {InputError::BAD_SIZE, "cost", -1};
+    return {};
+}
+
+inline InputCheck check_shared(const Problem& p) noexcept {
+    const InputCheck sizes = check_sizes(p);
+    if (sizes.error != InputError::NONE) return sizes;
+    const int m = p.n_cables();
     if (!(all_finite(p.cost.data(), m) && all_finite(p.t_min.data(), m) && all_finite(p.t_max.data(), m)))
         for (int j = 0; j < m; ++j) {
             if (!std::isfinite(p.cost[j])) return {InputError::NOT_FINITE, "cost", j};
@@ -316,12 +324,8 @@ inline InputCheck check_shared(const Problem& p) noexcept {
 }
 
 inline InputCheck check_problem(const Problem& p) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
-    if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables) return {InputError::BAD_SIZE, "A", -1};
-    if (p.w.size() != n) return {InputError::BAD_SIZE, "w", -1};
-    if (p.t_min.size() != m) return {InputError::BAD_SIZE, "t_min", -1};
-    if (p.t_max.size() != m) return {InputError::BAD_SIZE, "t_max", -1};
-    if (p.cost.size() != m) return {InputError::BAD_SIZE, "cost", -1};
+    const InputCheck sizes = check_sizes(p);
+    if (sizes.error != InputError::NONE) return sizes;
     // A and w first, then the rest in check_shared()'s order: the first wrong argument is named.
     const InputCheck pose = check_pose(p);
     return pose.error != InputError::NONE ? pose : check_shared(p);

@@ -71,6 +71,19 @@ class InvalidDesign(ValueError):
     """One design's robot is not a valid robot; the message is the reason, kept in the study's row."""
 
 
+def checked_mapping(where: str, value, keys, required=(), error=FamilyError) -> Mapping:
+    """value, when it is a mapping whose keys are among ``keys`` and include ``required``; else ``error`` naming where."""
+    if not isinstance(value, Mapping):
+        raise error(f"{where} = {value!r}: must be a mapping with keys {', '.join(keys)}")
+    for key in value:
+        if key not in keys:
+            raise error(f"unknown key '{where}.{key}'{_suggest(key, keys)}; {where} has {', '.join(keys)}")
+    for key in required:
+        if key not in value:
+            raise error(f"missing key '{where}.{key}'")
+    return value
+
+
 # --- expressions -----------------------------------------------------------------------------------
 
 _BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
@@ -282,15 +295,7 @@ class _Transform:
         return np.broadcast_to(numbers, (self.dim,)) if len(numbers) == 1 else numbers
 
     def mapping(self, spec, keys, required):
-        if not isinstance(spec, Mapping):
-            raise FamilyError(f"{self.where} = {spec!r}: must be a mapping with keys {', '.join(keys)}")
-        for key in spec:
-            if key not in keys:
-                raise FamilyError(f"unknown key '{self.where}.{key}'{_suggest(key, keys)}; it has {', '.join(keys)}")
-        for key in required:
-            if key not in spec:
-                raise FamilyError(f"missing key '{self.where}.{key}'")
-        return spec
+        return checked_mapping(self.where, spec, keys, required, FamilyError)
 
 
 class _ScaleFrame(_Transform):

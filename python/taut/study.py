@@ -68,7 +68,7 @@ import numpy as np
 
 from . import __version__
 from ._extras import require
-from .family import Family, FamilyError, InvalidDesign, _suggest
+from .family import Family, FamilyError, InvalidDesign, _suggest, checked_mapping
 from .kinematics import rotation_zyx
 from .robot import Robot
 from .solver import methods, solve_batch
@@ -96,15 +96,7 @@ class StudyError(ValueError):
 
 
 def _mapping(where: str, value, keys, required=()) -> Mapping:
-    if not isinstance(value, Mapping):
-        raise StudyError(f"{where} = {value!r}: must be a mapping with keys {', '.join(keys)}")
-    for key in value:
-        if key not in keys:
-            raise StudyError(f"unknown key '{where}.{key}'{_suggest(key, keys)}; {where} has {', '.join(keys)}")
-    for key in required:
-        if key not in value:
-            raise StudyError(f"missing key '{where}.{key}'")
-    return value
+    return checked_mapping(where, value, keys, required, StudyError)
 
 
 def _floats(where: str, value, size: int | None = None) -> np.ndarray:
