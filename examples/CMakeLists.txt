@@ -3,6 +3,11 @@
 cmake_minimum_required(VERSION 3.18)
 project(taut_examples LANGUAGES C CXX)
 
+# Optimised unless told otherwise, as the library's own build: control_loop_cpp prints timings.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
 if(NOT TARGET taut::taut)
   find_package(taut REQUIRED)
 endif()
