@@ -115,6 +115,26 @@ static void load_solver_problem(Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>>
     p.w = Vec(w.data(), static_cast<Eigen::Index>(n));
 }
 
+// One pose through the Solver into r, after the same size checks; a rotation that is not one is
+// INVALID_INPUT, as the C++ Solver cannot tell. `what` names the call in the error.
+static void solve_solver_pose(Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation,
+                              In<nb::ndim<1>> w, Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error,
+                              double rotation_tolerance, const char* what, Result& r) {
+    const Problem& p = self.problem();
+    const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
+    if (w.shape(0) != n || tensions.shape(0) != m || wrench_error.shape(0) != n)
+        throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
+    if (is_rotation(rotation.data(), rotation_tolerance)) {
+        const Wrench wrench = Vec(w.data(), static_cast<Eigen::Index>(n));
+        using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+        self.solve(Eigen::Vector3d(position(0), position(1), position(2)), Eigen::Map<const RowMajor3>(rotation.data()),
+                   wrench, r);
+    } else {
+        r.info = Info();
+        detail::fail(Status::INVALID_INPUT, static_cast<int>(m), r, Evidence::INPUT_CHECK);
+    }
+}
+
 // The platform body for interference.hpp: faces (f, 4) rows [n (3), c] with n·x ≤ c in the platform
 // frame, plane [n (3), c] read when flat; no faces: no platform check.
 static PlatformShape make_platform_shape(In<nb::ndim<2>> faces, bool flat, In<nb::shape<4>> plane, double tolerance) {
@@ -589,20 +609,10 @@ NB_MODULE(_core, mod) {
         .def("solve_pose",
              [](Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w,
                 Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error, double rotation_tolerance) {
-                 const Problem& p = self.problem();
-                 const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-                 if (w.shape(0) != n || tensions.shape(0) != m || wrench_error.shape(0) != n)
-                     throw nb::value_error("Solver.solve_pose: inconsistent array shapes");
                  Result& r = solver_result();
                  const auto start = std::chrono::steady_clock::now();
-                 if (is_rotation(rotation.data(), rotation_tolerance)) {
-                     const Wrench wrench = Vec(w.data(), static_cast<Eigen::Index>(n));
-                     self.solve(Eigen::Vector3d(position(0), position(1), position(2)),
-                                Eigen::Map<const Row3>(rotation.data()), wrench, r);
-                 } else {
-                     r.info = Info();
-                     detail::fail(Status::INVALID_INPUT, static_cast<int>(m), r, Evidence::INPUT_CHECK);
-                 }
+                 solve_solver_pose(self, position, rotation, w, tensions, wrench_error, rotation_tolerance,
+                                   "Solver.solve_pose", r);
                  r.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                  return solver_outcome(r, tensions, wrench_error);
              })
@@ -619,19 +629,9 @@ NB_MODULE(_core, mod) {
         .def("step_pose",
              [](Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w,
                 Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error, double rotation_tolerance) {
-                 const Problem& p = self.problem();
-                 const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-                 if (w.shape(0) != n || tensions.shape(0) != m || wrench_error.shape(0) != n)
-                     throw nb::value_error("Solver.step_pose: inconsistent array shapes");
                  Result& r = solver_result();
-                 if (is_rotation(rotation.data(), rotation_tolerance)) {
-                     const Wrench wrench = Vec(w.data(), static_cast<Eigen::Index>(n));
-                     self.solve(Eigen::Vector3d(position(0), position(1), position(2)),
-                                Eigen::Map<const Row3>(rotation.data()), wrench, r);
-                 } else {
-                     r.info = Info();
-                     detail::fail(Status::INVALID_INPUT, static_cast<int>(m), r, Evidence::INPUT_CHECK);
-                 }
+                 solve_solver_pose(self, position, rotation, w, tensions, wrench_error, rotation_tolerance,
+                                   "Solver.step_pose", r);
                  solver_outcome_arrays(r, tensions, wrench_error);
                  return r.status;
              })
