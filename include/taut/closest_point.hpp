@@ -202,12 +202,7 @@ inline Closest min_norm(const ouyang_shang::Reduced& red, const double* d2, cons
 // The Farkas certificate y (n values) of a plane whose sides conflict, from their weights μ (Closest):
 // A_Bᵀ y = μ_B on the basic cables, so that Aᵀy = μ (header comment). False when A_B is singular.
 inline bool certificate(const ouyang_shang::Reduced& red, const Problem& p, const double* weights, double* y) noexcept {
-    int basic[kMaxDof];
-    double v[kMaxDof];
-    int n = 0;
-    for (int j = 0; j < red.m; ++j)
-        if (j != red.free_cables[0] && j != red.free_cables[1]) { basic[n] = j; v[n] = weights[j]; ++n; }
-    return solve_transposed(p.A, basic, v, y);
+    return ouyang_shang::basic_multipliers(red, p, weights, y);
 }
 
 }  // namespace closest_point

@@ -81,6 +81,7 @@ struct Reduced {
     double lambda[2] = {0.0, 0.0};  // cᵀT = h + λ·(x, y)
     double h = 0.0;
     Tolerance tolerance;  // τ(L) = tolerance.at(L); tolerance.base() is τ at the scale
+    Factors factors;      // of the basic columns, when reduce() kept them (for basic_multipliers())
 
     double tension(int j, double x, double y) const noexcept { return g[j] + a[j] * x + b[j] * y; }
 
@@ -157,7 +158,8 @@ inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], con
                      double* smallest_pivot = nullptr) noexcept {
     Tableau t;
     double best_pivot;
-    if (!eliminate(p.A, p.w, t, nullptr, &best_pivot, settings.rank_tolerance)) return Status::RANK_DEFICIENT;
+    if (!eliminate(p.A, p.w, t, nullptr, &best_pivot, settings.rank_tolerance, &red.factors))
+        return Status::RANK_DEFICIENT;
     if (smallest_pivot) *smallest_pivot = best_pivot;
     const int f0 = preferred[0], f1 = preferred[1];
     if (f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
@@ -170,6 +172,7 @@ inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], con
         if (eliminate(p.A, p.w, kept, columns, &kept_pivot, settings.rank_tolerance) &&
             kept_pivot >= kPreferredPivotRatio * best_pivot) {
             detail::reduce_from(p, kept, red, settings);
+            red.factors.valid = false;  // those are of the default choice's basis
             if (smallest_pivot) *smallest_pivot = kept_pivot;
             return Status::OPTIMAL;
         }
@@ -386,6 +389,22 @@ inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     return enumerate_vertices(red, theorem1, 1.0);
 }
 
+// The y (n values) with A_Bᵀ·y = μ_B on the plane's basic cables B, μ given per cable (m values):
+// from the factors of reduce()'s elimination when it kept them, else by a factorisation of A_B.
+// False when A_B is singular.
+inline bool basic_multipliers(const Reduced& red, const Problem& p, const double* mu, double* y) noexcept {
+    if (red.factors.valid) {
+        red.factors.solve_transposed(mu, y);
+        return true;
+    }
+    int basic[kMaxDof];
+    double v[kMaxDof];
+    int n = 0;
+    for (int j = 0; j < red.m; ++j)
+        if (j != red.free_cables[0] && j != red.free_cables[1]) { basic[n] = j; v[n] = mu[j]; ++n; }
+    return solve_transposed(p.A, basic, v, y);
+}
+
 // The Farkas certificate of an empty plane (header comment), into y (n values): from the pairs of
 // lines at the widened y_min and y_max. False when the projection has no such pairs or the basic
 // columns are singular; certify_infeasible() then says whether y proves anything.
@@ -397,12 +416,7 @@ inline bool certificate(const Reduced& red, const Problem& p, const Extreme& bot
     for (int j = 0; j < red.m; ++j) mu[j] = 0.0;
     for (const Extreme* e : {&bottom, &top})
         for (int k = 0; k < 2; ++k) mu[e->strip[k]] += e->upper[k] ? e->weight[k] : -e->weight[k];
-    int basic[kMaxDof];
-    double v[kMaxDof];
-    int n = 0;
-    for (int j = 0; j < red.m; ++j)
-        if (j != red.free_cables[0] && j != red.free_cables[1]) { basic[n] = j; v[n] = mu[j]; ++n; }
-    return solve_transposed(p.A, basic, v, y);
+    return basic_multipliers(red, p, mu, y);
 }
 
 // The same, for a verdict pt on the plane (its projections when decide() kept them).

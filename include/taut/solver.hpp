@@ -46,9 +46,9 @@
 // Stack. One solve (any method, relax included) needs at most kSolverStackBytes = 32 KiB of stack
 // beyond the caller's frame. Measured by test_solver (Solver.StackOfOneSolveIsWithinTheStatedBound,
 // which paints a thread's stack and prints the figures; GCC 12, Release, x86-64): max-margin on
-// 6 × 16 about 27 KB, min-norm 6 × 16 about 20 KB, the paper robot (auto) about 10 KB, the simplex
+// 6 × 16 about 29 KB, min-norm 6 × 16 about 21 KB, the paper robot (auto) about 11 KB, the simplex
 // and the relax LP about 8 KB; clang 14 with AddressSanitizer (scripts/test --sanitize), max-margin
-// about 32 KB. The figures depend on the compiler and its inlining: measure on yours.
+// about 36 KB. The figures depend on the compiler and its inlining: measure on yours.
 #pragma once
 
 #include "taut/kinematics.hpp"

@@ -85,6 +85,37 @@ struct TableauOf {
 
 using Tableau = TableauOf<kMaxDof, kMaxCables>;
 
+// What eliminate() leaves behind when asked: its working array, which holds the LU factors of the
+// basic columns, so that a system in Bᵀ (a Farkas certificate on the same basis) costs two
+// triangular solves rather than a factorisation of its own.
+//     P·B = L·U,   B = A's columns cable[0 … n−1] (pivot order),  (P·B)_i = row row[i] of B,
+// U on and above the diagonal of work's first n columns, L's multipliers below it (unit diagonal).
+template <int R, int C>
+struct BasisFactors {
+    bool valid = false;  // set by a successful eliminate() that was handed this object
+    int n = 0;
+    double work[R][C + 1];
+    int row[R];
+    int cable[C];
+
+    // Solves Bᵀ·y = v with v_k = mu[cable[k]] (mu indexed by cable), into y (n values):
+    // Uᵀ z = v (forward), Lᵀ u = z (backward), y_{row[i]} = u_i.
+    void solve_transposed(const double* mu, double* y) const noexcept {
+        double u[R];
+        for (int k = 0; k < n; ++k) {
+            double v = mu[cable[k]];
+            for (int i = 0; i < k; ++i) v -= work[i][k] * u[i];
+            u[k] = v / work[k][k];
+        }
+        for (int i = n - 1; i >= 0; --i) {
+            double v = u[i];
+            for (int j = i + 1; j < n; ++j) v -= work[j][i] * u[j];
+            u[i] = v;
+        }
+        for (int i = 0; i < n; ++i) y[row[i]] = u[i];
+    }
+};
+
 // Eliminates [A | w] into t: with complete pivoting (columns == nullptr), or on the n given
 // columns in that order. Returns false when a pivot is below kRankTolerance·max|A| (t is then
 // unspecified), when a given column is out of range or repeated, or when m < n. smallest_pivot,
@@ -101,13 +132,18 @@ using Tableau = TableauOf<kMaxDof, kMaxCables>;
 // R × C entries. smallest_pivot is relative to max|A|.
 template <int N, int M, class Matrix, class Vector, int R, int C>
 inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t, const int* columns,
-                            double* smallest_pivot, double rank_tolerance) noexcept {
+                            double* smallest_pivot, double rank_tolerance,
+                            BasisFactors<R, C>* factors = nullptr) noexcept {
     const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
     t.n = n;
     t.m = m;
+    if (factors) factors->valid = false;
     if (m < n) return false;
-    double L[R][C + 1];
-    int cable[C];
+    BasisFactors<R, C> own;
+    BasisFactors<R, C>& kept = factors ? *factors : own;
+    auto& L = kept.work;
+    auto& cable = kept.cable;
+    int* row = kept.row;
     double a_max = 0.0;
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < m; ++j) {
@@ -117,6 +153,7 @@ inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t
         L[i][m] = w[i];
     }
     for (int j = 0; j < m; ++j) cable[j] = j;
+    for (int i = 0; i < n; ++i) row[i] = i;
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
     for (int k = 0; k < n; ++k) {
@@ -155,11 +192,13 @@ inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t
         // Swapped unconditionally (a row or column swapped with itself is unchanged): cheaper than
         // a branch that the data decides.
         for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
+        std::swap(row[k], row[best_row]);
         for (int i = 0; i < n; ++i) std::swap(L[i][k], L[i][best_col]);
         std::swap(cable[k], cable[best_col]);
         const double inv_pivot = 1.0 / L[k][k];
         for (int i = k + 1; i < n; ++i) {
             const double f = L[i][k] * inv_pivot;
+            L[i][k] = f;  // the multiplier, for BasisFactors (this entry is not read again here)
             if (f == 0.0) continue;
             for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
         }
@@ -180,16 +219,21 @@ inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t
         t.basic_of_row[i] = cable[i];
     }
     for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    kept.n = n;
+    kept.valid = true;
     return true;
 }
 
+using Factors = BasisFactors<kMaxDof, kMaxCables>;
+
 inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr,
-                      double* smallest_pivot = nullptr, double rank_tolerance = kRankTolerance) noexcept {
+                      double* smallest_pivot = nullptr, double rank_tolerance = kRankTolerance,
+                      Factors* factors = nullptr) noexcept {
     const Eigen::Index n = A.rows(), m = A.cols();
-    if (n == 6 && m == 8) return eliminate_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    if (n == 3 && m == 5) return eliminate_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    if (n == 2 && m == 4) return eliminate_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    return eliminate_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance);
+    if (n == 6 && m == 8) return eliminate_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 3 && m == 5) return eliminate_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 2 && m == 4) return eliminate_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    return eliminate_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
 }
 
 // Any other size and capacity (the LPs of margin.hpp).
@@ -202,8 +246,9 @@ inline bool eliminate(const Matrix& A, const Vector& w, TableauOf<R, C>& t, cons
 // Solves Bᵀ·y = v for the n columns `columns` of A (B = A restricted to them): the multipliers of a
 // basis (simplex duals, Farkas vectors). y and v have n entries. False when B is singular.
 // R: the capacity (n ≤ R).
+// Not inlined: a cold path (certificates, duals) whose frame would add to its callers' stack.
 template <int R = kMaxDof, class Matrix>
-inline bool solve_transposed(const Matrix& A, const int* columns, const double* v, double* y) noexcept {
+TAUT_NOINLINE bool solve_transposed(const Matrix& A, const int* columns, const double* v, double* y) noexcept {
     const int n = static_cast<int>(A.rows());
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, R, R> Bt(n, n);
     Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, R, 1> rhs(n);

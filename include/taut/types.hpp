@@ -108,6 +108,13 @@ inline const char* status_message(Status s) noexcept {
     return "unknown status";
 }
 
+// Keeps a cold function out of its callers, so that its frame does not add to theirs.
+#if defined(__GNUC__) || defined(__clang__)
+#define TAUT_NOINLINE __attribute__((noinline)) inline
+#else
+#define TAUT_NOINLINE inline
+#endif
+
 // max/min for finite values: unlike std::fmax these inline to one instruction.
 inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
 inline double min_of(double a, double b) noexcept { return a < b ? a : b; }

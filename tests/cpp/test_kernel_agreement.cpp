@@ -177,6 +177,50 @@ TEST(KernelAgreement, EliminationChoosesThePivotsOfThePlainScan) {
     EXPECT_GT(deficient, 50);  // the tying family reaches the rank test too
 }
 
+// The factors eliminate() keeps (BasisFactors) solve Bᵀ·y = v on its basis as a factorisation of B
+// of its own does (solve_transposed), to rounding: complete pivoting and given columns, random and
+// tying matrices.
+TEST(KernelAgreement, KeptFactorsSolveTheTransposedSystem) {
+    std::mt19937 rng(21);
+    std::normal_distribution<double> normal;
+    int compared = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const int* size = kSizes[trial % 7];
+        const int n = size[0], m = size[1];
+        const StructureMatrix A = trial % 2 ? tying_matrix(rng, n, m) : random_matrix(rng, n, m);
+        Wrench w(n);
+        for (int i = 0; i < n; ++i) w[i] = normal(rng);
+        int given[kMaxDof];
+        for (int k = 0; k < n; ++k) given[k] = (k + trial) % m;  // distinct columns, another order
+        Tableau t;
+        Factors factors;
+        if (!eliminate(A, w, t, trial % 3 == 0 ? given : nullptr, nullptr, kRankTolerance, &factors)) {
+            EXPECT_FALSE(factors.valid) << "trial " << trial;
+            continue;
+        }
+        ASSERT_TRUE(factors.valid);
+        double mu[kMaxCables], v[kMaxDof], got[kMaxDof], want[kMaxDof];
+        for (int j = 0; j < m; ++j) mu[j] = normal(rng);
+        for (int k = 0; k < n; ++k) v[k] = mu[t.basic_of_row[k]];
+        if (!solve_transposed(A, t.basic_of_row, v, want)) continue;
+        factors.solve_transposed(mu, got);
+        ++compared;
+        double size_y = 0.0;
+        for (int i = 0; i < n; ++i) size_y = max_of(size_y, std::fabs(want[i]));
+        for (int i = 0; i < n; ++i)
+            EXPECT_NEAR(got[i], want[i], 1e-9 * (1.0 + size_y)) << "trial " << trial << " entry " << i;
+        for (int k = 0; k < n; ++k) {  // and y solves it: (Bᵀ y)_k = Σ_i A(i, b_k) y_i = v_k
+            double r = -v[k], scale = std::fabs(v[k]);
+            for (int i = 0; i < n; ++i) {
+                r += A(i, t.basic_of_row[k]) * got[i];
+                scale += std::fabs(A(i, t.basic_of_row[k]) * got[i]);
+            }
+            EXPECT_LE(std::fabs(r), 1e-12 * (1.0 + scale)) << "trial " << trial << " column " << k;
+        }
+    }
+    EXPECT_GT(compared, 2000);
+}
+
 // A plane with strips built to tie: parallel and repeated normals, zero coefficients, equal sides,
 // one huge upper limit.
 ouyang_shang::Reduced tying_plane(std::mt19937& rng, int m) {
