@@ -211,10 +211,9 @@ namespace detail {
 // with max, and the first pair attaining the largest is looked up; only where that search stops
 // depends on the data (on random problems the branches of a loop that skips and compares
 // mispredict about half the time). The winner is exactly the pair, with the same arithmetic, of a loop that keeps
-// the first strictly larger bound. Several directions d[k] share each pair's determinant and its
-// inverse (the division is the dearest step), each with its own bounds and winner.
-template <bool kWidened, int kM, int kD>
-inline void project_strips_sized(const Reduced& red, const double (&d)[kD][2], double widen, Extreme (&out)[kD]) noexcept {
+// the first strictly larger bound.
+template <bool kWidened, int kM>
+inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, double widen) noexcept {
     const int m = kM > 0 ? kM : red.m;
     const double low = kWidened ? widen * red.tol_low : 0.0;
     double side[kMaxCables][2], size[kMaxCables];  // side[j][1] the upper side, side[j][0] the lower
@@ -224,7 +223,7 @@ inline void project_strips_sized(const Reduced& red, const double (&d)[kD][2], d
         size[j] = std::fabs(red.a[j]) + std::fabs(red.b[j]);
     }
     constexpr int kPairs = (kM > 0 ? kM : kMaxCables) * ((kM > 0 ? kM : kMaxCables) - 1) / 2;
-    double bound[kD][kPairs];
+    double bound[kPairs];
     int first_of[kPairs], second_of[kPairs];
     int count = 0;
     for (int i = 0; i < m; ++i) {
@@ -233,51 +232,44 @@ inline void project_strips_sized(const Reduced& red, const double (&d)[kD][2], d
             const double aj = red.a[j], bj = red.b[j];
             const double D = ai * bj - bi * aj;
             const bool crossing = std::fabs(D) > parallel_i * size[j];  // false for NaN
-            const double inv_D = 1.0 / (crossing ? D : 1.0);  // shared by the directions
-            for (int k = 0; k < kD; ++k) {
-                const double dx = d[k][0], dy = d[k][1];
-                const double alpha = (dy * aj - dx * bj) * inv_D;
-                const double beta = (dx * bi - dy * ai) * inv_D;
-                const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];  // an index, not a jump
-                bound[k][count] = crossing ? -(alpha * si + beta * sj) : -INFINITY;
-            }
+            const double inv_D = 1.0 / (crossing ? D : 1.0);
+            const double alpha = (dy * aj - dx * bj) * inv_D;
+            const double beta = (dx * bi - dy * ai) * inv_D;
+            const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];  // an index, not a jump
+            bound[count] = crossing ? -(alpha * si + beta * sj) : -INFINITY;
             first_of[count] = i;
             second_of[count] = j;
         }
     }
-    for (int k = 0; k < kD; ++k) {
-        double best = -INFINITY;  // NaN bounds are never chosen
-        for (int q = 0; q < count; ++q) best = max_of(bound[k][q], best);
-        Extreme& e = out[k];
-        e = Extreme();
-        if (!(best > -INFINITY)) continue;
-        int winner = 0;  // the first pair attaining it: one jump that the data decide
-        while (bound[k][winner] != best) ++winner;
-        // The winner's lines, with the arithmetic that gave its bound.
-        const double dx = d[k][0], dy = d[k][1];
-        const int i = first_of[winner], j = second_of[winner];
-        const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
-        const double inv_D = 1.0 / (ai * bj - bi * aj);
-        const double alpha = (dy * aj - dx * bj) * inv_D;
-        const double beta = (dx * bi - dy * ai) * inv_D;
-        const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];
-        e.value = best;
-        e.strip[0] = i; e.strip[1] = j;
-        e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
-        e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
-        e.x = (si * bj - bi * sj) * inv_D;
-        e.y = (ai * sj - si * aj) * inv_D;
-    }
+    double best = -INFINITY;  // NaN bounds are never chosen
+    for (int k = 0; k < count; ++k) best = max_of(bound[k], best);
+    Extreme e;
+    if (!(best > -INFINITY)) return e;
+    int winner = 0;  // the first pair attaining it: one jump that the data decide
+    while (bound[winner] != best) ++winner;
+    // The winner's lines, with the arithmetic that gave its bound.
+    const int i = first_of[winner], j = second_of[winner];
+    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
+    const double inv_D = 1.0 / (ai * bj - bi * aj);
+    const double alpha = (dy * aj - dx * bj) * inv_D;
+    const double beta = (dx * bi - dy * ai) * inv_D;
+    const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];
+    e.value = best;
+    e.strip[0] = i; e.strip[1] = j;
+    e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
+    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
+    e.x = (si * bj - bi * sj) * inv_D;
+    e.y = (ai * sj - si * aj) * inv_D;
+    return e;
 }
 
-// Along each of the kD directions d[k], into out[k].
-template <bool kWidened, int kD>
-inline void project_strips(const Reduced& red, const double (&d)[kD][2], double widen, Extreme (&out)[kD]) noexcept {
+template <bool kWidened>
+inline Extreme project_strips(const Reduced& red, double dx, double dy, double widen) noexcept {
     switch (red.m) {  // the common robots' sizes, with loops the compiler can unroll
-        case 8: return project_strips_sized<kWidened, 8>(red, d, widen, out);
-        case 5: return project_strips_sized<kWidened, 5>(red, d, widen, out);
-        case 4: return project_strips_sized<kWidened, 4>(red, d, widen, out);
-        default: return project_strips_sized<kWidened, 0>(red, d, widen, out);
+        case 8: return project_strips_sized<kWidened, 8>(red, dx, dy, widen);
+        case 5: return project_strips_sized<kWidened, 5>(red, dx, dy, widen);
+        case 4: return project_strips_sized<kWidened, 4>(red, dx, dy, widen);
+        default: return project_strips_sized<kWidened, 0>(red, dx, dy, widen);
     }
 }
 
@@ -285,28 +277,12 @@ inline void project_strips(const Reduced& red, const double (&d)[kD][2], double 
 
 // Fourier–Motzkin projection along d: see the header comment.
 inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
-    const double d[1][2] = {{dx, dy}};
-    Extreme e[1];
-    detail::project_strips<false>(red, d, 0.0, e);
-    return e[0];
+    return detail::project_strips<false>(red, dx, dy, 0.0);
 }
 
 // The same, of the polygon whose strip sides are moved out by widen·τ.
 inline Extreme project(const Reduced& red, double dx, double dy, double widen) noexcept {
-    const double d[1][2] = {{dx, dy}};
-    Extreme e[1];
-    detail::project_strips<true>(red, d, widen, e);
-    return e[0];
-}
-
-// The y-range of the polygon widened by widen·τ: the projections along +e_y (bottom) and −e_y
-// (top) in one pass over the pairs (each pair's determinant and its inverse serve both).
-inline void project_y_range(const Reduced& red, double widen, Extreme& bottom, Extreme& top) noexcept {
-    const double d[2][2] = {{0.0, 1.0}, {0.0, -1.0}};
-    Extreme e[2];
-    detail::project_strips<true>(red, d, widen, e);
-    bottom = e[0];
-    top = e[1];
+    return detail::project_strips<true>(red, dx, dy, widen);
 }
 
 // The projection of §4.1: the polygon's x- and y-ranges and the lines at its extreme points.
@@ -404,8 +380,7 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
 // polygon with its strips widened by τ is non-empty.
 inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
-    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true};
-    project_y_range(red, 1.0, empty.bottom, empty.top);
+    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0)};
     const double y_min = empty.bottom.value, y_max = -empty.top.value;
     if (y_min > y_max + 1e-3 * red.tolerance.base()) return empty;
     const PlanePoint exact = enumerate_vertices(red, theorem1);
@@ -447,9 +422,7 @@ inline bool certificate(const Reduced& red, const Problem& p, const Extreme& bot
 // The same, for a verdict pt on the plane (its projections when decide() kept them).
 inline bool certificate(const Reduced& red, const Problem& p, const PlanePoint& pt, double* y) noexcept {
     if (pt.has_range) return certificate(red, p, pt.bottom, pt.top, y);
-    Extreme bottom, top;
-    project_y_range(red, 1.0, bottom, top);
-    return certificate(red, p, bottom, top, y);
+    return certificate(red, p, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0), y);
 }
 
 // λ below this (relative to the cost's size) is zero: every feasible point is optimal.

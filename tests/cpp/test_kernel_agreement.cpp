@@ -268,11 +268,6 @@ TEST(KernelAgreement, ProjectionChoosesThePairOfThePlainLoop) {
         }
         const double dx = normal(rng), dy = normal(rng);
         expect_same_extreme(ouyang_shang::project(red, dx, dy), reference_project(red, dx, dy, 0.0), trial);
-        // Both ends of the widened y-range in one pass, as two projections give them.
-        ouyang_shang::Extreme bottom, top;
-        ouyang_shang::project_y_range(red, 1.0, bottom, top);
-        expect_same_extreme(bottom, reference_project(red, 0.0, 1.0, 1.0), trial);
-        expect_same_extreme(top, reference_project(red, 0.0, -1.0, 1.0), trial);
     }
 }
 
