@@ -130,8 +130,11 @@ struct BasisFactors {
 // can unroll; eliminate() picks them for the common robots and falls back to run-time sizes.
 // Matrix and Vector are Eigen types (or anything with rows(), cols(), (i, j) and [i]) of at most
 // R × C entries. smallest_pivot is relative to max|A|.
+// Compiled without GCC's auto-vectoriser (TAUT_SCALAR_KERNEL): its two-lane code for these short rows
+// made the elimination about 10 % slower (paper robot, random A; the scalar code is the same
+// arithmetic, so the results do not change).
 template <int N, int M, class Matrix, class Vector, int R, int C>
-inline bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t, const int* columns,
+TAUT_SCALAR_KERNEL bool eliminate_sized(const Matrix& A, const Vector& w, TableauOf<R, C>& t, const int* columns,
                             double* smallest_pivot, double rank_tolerance,
                             BasisFactors<R, C>* factors = nullptr) noexcept {
     const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());

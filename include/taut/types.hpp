@@ -115,6 +115,13 @@ inline const char* status_message(Status s) noexcept {
 #define TAUT_NOINLINE inline
 #endif
 
+// A kernel of short loops that GCC's auto-vectoriser makes slower (measured, see its comment).
+#if defined(__GNUC__) && !defined(__clang__)
+#define TAUT_SCALAR_KERNEL __attribute__((optimize("no-tree-vectorize"))) inline
+#else
+#define TAUT_SCALAR_KERNEL inline
+#endif
+
 // max/min for finite values: unlike std::fmax these inline to one instruction.
 inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
 inline double min_of(double a, double b) noexcept { return a < b ? a : b; }
