@@ -12,6 +12,9 @@ add_executable(taut_bench taut_bench.cpp)
 # structure matrix alone, without and with pulleys (not installed: run from the build tree)
 add_executable(kinematics_bench kinematics_bench.cpp)
 target_link_libraries(kinematics_bench PRIVATE taut)
+# the stages of one Ouyang–Shang solve, timed apart (not installed either)
+add_executable(kernel_stages_bench kernel_stages_bench.cpp)
+target_link_libraries(kernel_stages_bench PRIVATE taut)
 target_link_libraries(taut_bench PRIVATE taut ${CMAKE_DL_LIBS})
 # taut_bench_count_loop stays in the dynamic symbol table, for callgrind's --toggle-collect on an
 # installed (stripped) executable.
