@@ -21,6 +21,15 @@
 // kPreferredPivotRatio times the smallest pivot of the default choice, i.e. while their A₁ is not
 // much worse conditioned than the best; otherwise it answers the default. reduce(p, red) is the
 // default alone.
+// With a warm start (Problem::plane_warm_start: the previous solve's pivot order and reference
+// pivot, the smallest pivot of the last complete pivoting), the elimination runs first on the
+// previous basic cables in their pivot order (partial pivoting) and is accepted while its smallest
+// pivot is at least kPreferredPivotRatio times the reference: one elimination instead of two. The
+// reference is that of the last complete pivoting, not of this pose: the rule bounds how far the
+// conditioning may fall along the way. When the test fails, complete pivoting runs (and refreshes
+// the reference), and the warm tableau is still kept if it passes the rule above against the new
+// best. A caller's preferred free cables that are basic in the pivot order win over it (the rule
+// above, from scratch).
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -38,6 +47,16 @@
 // certificate). When it does not — the polygon is empty, λ is parallel to an edge (a tie), lines
 // are (nearly) parallel, or the polygon is a segment or a point — every vertex (pairwise
 // intersection of the 2m lines) is enumerated and checked, which is exact and decides emptiness.
+//
+// Warm start of the vertex. Along a trajectory the optimal vertex is usually met by the same two
+// lines as at the previous pose (Problem::plane_warm_start: strips i, j and which side of each).
+// That pair's bound for d = λ, with the arithmetic of the projection's winner, is a valid lower
+// bound whenever its dual weights α, β have the signs that pick those sides; if it is not a tie
+// (Extreme::tie), its vertex lies in every strip (Reduced::contains) and no other strip's side
+// passes within its τ of the vertex (not degenerate), the vertex attains the bound and is the
+// optimum by weak duality, without the projection over every pair. Otherwise (and for infeasible,
+// flat-objective and degenerate cases) the cold path runs. Either way the answer is the same vertex
+// as the cold path's whenever the projection's winner is that pair, bit for bit.
 //
 // Feasible means: some point violates no strip side by more than its tolerance τ (types.hpp: relative
 // to the limit of that side and to the scale of B⁻¹w), i.e. the polygon with its strips widened by τ
@@ -148,33 +167,70 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const 
 
 }  // namespace detail
 
+namespace detail {
+
+// Whether the warm start's pivot order can be used with the preferred free cables: none preferred,
+// or neither of them basic in it.
+inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2], int n) noexcept {
+    if (!hint.has_pivot_order()) return false;
+    if (preferred[0] < 0) return true;
+    for (int k = 0; k < n; ++k)
+        if (hint.pivot_order[k] == preferred[0] || hint.pivot_order[k] == preferred[1]) return false;
+    return true;
+}
+
+// The warm start a reduction hands on: the pivot order of the tableau it chose and the reference.
+inline void record_reduction(const Tableau& t, double reference_pivot, PlaneWarmStart* next) noexcept {
+    if (!next) return;
+    for (int k = 0; k < t.n; ++k) next->pivot_order[k] = t.basic_of_row[k];
+    next->reference_pivot = reference_pivot;
+}
+
+}  // namespace detail
+
 // Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp), keeping the cables
 // preferred[0], preferred[1] free while their A₁ is well conditioned (see "Choice of free cables");
 // preferred = {-1, -1} is the default choice. Returns RANK_DEFICIENT when rank(A) < n, else
 // OPTIMAL (meaning: done).
 // smallest_pivot (optional) receives the smallest pivot of the chosen A₁, relative to max|A|.
+// hint (optional): the warm start of "Choice of free cables"; next (optional) receives the one for
+// the following solve (its pivot order and reference; the vertex is optimum()'s to fill).
 inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], const Settings& settings = Settings(),
-                     double* smallest_pivot = nullptr) noexcept {
+                     double* smallest_pivot = nullptr, const PlaneWarmStart* hint = nullptr,
+                     PlaneWarmStart* next = nullptr) noexcept {
+    const int n = p.n_dof();
+    Tableau kept;
+    double kept_pivot = NAN;
+    const bool warm = hint && detail::pivot_order_fits(*hint, preferred, n);
+    const bool kept_valid = warm && eliminate(p.A, p.w, kept, hint->pivot_order, &kept_pivot, settings.rank_tolerance);
+    if (kept_valid && kept_pivot >= kPreferredPivotRatio * hint->reference_pivot) {
+        detail::reduce_from(p, kept, red, settings);
+        if (smallest_pivot) *smallest_pivot = kept_pivot;
+        detail::record_reduction(kept, hint->reference_pivot, next);
+        return Status::OPTIMAL;
+    }
     Tableau t;
     double best_pivot;
     if (!eliminate(p.A, p.w, t, nullptr, &best_pivot, settings.rank_tolerance)) return Status::RANK_DEFICIENT;
     if (smallest_pivot) *smallest_pivot = best_pivot;
     const int f0 = preferred[0], f1 = preferred[1];
-    if (f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
+    bool keep = kept_valid && kept_pivot >= kPreferredPivotRatio * best_pivot;  // the warm tableau, against this best
+    if (!warm && f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
         int columns[kMaxDof];
         int k = 0;
         for (int j = 0; j < p.n_cables(); ++j)
             if (j != f0 && j != f1) columns[k++] = j;
-        Tableau kept;
-        double kept_pivot;
-        if (eliminate(p.A, p.w, kept, columns, &kept_pivot, settings.rank_tolerance) &&
-            kept_pivot >= kPreferredPivotRatio * best_pivot) {
-            detail::reduce_from(p, kept, red, settings);
-            if (smallest_pivot) *smallest_pivot = kept_pivot;
-            return Status::OPTIMAL;
-        }
+        keep = eliminate(p.A, p.w, kept, columns, &kept_pivot, settings.rank_tolerance) &&
+               kept_pivot >= kPreferredPivotRatio * best_pivot;
+    }
+    if (keep) {
+        detail::reduce_from(p, kept, red, settings);
+        if (smallest_pivot) *smallest_pivot = kept_pivot;
+        detail::record_reduction(kept, best_pivot, next);
+        return Status::OPTIMAL;
     }
     detail::reduce_from(p, t, red, settings);
+    detail::record_reduction(t, best_pivot, next);
     return Status::OPTIMAL;
 }
 
@@ -430,15 +486,78 @@ inline PlanePoint theorem1_point(const Reduced& red) noexcept {
     return v;
 }
 
-// The LP optimum on the plane.
-inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
+namespace detail {
+
+// The bound and vertex of the pair of lines (strips i, j, sides upper) along d, with exactly the
+// arithmetic of project_strips_sized's winner; strip[0] = −1 when the pair does not apply: an index
+// out of range, (nearly) parallel lines, or dual weights whose signs pick other sides (then its
+// bound is not a valid one).
+inline Extreme pair_extreme(const Reduced& red, const int strip[2], const bool upper[2], double dx, double dy) noexcept {
+    Extreme e;
+    const bool ordered = strip[0] < strip[1];  // the projection's pairs have i < j
+    const int i = ordered ? strip[0] : strip[1], j = ordered ? strip[1] : strip[0];
+    const bool upper_i = ordered ? upper[0] : upper[1], upper_j = ordered ? upper[1] : upper[0];
+    if (i < 0 || j >= red.m || i == j) return e;
+    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
+    const double D = ai * bj - bi * aj;
+    const double size_i = std::fabs(ai) + std::fabs(bi), size_j = std::fabs(aj) + std::fabs(bj);
+    if (!(std::fabs(D) > kParallelTolerance * size_i * size_j)) return e;
+    const double inv_D = 1.0 / (ai * bj - bi * aj);
+    const double alpha = (dy * aj - dx * bj) * inv_D;
+    const double beta = (dx * bi - dy * ai) * inv_D;
+    if ((alpha >= 0.0) != upper_i || (beta >= 0.0) != upper_j) return e;
+    const double si = upper_i ? red.hi[i] : red.lo[i], sj = upper_j ? red.hi[j] : red.lo[j];
+    e.value = -(alpha * si + beta * sj);
+    e.strip[0] = i; e.strip[1] = j;
+    e.upper[0] = upper_i; e.upper[1] = upper_j;
+    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
+    e.x = (si * bj - bi * sj) * inv_D;
+    e.y = (ai * sj - si * aj) * inv_D;
+    return e;
+}
+
+// Whether a strip other than e's two has a side within its τ of e's vertex.
+inline bool degenerate(const Reduced& red, const Extreme& e) noexcept {
+    bool near = false;
+    for (int k = 0; k < red.m; ++k) {
+        const double v = red.a[k] * e.x + red.b[k] * e.y;
+        const bool other = k != e.strip[0] && k != e.strip[1];
+        near |= other & ((std::fabs(v - red.lo[k]) <= red.tol_low) | (std::fabs(v - red.hi[k]) <= red.tol_hi[k]));
+    }
+    return near;
+}
+
+inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
+    if (!next) return;
+    next->strip[0] = e.strip[0]; next->strip[1] = e.strip[1];
+    next->upper[0] = e.upper[0]; next->upper[1] = e.upper[1];
+}
+
+}  // namespace detail
+
+// The LP optimum on the plane. hint (optional): the previous optimal vertex's pair of lines, tried
+// first (header comment, "Warm start of the vertex"); next (optional) receives the pair of this
+// answer's vertex, or none (−1) when the answer is not a vertex found by the projection.
+inline PlanePoint optimum(const Reduced& red, const Problem& p, const PlaneWarmStart* hint = nullptr,
+                          PlaneWarmStart* next = nullptr) noexcept {
+    if (next) next->strip[0] = next->strip[1] = -1;
     if (objective_is_flat(red, p)) {  // every feasible point is optimal: the Theorem 1 point
         PlanePoint v = theorem1_point(red);
         if (v.status == Status::FEASIBLE) v.status = Status::OPTIMAL;
         return v;
     }
+    if (hint && hint->has_vertex()) {
+        const Extreme w = detail::pair_extreme(red, hint->strip, hint->upper, red.lambda[0], red.lambda[1]);
+        if (w.strip[0] >= 0 && !w.tie() && red.contains(w.x, w.y) && !detail::degenerate(red, w)) {
+            detail::record_vertex(w, next);
+            return {Status::OPTIMAL, w.x, w.y};
+        }
+    }
     const Extreme e = project(red, red.lambda[0], red.lambda[1]);
-    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
+    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) {
+        detail::record_vertex(e, next);
+        return {Status::OPTIMAL, e.x, e.y};
+    }
     return decide(red, false);
 }
 

@@ -206,17 +206,24 @@ inline Status reduce_plane(const Problem& p, ouyang_shang::Reduced& red, Result&
     return s;
 }
 
-// Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions.
+// Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions. Ouyang–Shang starts from
+// p.plane_warm_start and leaves the next one in out.plane_warm_start (types.hpp, PlaneWarmStart).
 inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Settings& settings) noexcept {
     ouyang_shang::Reduced red;
     double pivot = NAN;
-    const Status reduced = reduce_plane(p, red, out, settings, pivot);
+    const PlaneWarmStart& hint = p.plane_warm_start;
+    PlaneWarmStart* next = optimum ? &out.plane_warm_start : nullptr;
+    const Status reduced = optimum ? ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot, &hint, next)
+                                   : ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot);
     if (!succeeded(reduced)) {
         Answer failed;
         failed.status = reduced;
         return failed;
     }
-    const ouyang_shang::PlanePoint pt = optimum ? ouyang_shang::optimum(red, p) : ouyang_shang::theorem1_point(red);
+    out.free_cables[0] = red.free_cables[0];
+    out.free_cables[1] = red.free_cables[1];
+    const ouyang_shang::PlanePoint pt =
+        optimum ? ouyang_shang::optimum(red, p, &hint, next) : ouyang_shang::theorem1_point(red);
     Answer answer = plane_answer(p, red, pt, out);
     answer.smallest_pivot = pivot;
     return answer;
@@ -332,6 +339,7 @@ inline void solve_checked(const Problem& p, bool valid_input, Method method, Res
                           const Settings& settings, qp::ActiveSet* active_set) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     out.free_cables[0] = out.free_cables[1] = -1;
+    out.plane_warm_start = PlaneWarmStart();
     out.info = Info();
     const Method chosen = resolve_method(method, n, m);
     out.method = chosen;

@@ -6,6 +6,9 @@
 // (solve_trajectory() in trajectory.hpp runs on a Solver):
 //   * the preferred free cables of the r = 2 methods (Problem::preferred_free_cables): the previous
 //     success's, so the plane coordinates stay the same while that choice stays well conditioned;
+//   * Ouyang–Shang's warm start (Problem::plane_warm_start: the previous pivot order, its reference
+//     pivot and the optimal vertex's pair of lines; types.hpp, PlaneWarmStart): one
+//     elimination and no projection while the previous vertex stays optimal;
 //   * the simplex's basis (simplex.hpp) and the QP's active set (qp.hpp, min-norm with r ≠ 2);
 //   * the last valid tensions (those of the last OPTIMAL or FEASIBLE answer);
 //   * the bases of the relax LP's two stages, and every scratch array it needs.
@@ -242,6 +245,7 @@ public:
         relax_.basis2 = relax::Basis();
         have_last_ = false;
         problem_.preferred_free_cables[0] = problem_.preferred_free_cables[1] = -1;
+        problem_.plane_warm_start = PlaneWarmStart();
     }
 
     // One pose: A (n × m) and w (n). Returns out.status.
@@ -299,10 +303,12 @@ public:
             have_last_ = true;
             problem_.preferred_free_cables[0] = out.free_cables[0];
             problem_.preferred_free_cables[1] = out.free_cables[1];
+            problem_.plane_warm_start = out.plane_warm_start;
         } else {  // the relax LP's bases stay: the next infeasible pose starts from them
             basis_ = simplex::Basis();
             active_set_ = qp::ActiveSet();
             problem_.preferred_free_cables[0] = problem_.preferred_free_cables[1] = -1;
+            problem_.plane_warm_start = PlaneWarmStart();
         }
     }
 

@@ -207,6 +207,20 @@ struct Tolerance {
     double base() const noexcept { return relative * scale; }
 };
 
+// The warm start of Ouyang–Shang along a trajectory (ouyang_shang.hpp, "Choice of free cables" and
+// "Warm start of the vertex"): what one solve found (Result::plane_warm_start), handed to the next
+// (Problem::plane_warm_start; the Solver does it). Every part is a hint, checked before it is used: a hint that does not fit the
+// problem (wrong sizes, indices out of range, a stale pair) costs the cold path, never a wrong answer.
+struct PlaneWarmStart {
+    int pivot_order[kMaxDof] = {-1};  // the n basic cables in the order pivoted; pivot_order[0] = −1: none
+    double reference_pivot = NAN;  // the smallest pivot of the last complete pivoting, relative to max|A|
+    int strip[2] = {-1, -1};       // the two strips whose lines met at the optimal vertex (−1: none) ...
+    bool upper[2] = {false, false};  // ... and which side of each (t_max or t_min)
+
+    bool has_pivot_order() const noexcept { return pivot_order[0] >= 0 && reference_pivot > 0.0; }
+    bool has_vertex() const noexcept { return strip[0] >= 0 && strip[1] >= 0; }
+};
+
 // One tension-distribution problem. Sizes: A n×m, w n, t_min / t_max / cost m; weights and t_ref
 // m or empty (empty: the default).
 struct Problem {
@@ -221,6 +235,8 @@ struct Problem {
     // Optional, for r = 2 methods: two cables to keep as the plane coordinates while their A₁ stays
     // well conditioned (ouyang_shang::reduce); {-1, -1} lets the reduction choose.
     int preferred_free_cables[2] = {-1, -1};
+    // Optional, for Ouyang–Shang: the previous solve's warm start (empty: solve from scratch).
+    PlaneWarmStart plane_warm_start;
 
     int n_dof() const noexcept { return static_cast<int>(A.rows()); }
     int n_cables() const noexcept { return static_cast<int>(A.cols()); }
@@ -237,6 +253,7 @@ struct Result {
     double margin = NAN;            // min_j min(T_j − t_min_j, t_max_j − T_j); max-margin: s*, also when
                                     // negative (INFEASIBLE: the limits lack −s* on each side)
     Wrench wrench_error;            // RELAXED and HELD: A·T − w (n); empty otherwise (Solver only)
+    PlaneWarmStart plane_warm_start;  // Ouyang–Shang: the warm start for the next solve (empty otherwise)
     Info info;
 };
 
