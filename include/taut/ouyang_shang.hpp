@@ -169,6 +169,84 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const 
 
 namespace detail {
 
+// The tableau of [A | w] on the n given basic columns, pivoted in that order with partial pivoting
+// (tableau.hpp's rule for given columns), for the warm start: the columns are gathered in pivot
+// order once, so the elimination needs neither a column search nor column swaps, and the sizes are
+// known at compile time where eliminate() knows them. False as eliminate() with columns: a pivot
+// below rank_tolerance·max|A|, or a column out of range or repeated. smallest_pivot receives the
+// smallest |pivot| relative to max|A|.
+template <int N, int M>
+inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
+                                       double& smallest_pivot, double rank_tolerance) noexcept {
+    const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
+    t.n = n;
+    t.m = m;
+    if (m < n) return false;
+    int cable[kMaxCables];  // column c of L is cable[c]: the basic ones in pivot order, then the free ones
+    bool basic[kMaxCables] = {};
+    for (int k = 0; k < n; ++k) {
+        const int j = columns[k];
+        if (j < 0 || j >= m || basic[j]) return false;
+        basic[j] = true;
+        cable[k] = j;
+    }
+    for (int j = 0, c = n; j < m; ++j)
+        if (!basic[j]) cable[c++] = j;
+    double L[kMaxDof][kMaxCables + 1];
+    double a_max = 0.0;
+    for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < m; ++c) {
+            L[i][c] = A(i, cable[c]);
+            a_max = max_of(a_max, std::fabs(L[i][c]));
+        }
+        L[i][m] = w[i];
+    }
+    if (!(a_max > 0.0)) return false;
+    const double threshold = rank_tolerance * a_max;
+    double smallest = INFINITY;
+    for (int k = 0; k < n; ++k) {
+        int best_row = k;
+        double best = std::fabs(L[k][k]);
+        for (int i = k + 1; i < n; ++i) {
+            const double v = std::fabs(L[i][k]);
+            if (v > best) { best = v; best_row = i; }
+        }
+        if (!(best > threshold)) return false;
+        smallest = min_of(smallest, best);
+        for (int c = k; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);  // the entries left of k are not read again
+        const double inv_pivot = 1.0 / L[k][k];
+        for (int i = k + 1; i < n; ++i) {
+            const double f = L[i][k] * inv_pivot;
+            for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
+        }
+    }
+    smallest_pivot = smallest / a_max;
+    for (int i = n - 1; i >= 0; --i) {  // back substitution of the free columns and w
+        const double inv_pivot = 1.0 / L[i][i];
+        for (int c = n; c <= m; ++c) {
+            double v = L[i][c];
+            for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
+            L[i][c] = v * inv_pivot;
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
+        t.M[i][m] = L[i][m];
+        t.basic_of_row[i] = cable[i];
+    }
+    for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    return true;
+}
+
+inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
+                                 double& smallest_pivot, double rank_tolerance) noexcept {
+    const Eigen::Index n = A.rows(), m = A.cols();
+    if (n == 6 && m == 8) return eliminate_on_columns_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance);
+    if (n == 3 && m == 5) return eliminate_on_columns_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance);
+    if (n == 2 && m == 4) return eliminate_on_columns_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance);
+    return eliminate_on_columns_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance);
+}
+
 // Whether the warm start's pivot order can be used with the preferred free cables: none preferred,
 // or neither of them basic in it.
 inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2], int n) noexcept {
@@ -202,7 +280,8 @@ inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], con
     Tableau kept;
     double kept_pivot = NAN;
     const bool warm = hint && detail::pivot_order_fits(*hint, preferred, n);
-    const bool kept_valid = warm && eliminate(p.A, p.w, kept, hint->pivot_order, &kept_pivot, settings.rank_tolerance);
+    const bool kept_valid =
+        warm && detail::eliminate_on_columns(p.A, p.w, kept, hint->pivot_order, kept_pivot, settings.rank_tolerance);
     if (kept_valid && kept_pivot >= kPreferredPivotRatio * hint->reference_pivot) {
         detail::reduce_from(p, kept, red, settings);
         if (smallest_pivot) *smallest_pivot = kept_pivot;
@@ -516,15 +595,30 @@ inline Extreme pair_extreme(const Reduced& red, const int strip[2], const bool u
     return e;
 }
 
-// Whether a strip other than e's two has a side within its τ of e's vertex.
-inline bool degenerate(const Reduced& red, const Extreme& e) noexcept {
+// Reduced::contains(e.x, e.y), and no strip other than e's two has a side within its τ of that
+// vertex (it is not degenerate), in one pass over the strips.
+template <int kM>
+inline bool simple_vertex_inside_sized(const Reduced& red, const Extreme& e) noexcept {
+    const int m = kM > 0 ? kM : red.m;
+    const double x = e.x, y = e.y;
+    double worst = -INFINITY;  // Reduced::excess(x, y)
     bool near = false;
-    for (int k = 0; k < red.m; ++k) {
-        const double v = red.a[k] * e.x + red.b[k] * e.y;
-        const bool other = k != e.strip[0] && k != e.strip[1];
+    for (int k = 0; k < m; ++k) {
+        const double v = red.a[k] * x + red.b[k] * y;
+        worst = max_of(worst, max_of(red.lo[k] - red.tol_low - v, v - red.hi[k] - red.tol_hi[k]));
+        const bool other = (k != e.strip[0]) & (k != e.strip[1]);
         near |= other & ((std::fabs(v - red.lo[k]) <= red.tol_low) | (std::fabs(v - red.hi[k]) <= red.tol_hi[k]));
     }
-    return near;
+    return std::isfinite(x) && std::isfinite(y) && worst <= 0.0 && !near;
+}
+
+inline bool simple_vertex_inside(const Reduced& red, const Extreme& e) noexcept {
+    switch (red.m) {
+        case 8: return simple_vertex_inside_sized<8>(red, e);
+        case 5: return simple_vertex_inside_sized<5>(red, e);
+        case 4: return simple_vertex_inside_sized<4>(red, e);
+        default: return simple_vertex_inside_sized<0>(red, e);
+    }
 }
 
 inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
@@ -548,7 +642,7 @@ inline PlanePoint optimum(const Reduced& red, const Problem& p, const PlaneWarmS
     }
     if (hint && hint->has_vertex()) {
         const Extreme w = detail::pair_extreme(red, hint->strip, hint->upper, red.lambda[0], red.lambda[1]);
-        if (w.strip[0] >= 0 && !w.tie() && red.contains(w.x, w.y) && !detail::degenerate(red, w)) {
+        if (w.strip[0] >= 0 && !w.tie() && detail::simple_vertex_inside(red, w)) {
             detail::record_vertex(w, next);
             return {Status::OPTIMAL, w.x, w.y};
         }

@@ -163,6 +163,9 @@ class Result:
     _info: tuple = field(default=("none", 0, float("nan"), float("nan"), float("nan"), False, False), repr=False)
     #: RELAXED and HELD (``taut.Solver``): A·T − w, (n,); None otherwise
     wrench_error: np.ndarray | None = None
+    #: ouyang-shang only: (pivot order, reference pivot, (strip i, strip j), (upper i, upper j)), the
+    #: warm start for the next solve (C++ ``taut::PlaneWarmStart``)
+    plane_warm_start: tuple | None = field(default=None, repr=False)
 
     @property
     def info(self) -> Info:
@@ -289,6 +292,22 @@ def _warm_basis(warm_start, n: int, m: int) -> tuple[np.ndarray, bool]:
     return basis, True
 
 
+def _warm_plane(warm_start, n: int) -> tuple[np.ndarray, float]:
+    """The core's Ouyang–Shang warm start (n + 4 ints: pivot order, two strips, their upper-side
+    flags) and its reference pivot (0: none). Only its sizes are checked here: the core checks every
+    entry before it uses one and falls back to the cold path when it does not fit."""
+    plane = np.full(n + 4, -1, dtype=np.int32)
+    if warm_start is None or warm_start.plane_warm_start is None:
+        return plane, 0.0
+    order, reference, strips, upper = warm_start.plane_warm_start
+    if len(order) != n or len(strips) != 2 or len(upper) != 2:
+        raise ValueError(f"warm_start holds an Ouyang–Shang warm start for n = {len(order)}; this problem has n = {n}")
+    plane[:n] = order
+    plane[n:n + 2] = strips
+    plane[n + 2:] = [bool(u) for u in upper]
+    return plane, float(reference)
+
+
 def _sizes(A: np.ndarray) -> tuple[int, int]:
     n, m = A.shape[-2], A.shape[-1]
     if not 1 <= n <= _core.MAX_DOF:
@@ -315,7 +334,8 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     cost: (m,) or None for all ones; negative entries are allowed. method: see ``methods()``.
     warm_start: the Result of a previous solve of the same robot (e.g. the previous pose of a
     trajectory); the simplex starts from its basis (a basis that does not fit the new problem is
-    repaired or dropped, never trusted). Other methods ignore it.
+    repaired or dropped, never trusted), Ouyang–Shang from its pivot order and optimal vertex
+    (``Result.plane_warm_start``, each checked before it is used). Other methods ignore it.
     weights, t_ref: for "min-norm" only, min ½ Σ (weights_j (T_j − t_ref_j))²; weights (m,) or a
     scalar, > 0 (default 1), t_ref (m,) in N (default 0).
     prefer_free_cables: for m = n + 2, two cable indices (0-based) to keep as the plane coordinates
@@ -337,10 +357,11 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     d, ref = _objective_options(method, chosen, weights, t_ref, m)
     preferred = _preferred_free_cables(prefer_free_cables, n, m)
     basis, warm = _warm_basis(warm_start, n, m)
+    plane, reference = _warm_plane(warm_start, n)
     config = _settings(settings)
     tensions = np.empty(m)
-    status, ran, objective, residual, seconds, free, has_basis, margin, info = _core.solve(
-        A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred, *config._core_args
+    status, ran, objective, residual, seconds, free, has_basis, margin, info, has_plane, next_reference = _core.solve(
+        A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred, plane, reference, *config._core_args
     )
     if status == _core.Status.INVALID_INPUT:
         real_array("A", A_in, ndim=2)
@@ -349,8 +370,10 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
         _cost(cost_in, m)
         raise ValueError(f"invalid input: {_core.status_message(Status(status))}")
     kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
+    plane_kept = ((tuple(int(j) for j in plane[:n]), float(next_reference), (int(plane[n]), int(plane[n + 1])),
+                   (bool(plane[n + 2]), bool(plane[n + 3]))) if has_plane else None)
     return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
-                  margin, info)
+                  margin, info, None, plane_kept)
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None, *,

@@ -509,19 +509,32 @@ NB_MODULE(_core, mod) {
     // basis holds n + m ints: the simplex's basic cables, then 1 for each nonbasic cable on t_max.
     // In: the warm start when warm is set. Out: the simplex's final basis; the tuple entry after the
     // free cables says whether one was written. weights and t_ref: (m,) or empty for the default;
-    // preferred: two cables or (-1, -1).
+    // preferred: two cables or (-1, -1). plane holds n + 4 ints, Ouyang–Shang's warm start
+    // (types.hpp, PlaneWarmStart) with plane_reference its reference pivot: the pivot order, the two
+    // strips, then 1 for each strip's upper side; in when plane_reference > 0, out always (the tuple's
+    // last two entries: whether one was written, and its reference pivot).
     mod.def(
         "solve",
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
            In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm,
-           In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref, int preferred0, int preferred1, double feasibility,
-           double residual, double rank, int iterations) {
+           In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref, int preferred0, int preferred1, Ints plane,
+           double plane_reference, double feasibility, double residual, double rank, int iterations) {
             Problem p = make_problem(A, w, t_min, t_max, cost);
             const int n = p.n_dof(), m = p.n_cables();
             const std::size_t ms = static_cast<std::size_t>(m);
             if (tensions.shape(0) != ms || basis.shape(0) != static_cast<std::size_t>(n + m) ||
+                plane.shape(0) != static_cast<std::size_t>(n + 4) ||
                 (weights.shape(0) != 0 && weights.shape(0) != ms) || (t_ref.shape(0) != 0 && t_ref.shape(0) != ms))
                 throw nb::value_error("solve: inconsistent array shapes");
+            if (plane_reference > 0.0) {
+                PlaneWarmStart& hint = p.plane_warm_start;
+                for (int k = 0; k < n; ++k) hint.pivot_order[k] = plane(k);
+                hint.reference_pivot = plane_reference;
+                hint.strip[0] = plane(n);
+                hint.strip[1] = plane(n + 1);
+                hint.upper[0] = plane(n + 2) != 0;
+                hint.upper[1] = plane(n + 3) != 0;
+            }
             if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
             if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(t_ref.shape(0)));
             p.preferred_free_cables[0] = preferred0;
@@ -541,9 +554,18 @@ NB_MODULE(_core, mod) {
                 for (int k = 0; k < n; ++k) basis(k) = b.basic[k];
                 for (int j = 0; j < m; ++j) basis(n + j) = b.at_upper[j] ? 1 : 0;
             }
+            const PlaneWarmStart& next = r.plane_warm_start;
+            const bool has_plane = next.has_pivot_order();
+            if (has_plane) {
+                for (int k = 0; k < n; ++k) plane(k) = next.pivot_order[k];
+                plane(n) = next.strip[0];
+                plane(n + 1) = next.strip[1];
+                plane(n + 2) = next.upper[0] ? 1 : 0;
+                plane(n + 3) = next.upper[1] ? 1 : 0;
+            }
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
                                   nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis, r.margin,
-                                  info_tuple(r.info));
+                                  info_tuple(r.info), has_plane, next.reference_pivot);
         });
 
     // limit_shortfall (solver.hpp): (shortfall, status of the max-margin solve that decided it).
