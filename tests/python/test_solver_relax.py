@@ -169,6 +169,7 @@ def test_relaxed_equals_highs_beyond_the_workspace_of_shipped_models(name, rng, 
     count = int(round(200 * count_scale))
     failures, relaxed = [], 0
     c = np.ones(m)
+    carried = None  # what the Solver carries to the next pose: the previous answer, when it balanced
     for i in range(count):
         position = centre + half * rng.uniform(-2.0, 2.0, dim)
         if robot.kind == "spatial":
@@ -192,11 +193,14 @@ def test_relaxed_equals_highs_beyond_the_workspace_of_shipped_models(name, rng, 
             relaxed += 1
             check_relaxed(label, A, w, robot.t_min, robot.t_max, c, np.ones(n), result, failures)
         else:
-            # The Solver keeps the previous success's free cables (r = 2): the same for the reference.
-            if result.free_cables[0] >= 0:
-                normal = taut.solve(A, w, robot.t_min, robot.t_max, prefer_free_cables=result.free_cables)
+            # The Solver keeps the previous success's free cables and warm start (r = 2): the same for
+            # the reference.
+            if carried is not None:
+                prefer = carried.free_cables if carried.free_cables[0] >= 0 else None
+                normal = taut.solve(A, w, robot.t_min, robot.t_max, warm_start=carried, prefer_free_cables=prefer)
             if result.status != normal.status or not np.array_equal(result.tensions, normal.tensions, equal_nan=True):
                 failures.append(f"{label}: Solver {result.status.name} {result.tensions}, solve {normal.status.name} {normal.tensions}")
+        carried = normal if normal.status in (taut.Status.OPTIMAL, taut.Status.FEASIBLE) else None
     report(f"Solver RELAXED vs HiGHS: {name}", [f"{relaxed} of {count} poses relaxed (checked against HiGHS)"])
     assert not failures, f"{len(failures)} failures of {relaxed} relaxed:\n" + "\n".join(failures[:10])
     assert relaxed >= count // 3, f"only {relaxed} of {count} poses were infeasible"
