@@ -1,0 +1,257 @@
+// Ouyang–Shang's warm start (ouyang_shang.hpp, "Choice of free cables" and "Warm start of the
+// vertex"; types.hpp, PlaneWarmStart): along trajectories of random robots the Solver's warm answers
+// have the status and the objective of a cold solve; hints that do not fit are never trusted; a
+// rejected hint falls back to complete pivoting; solve() handed the Solver's hints gives its bits.
+#include <gtest/gtest.h>
+
+#include "problems.hpp"
+#include "taut/taut.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+using namespace taut;
+using namespace taut_test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A box-in-box robot: a frame box with a winch at each vertex, a platform box with a cable at each
+// vertex, straight pairing (cable i joins the frame and platform vertices of octant i).
+Geometry box_in_box(std::mt19937& rng) {
+    std::uniform_real_distribution<double> frame(0.6, 2.0), platform(0.05, 0.3);
+    const double F[3] = {frame(rng), frame(rng), frame(rng)}, P[3] = {platform(rng), platform(rng), platform(rng)};
+    Geometry g;
+    g.kind = PlatformKind::SPATIAL;
+    g.anchors.resize(3, 8);
+    g.attachments.resize(3, 8);
+    for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 3; ++k) {
+            const double side = (i >> (2 - k)) & 1 ? 0.5 : -0.5;
+            g.anchors(k, i) = side * F[k];
+            g.attachments(k, i) = side * P[k];
+        }
+    return g;
+}
+
+// k steps of a smooth path: each of the 3 position, 3 angle and 6 wrench coordinates a sum of two
+// sines with random periods; `reach` scales the excursion (about 1: out of the wrench-feasible
+// workspace on part of the path).
+std::vector<Problem> smooth_path(std::mt19937& rng, const Geometry& g, int k, double reach, double t_min, double t_max) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double amplitude[12][2], omega[12][2], phase[12][2];
+    for (int a = 0; a < 12; ++a)
+        for (int s = 0; s < 2; ++s) {
+            amplitude[a][s] = 0.2 + u(rng);
+            omega[a][s] = 2 * kPi / (50.0 + 400.0 * u(rng));
+            phase[a][s] = 2 * kPi * u(rng);
+        }
+    const double half[3] = {0.5 * g.anchors.row(0).maxCoeff(), 0.5 * g.anchors.row(1).maxCoeff(),
+                            0.5 * g.anchors.row(2).maxCoeff()};
+    std::vector<Problem> steps;
+    for (int s = 0; s < k; ++s) {
+        double v[12];
+        for (int a = 0; a < 12; ++a)
+            v[a] = (amplitude[a][0] * std::sin(omega[a][0] * s + phase[a][0]) +
+                    amplitude[a][1] * std::sin(omega[a][1] * s + phase[a][1])) /
+                   (amplitude[a][0] + amplitude[a][1]);
+        Problem p;
+        const Eigen::Vector3d position(reach * half[0] * v[0], reach * half[1] * v[1], reach * half[2] * v[2]);
+        if (structure_matrix(g, position, rotation_zyx(0.3 * v[3], 0.3 * v[4], 0.3 * v[5]), p.A) >= 0) continue;
+        p.w.resize(6);
+        for (int i = 0; i < 6; ++i) p.w[i] = (0.02 + 0.1 * reach) * t_max * v[6 + i] * (i < 3 ? 1.0 : 0.2);
+        p.t_min.setConstant(8, t_min);
+        p.t_max.setConstant(8, t_max);
+        p.cost.setOnes(8);
+        steps.push_back(p);
+    }
+    return steps;
+}
+
+// The paper robot at the centre with R = I, where Σ_j A_j = 0: w = s·w0 with s through 0, so that
+// at s = 0 every cable on t_min balances w and all eight strips' lower lines meet at the optimum.
+std::vector<Problem> through_a_degenerate_pose() {
+    const Geometry g = paper_geometry();
+    std::vector<Problem> steps;
+    for (int s = -40; s <= 40; ++s) {
+        Problem p;
+        structure_matrix(g, Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Matrix3d::Identity(), p.A);
+        p.w = (s / 400.0) * table1_wrench();
+        p.t_min.setConstant(8, 1.0);
+        p.t_max.setConstant(8, 540.0);
+        p.cost.setOnes(8);
+        steps.push_back(p);
+    }
+    return steps;
+}
+
+struct Tally {
+    int steps = 0, optimal = 0, warm_elimination = 0, same_pair = 0, refreshed = 0;
+};
+
+// The Solver (warm) along the steps against a cold solve() of each: the same status, the same
+// objective (same_objective), tensions that check out; and solve() handed the Solver's hints (the
+// previous answer's warm start and free cables) gives the Solver's bits.
+void compare_along(const std::vector<Problem>& steps, Tally& tally, const char* label) {
+    const Problem& first = steps.front();
+    SolverOptions o;
+    o.method = Method::OUYANG_SHANG;
+    Solver solver(first.n_dof(), first.n_cables(), first.t_min.data(), first.t_max.data(), first.cost.data(), o);
+    Result warm, cold, chained, previous;
+    bool have_previous = false;
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+        const Problem& p = steps[s];
+        const PlaneWarmStart hint = solver.problem().plane_warm_start;
+        solver.solve(p.A, p.w, warm);
+        solve(p, Method::OUYANG_SHANG, cold);
+        ASSERT_EQ(warm.status, cold.status) << label << " step " << s;
+        Problem handed = p;
+        if (have_previous) {
+            handed.plane_warm_start = previous.plane_warm_start;
+            handed.preferred_free_cables[0] = previous.free_cables[0];
+            handed.preferred_free_cables[1] = previous.free_cables[1];
+        }
+        solve(handed, Method::OUYANG_SHANG, chained);
+        ASSERT_EQ(chained.status, warm.status) << label << " step " << s;
+        ++tally.steps;
+        if (succeeded(warm.status)) {
+            ++tally.optimal;
+            EXPECT_TRUE(same_objective(warm.objective, cold.objective))
+                << label << " step " << s << ": " << warm.objective << " vs " << cold.objective;
+            EXPECT_TRUE(balances_within_limits(p, warm.tensions)) << label << " step " << s;
+            for (int j = 0; j < p.n_cables(); ++j) ASSERT_EQ(chained.tensions[j], warm.tensions[j]) << label << " step " << s;
+            if (hint.has_pivot_order()) {
+                const PlaneWarmStart& next = warm.plane_warm_start;
+                if (next.reference_pivot == hint.reference_pivot) ++tally.warm_elimination;
+                else ++tally.refreshed;
+                if (next.strip[0] == hint.strip[0] && next.strip[1] == hint.strip[1]) ++tally.same_pair;
+            }
+        }
+        have_previous = warm.status == Status::OPTIMAL;
+        if (have_previous) previous = chained;
+    }
+}
+
+}  // namespace
+
+TEST(WarmStart, TrajectoriesOfRandomRobotsGiveTheColdAnswers) {
+    std::mt19937 rng(2016);
+    Tally tally;
+    for (int robot = 0; robot < 12; ++robot) {
+        const Geometry g = box_in_box(rng);
+        for (double reach : {0.2, 0.6, 1.2}) compare_along(smooth_path(rng, g, 400, reach, 1.0, 100.0), tally, "random");
+    }
+    compare_along(through_a_degenerate_pose(), tally, "degenerate");
+    std::printf("warm start: %d steps, %d optimal; of those with a hint, %d kept the warm elimination, %d "
+                "refreshed the reference, %d kept the pair of lines\n",
+                tally.steps, tally.optimal, tally.warm_elimination, tally.refreshed, tally.same_pair);
+    // The paths leave the workspace and come back, and the warm paths are taken most of the time.
+    EXPECT_GT(tally.optimal, tally.steps / 4);
+    EXPECT_LT(tally.optimal, tally.steps);
+    EXPECT_GT(tally.warm_elimination, tally.optimal / 2);
+    EXPECT_GT(tally.refreshed, 0);
+    EXPECT_GT(tally.same_pair, tally.optimal / 2);
+}
+
+TEST(WarmStart, HintsThatDoNotFitGiveTheColdBits) {
+    std::mt19937 rng(11);
+    int compared = 0;
+    for (int i = 0; i < 300; ++i) {
+        const int n = i % 3 == 0 ? 3 : 6;
+        Problem p = random_problem(rng, n, n + 2, i % 5 == 0 ? 0.3 : 0.0, i % 2 == 0);
+        Result cold, hinted;
+        solve(p, Method::OUYANG_SHANG, cold);
+        PlaneWarmStart& hint = p.plane_warm_start;
+        hint.reference_pivot = 0.5;
+        for (int k = 0; k < n; ++k) hint.pivot_order[k] = k;
+        switch (i % 4) {
+            case 0: hint.pivot_order[n - 1] = 0; break;      // repeated
+            case 1: hint.pivot_order[n - 1] = n + 2; break;  // out of range
+            case 2: hint.pivot_order[1] = -3; break;         // negative
+            case 3: hint.pivot_order[0] = -1; break;         // none
+        }
+        hint.strip[0] = i % 2 ? n + 2 : 1;  // out of range, or a pair of one strip
+        hint.strip[1] = i % 2 ? 0 : 1;
+        solve(p, Method::OUYANG_SHANG, hinted);
+        ASSERT_EQ(hinted.status, cold.status) << i;
+        if (!succeeded(cold.status)) continue;
+        ++compared;
+        for (int j = 0; j < p.n_cables(); ++j) ASSERT_EQ(hinted.tensions[j], cold.tensions[j]) << i;
+    }
+    EXPECT_GT(compared, 100);
+}
+
+TEST(WarmStart, RejectedHintsFallBackToCompletePivotingAndTheProjection) {
+    std::mt19937 rng(7);
+    int compared = 0, vertex_rejected = 0;
+    for (int i = 0; i < 200; ++i) {
+        Problem p = random_problem(rng, 6, 8, 0.0, i % 2 == 0);
+        Result cold;
+        solve(p, Method::OUYANG_SHANG, cold);
+        if (cold.status != Status::OPTIMAL || cold.plane_warm_start.strip[0] < 0) continue;
+        ++compared;
+        // A reference no elimination reaches: the warm elimination is refused, complete pivoting
+        // runs and refreshes the reference (to the cold solve's), and the answer is the cold one.
+        Problem refused = p;
+        refused.plane_warm_start = cold.plane_warm_start;
+        refused.plane_warm_start.reference_pivot = 1e300;
+        Result fallback;
+        solve(refused, Method::OUYANG_SHANG, fallback);
+        ASSERT_EQ(fallback.status, Status::OPTIMAL) << i;
+        EXPECT_EQ(fallback.plane_warm_start.reference_pivot, cold.plane_warm_start.reference_pivot) << i;
+        EXPECT_TRUE(same_objective(fallback.objective, cold.objective)) << i;
+        // The optimal pair with a side flipped: its weights' signs pick the other side, so the warm
+        // vertex is refused and the projection gives the cold vertex, bit for bit (the reduction is
+        // the cold one: no pivot order).
+        Problem flipped = p;
+        flipped.plane_warm_start = cold.plane_warm_start;
+        flipped.plane_warm_start.pivot_order[0] = -1;
+        flipped.plane_warm_start.upper[0] = !flipped.plane_warm_start.upper[0];
+        Result projected;
+        solve(flipped, Method::OUYANG_SHANG, projected);
+        ASSERT_EQ(projected.status, Status::OPTIMAL) << i;
+        for (int j = 0; j < 8; ++j) ASSERT_EQ(projected.tensions[j], cold.tensions[j]) << i;
+        EXPECT_EQ(projected.plane_warm_start.upper[0], cold.plane_warm_start.upper[0]) << i;
+        ++vertex_rejected;
+        // The cold solve's own hints: accepted, and the same vertex.
+        Problem accepted = p;
+        accepted.plane_warm_start = cold.plane_warm_start;
+        accepted.preferred_free_cables[0] = cold.free_cables[0];
+        accepted.preferred_free_cables[1] = cold.free_cables[1];
+        Result again;
+        solve(accepted, Method::OUYANG_SHANG, again);
+        ASSERT_EQ(again.status, Status::OPTIMAL) << i;
+        EXPECT_EQ(again.plane_warm_start.reference_pivot, cold.plane_warm_start.reference_pivot) << i;
+        EXPECT_EQ(again.plane_warm_start.strip[0], cold.plane_warm_start.strip[0]) << i;
+        EXPECT_EQ(again.plane_warm_start.strip[1], cold.plane_warm_start.strip[1]) << i;
+        EXPECT_TRUE(same_objective(again.objective, cold.objective)) << i;
+    }
+    EXPECT_GT(compared, 50);
+    EXPECT_EQ(vertex_rejected, compared);
+}
+
+TEST(WarmStart, PreferredFreeCablesBasicInThePivotOrderWin) {
+    // A caller's preferred free cables that the warm start's pivot order makes basic: the rule
+    // from scratch (reduce() without a hint), which keeps them while they are well conditioned.
+    Problem p = paper_robot(0.5, 0.5, 0.5, table1_wrench());
+    Result cold;
+    solve(p, Method::OUYANG_SHANG, cold);
+    ASSERT_EQ(cold.status, Status::OPTIMAL);
+    int other[2], k = 0;
+    for (int j = 0; j < 8 && k < 2; ++j)
+        if (j != cold.free_cables[0] && j != cold.free_cables[1]) other[k++] = j;
+    Problem preferring = p;
+    preferring.preferred_free_cables[0] = other[0];
+    preferring.preferred_free_cables[1] = other[1];
+    Result by_rule, with_hint;
+    solve(preferring, Method::OUYANG_SHANG, by_rule);
+    preferring.plane_warm_start = cold.plane_warm_start;
+    solve(preferring, Method::OUYANG_SHANG, with_hint);
+    ASSERT_EQ(with_hint.status, Status::OPTIMAL);
+    EXPECT_EQ(with_hint.free_cables[0], by_rule.free_cables[0]);
+    EXPECT_EQ(with_hint.free_cables[1], by_rule.free_cables[1]);
+    EXPECT_TRUE(same_objective(with_hint.objective, cold.objective));
+}
