@@ -200,6 +200,28 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
     }
 }
 
+TEST(NoHeap, WarmStartedOuyangShangAlongALineWithoutAllocating) {
+    // Fig. 9's line through a Solver: every step after the first starts from the previous one's
+    // warm start (ouyang_shang.hpp), which must be used and must not allocate.
+    std::vector<Problem> line;
+    for (int i = 0; i <= 125; ++i) line.push_back(paper_robot(0.40 + 0.002 * i, 0.40 + 0.002 * i, 0.40 + 0.002 * i, table1_wrench()));
+    SolverOptions options;
+    options.method = Method::OUYANG_SHANG;
+    Solver solver(6, 8, line[0].t_min.data(), line[0].t_max.data(), line[0].cost.data(), options);
+    Result out;
+    int optimal = 0, warm = 0;
+    const long allocations = without_heap([&] {
+        for (const Problem& p : line) {
+            const double reference = solver.problem().plane_warm_start.reference_pivot;
+            optimal += solver.solve(p.A, p.w, out) == Status::OPTIMAL;
+            warm += out.plane_warm_start.reference_pivot == reference;  // the warm elimination was kept
+        }
+    });
+    EXPECT_EQ(allocations, 0);
+    EXPECT_EQ(optimal, static_cast<int>(line.size()));
+    EXPECT_GT(warm, static_cast<int>(line.size()) / 2);
+}
+
 TEST(NoHeap, RelaxedTrajectoryAndShortfallWithoutAllocating) {
     // The paper robot along x = y = z out of its workspace (the wrench grows past what it holds):
     // solve_trajectory with RELAX, and limit_shortfall at the last sample.
