@@ -203,7 +203,7 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     }
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
-    double smallest = INFINITY;
+    double smallest = INFINITY, inv_pivot_of[kMaxDof];
     for (int k = 0; k < n; ++k) {
         int best_row = k;
         double best = std::fabs(L[k][k]);
@@ -214,7 +214,7 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
         if (!(best > threshold)) return false;
         smallest = min_of(smallest, best);
         for (int c = k; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);  // the entries left of k are not read again
-        const double inv_pivot = 1.0 / L[k][k];
+        const double inv_pivot = inv_pivot_of[k] = 1.0 / L[k][k];
         for (int i = k + 1; i < n; ++i) {
             const double f = L[i][k] * inv_pivot;
             for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
@@ -222,7 +222,7 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     }
     smallest_pivot = smallest / a_max;
     for (int i = n - 1; i >= 0; --i) {  // back substitution of the free columns and w
-        const double inv_pivot = 1.0 / L[i][i];
+        const double inv_pivot = inv_pivot_of[i];
         for (int c = n; c <= m; ++c) {
             double v = L[i][c];
             for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
