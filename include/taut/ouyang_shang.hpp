@@ -77,6 +77,7 @@
 #include "taut/types.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace taut {
 namespace ouyang_shang {
@@ -126,6 +127,37 @@ struct Reduced {
     }
 };
 
+// What a warm elimination keeps for the next one on the same A (a pose held while the wrench
+// changes, as along Fig. 11): the tableau's free columns depend on A alone, and B⁻¹w is computed
+// again from the stored row swaps, multipliers and triangular factor with the full elimination's
+// arithmetic, so the answer is the same, bit for bit, as without them. The Solver owns one and
+// sets matrix_unchanged when it knows that A is, bit for bit, the previous solve's; the factors are
+// stored only then (the second time a matrix is met), so a trajectory whose A changes at every step
+// does not pay for them.
+struct WarmFactors {
+    bool matrix_unchanged = false;  // set by the owner before each solve
+    bool has_factors = false;
+    int n = 0, m = 0;
+    double rank_tolerance = 0.0;
+    double smallest_pivot = NAN;
+    int cable[kMaxCables];                     // the basic cables in pivot order, then the free ones
+    double free_column[kMaxDof][kMaxCables];   // the tableau's entry of row i, column cable[c] (c ≥ n)
+    int swap_row[kMaxDof];                     // step k swapped rows k and swap_row[k]
+    double multiplier[kMaxDof][kMaxDof];       // step k took multiplier[k][i] × row k from row i > k
+    double upper[kMaxDof][kMaxDof];            // the triangular factor: upper[i][l], l > i
+    double inv_pivot[kMaxDof];
+
+    void forget() noexcept { matrix_unchanged = has_factors = false; }
+
+    // Whether they factor this problem's A pivoted on columns with this rank tolerance.
+    bool hold(int rows, int cols, const int* columns, double tolerance) const noexcept {
+        if (!(matrix_unchanged && has_factors) || rows != n || cols != m || tolerance != rank_tolerance) return false;
+        for (int k = 0; k < n; ++k)
+            if (columns[k] != cable[k]) return false;
+        return true;
+    }
+};
+
 namespace detail {
 
 // The plane of a tableau whose two nonbasic cables are the free ones.
@@ -172,29 +204,67 @@ namespace detail {
 // The tableau of [A | w] on the n given basic columns, pivoted in that order with partial pivoting
 // (tableau.hpp's rule for given columns), for the warm start: the columns are gathered in pivot
 // order once, so the elimination needs neither a column search nor column swaps, and the sizes are
-// known at compile time where eliminate() knows them. False as eliminate() with columns: a pivot
-// below rank_tolerance·max|A|, or a column out of range or repeated. smallest_pivot receives the
-// smallest |pivot| relative to max|A|.
+// known at compile time where eliminate() knows them (the loops are unrolled: the warm step's
+// largest cost). False as eliminate() with columns: a pivot below rank_tolerance·max|A|, or a
+// column out of range or repeated. smallest_pivot receives the smallest |pivot| relative to max|A|.
+// factors (optional, the Solver's): with the A, columns and rank tolerance of the elimination they
+// hold, only B⁻¹w is computed, from them, with the same arithmetic (the same bits); otherwise they
+// receive this elimination's.
 template <int N, int M>
 inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
-                                       double& smallest_pivot, double rank_tolerance) noexcept {
+                                       double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
     const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
     t.n = n;
     t.m = m;
     if (m < n) return false;
+    if (factors && factors->hold(n, m, columns, rank_tolerance)) {
+        double r[kMaxDof];
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) r[i] = w[i];
+        _Pragma("GCC unroll 16")
+        for (int k = 0; k < n; ++k) {
+            std::swap(r[k], r[factors->swap_row[k]]);
+            _Pragma("GCC unroll 16")
+            for (int i = k + 1; i < n; ++i) r[i] -= factors->multiplier[k][i] * r[k];
+        }
+        _Pragma("GCC unroll 16")
+        for (int i = n - 1; i >= 0; --i) {
+            double v = r[i];
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) v -= factors->upper[i][l] * r[l];
+            r[i] = v * factors->inv_pivot[i];
+        }
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int c = n; c < m; ++c) t.M[i][factors->cable[c]] = factors->free_column[i][c];
+            t.M[i][m] = r[i];
+            t.basic_of_row[i] = factors->cable[i];
+        }
+        _Pragma("GCC unroll 16")
+        for (int c = 0; c < m; ++c) t.row_of[factors->cable[c]] = c < n ? c : -1;
+        smallest_pivot = factors->smallest_pivot;
+        return true;
+    }
+    const bool keep = factors && factors->matrix_unchanged;  // met twice: its factors are worth keeping
+    if (factors) factors->has_factors = false;
     int cable[kMaxCables];  // column c of L is cable[c]: the basic ones in pivot order, then the free ones
     bool basic[kMaxCables] = {};
+    _Pragma("GCC unroll 16")
     for (int k = 0; k < n; ++k) {
         const int j = columns[k];
         if (j < 0 || j >= m || basic[j]) return false;
         basic[j] = true;
         cable[k] = j;
     }
+    _Pragma("GCC unroll 16")
     for (int j = 0, c = n; j < m; ++j)
         if (!basic[j]) cable[c++] = j;
     double L[kMaxDof][kMaxCables + 1];
     double a_max = 0.0;
+    _Pragma("GCC unroll 16")
     for (int i = 0; i < n; ++i) {
+        _Pragma("GCC unroll 16")
         for (int c = 0; c < m; ++c) {
             L[i][c] = A(i, cable[c]);
             a_max = max_of(a_max, std::fabs(L[i][c]));
@@ -203,48 +273,86 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     }
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
-    double smallest = INFINITY, inv_pivot_of[kMaxDof];
+    double smallest = INFINITY, inv_pivot_of[kMaxDof], multiplier[kMaxDof][kMaxDof];
+    int swap_row[kMaxDof];
+    _Pragma("GCC unroll 16")
     for (int k = 0; k < n; ++k) {
         int best_row = k;
         double best = std::fabs(L[k][k]);
+        _Pragma("GCC unroll 16")
         for (int i = k + 1; i < n; ++i) {
             const double v = std::fabs(L[i][k]);
             if (v > best) { best = v; best_row = i; }
         }
         if (!(best > threshold)) return false;
         smallest = min_of(smallest, best);
+        swap_row[k] = best_row;
+        _Pragma("GCC unroll 16")
         for (int c = k; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);  // the entries left of k are not read again
         const double inv_pivot = inv_pivot_of[k] = 1.0 / L[k][k];
+        _Pragma("GCC unroll 16")
         for (int i = k + 1; i < n; ++i) {
-            const double f = L[i][k] * inv_pivot;
+            const double f = multiplier[k][i] = L[i][k] * inv_pivot;
+            _Pragma("GCC unroll 16")
             for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
         }
     }
     smallest_pivot = smallest / a_max;
+    if (keep) {  // the factors of the free columns and of w
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) factors->upper[i][l] = L[i][l];
+            factors->inv_pivot[i] = inv_pivot_of[i];
+            factors->swap_row[i] = swap_row[i];
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) factors->multiplier[i][l] = multiplier[i][l];
+        }
+    }
+    _Pragma("GCC unroll 16")
     for (int i = n - 1; i >= 0; --i) {  // back substitution of the free columns and w
         const double inv_pivot = inv_pivot_of[i];
+        _Pragma("GCC unroll 16")
         for (int c = n; c <= m; ++c) {
             double v = L[i][c];
+            _Pragma("GCC unroll 16")
             for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
             L[i][c] = v * inv_pivot;
         }
     }
+    _Pragma("GCC unroll 16")
     for (int i = 0; i < n; ++i) {
+        _Pragma("GCC unroll 16")
         for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
         t.M[i][m] = L[i][m];
         t.basic_of_row[i] = cable[i];
     }
+    _Pragma("GCC unroll 16")
     for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    if (keep) {
+        factors->n = n;
+        factors->m = m;
+        factors->rank_tolerance = rank_tolerance;
+        _Pragma("GCC unroll 16")
+        for (int c = 0; c < m; ++c) factors->cable[c] = cable[c];
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int c = n; c < m; ++c) factors->free_column[i][c] = L[i][c];
+        }
+        factors->smallest_pivot = smallest_pivot;
+        factors->has_factors = true;
+    }
     return true;
 }
 
 inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
-                                 double& smallest_pivot, double rank_tolerance) noexcept {
+                                 double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
     const Eigen::Index n = A.rows(), m = A.cols();
-    if (n == 6 && m == 8) return eliminate_on_columns_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    if (n == 3 && m == 5) return eliminate_on_columns_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    if (n == 2 && m == 4) return eliminate_on_columns_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance);
-    return eliminate_on_columns_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance);
+    if (n == 6 && m == 8) return eliminate_on_columns_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 3 && m == 5) return eliminate_on_columns_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 2 && m == 4) return eliminate_on_columns_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    return eliminate_on_columns_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
 }
 
 // Whether the warm start's pivot order can be used with the preferred free cables: none preferred,
@@ -273,15 +381,16 @@ inline void record_reduction(const Tableau& t, double reference_pivot, PlaneWarm
 // smallest_pivot (optional) receives the smallest pivot of the chosen A₁, relative to max|A|.
 // hint (optional): the warm start of "Choice of free cables"; next (optional) receives the one for
 // the following solve (its pivot order and reference; the vertex is optimum()'s to fill).
+// factors (optional): the warm elimination's, kept between calls (WarmFactors).
 inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], const Settings& settings = Settings(),
                      double* smallest_pivot = nullptr, const PlaneWarmStart* hint = nullptr,
-                     PlaneWarmStart* next = nullptr) noexcept {
+                     PlaneWarmStart* next = nullptr, WarmFactors* factors = nullptr) noexcept {
     const int n = p.n_dof();
     Tableau kept;
     double kept_pivot = NAN;
     const bool warm = hint && detail::pivot_order_fits(*hint, preferred, n);
     const bool kept_valid =
-        warm && detail::eliminate_on_columns(p.A, p.w, kept, hint->pivot_order, kept_pivot, settings.rank_tolerance);
+        warm && detail::eliminate_on_columns(p.A, p.w, kept, hint->pivot_order, kept_pivot, settings.rank_tolerance, factors);
     if (kept_valid && kept_pivot >= kPreferredPivotRatio * hint->reference_pivot) {
         detail::reduce_from(p, kept, red, settings);
         if (smallest_pivot) *smallest_pivot = kept_pivot;

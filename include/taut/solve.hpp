@@ -208,12 +208,14 @@ inline Status reduce_plane(const Problem& p, ouyang_shang::Reduced& red, Result&
 
 // Ouyang–Shang and its Theorem 1 point: the plane point, then the tensions. Ouyang–Shang starts from
 // p.plane_warm_start and leaves the next one in out.plane_warm_start (types.hpp, PlaneWarmStart).
-inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Settings& settings) noexcept {
+// factors: the Solver's WarmFactors (ouyang_shang.hpp), or null.
+inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Settings& settings,
+                           ouyang_shang::WarmFactors* factors = nullptr) noexcept {
     ouyang_shang::Reduced red;
     double pivot = NAN;
     const PlaneWarmStart& hint = p.plane_warm_start;
     PlaneWarmStart* next = optimum ? &out.plane_warm_start : nullptr;
-    const Status reduced = optimum ? ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot, &hint, next)
+    const Status reduced = optimum ? ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot, &hint, next, factors)
                                    : ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot);
     if (!succeeded(reduced)) {
         Answer failed;
@@ -334,9 +336,10 @@ namespace detail {
 
 // solve_untimed() with the input check already done: valid_input is check_problem(p) passing (a
 // batch whose items share everything but A and w makes it of check_shared() once and check_pose()
-// per item).
+// per item). factors: Ouyang–Shang's WarmFactors (ouyang_shang.hpp), kept by a Solver, or null.
 inline void solve_checked(const Problem& p, bool valid_input, Method method, Result& out, simplex::Basis* basis,
-                          const Settings& settings, qp::ActiveSet* active_set) noexcept {
+                          const Settings& settings, qp::ActiveSet* active_set,
+                          ouyang_shang::WarmFactors* factors = nullptr) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     out.free_cables[0] = out.free_cables[1] = -1;
     out.plane_warm_start = PlaneWarmStart();
@@ -348,7 +351,7 @@ inline void solve_checked(const Problem& p, bool valid_input, Method method, Res
     Answer answer;
     double s_star = NAN;
     switch (chosen) {
-        case Method::OUYANG_SHANG: answer = detail::plane_method(p, true, out, settings); break;
+        case Method::OUYANG_SHANG: answer = detail::plane_method(p, true, out, settings, factors); break;
         case Method::FEASIBLE_CENTER: answer = detail::plane_method(p, false, out, settings); break;
         case Method::SIMPLEX: answer = simplex::solve(p, out.tensions, basis, settings); break;
         case Method::INTERVAL: answer = interval::solve(p, out.tensions, settings); break;
@@ -367,8 +370,10 @@ inline void solve_checked(const Problem& p, bool valid_input, Method method, Res
 }  // namespace detail
 
 inline void solve_untimed(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,
-                          const Settings& settings = Settings(), qp::ActiveSet* active_set = nullptr) noexcept {
-    detail::solve_checked(p, check_problem(p).error == InputError::NONE, method, out, basis, settings, active_set);
+                          const Settings& settings = Settings(), qp::ActiveSet* active_set = nullptr,
+                          ouyang_shang::WarmFactors* factors = nullptr) noexcept {
+    detail::solve_checked(p, check_problem(p).error == InputError::NONE, method, out, basis, settings, active_set,
+                          factors);
 }
 
 inline void solve(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,

@@ -8,7 +8,9 @@
 //     success's, so the plane coordinates stay the same while that choice stays well conditioned;
 //   * Ouyang–Shang's warm start (Problem::plane_warm_start: the previous pivot order, its reference
 //     pivot and the optimal vertex's pair of lines; types.hpp, PlaneWarmStart): one
-//     elimination and no projection while the previous vertex stays optimal;
+//     elimination and no projection while the previous vertex stays optimal, and with the same A as
+//     the previous solve (a pose held while the wrench changes) not even that: B⁻¹w from the factors
+//     it kept (ouyang_shang::WarmFactors), the same bits;
 //   * the simplex's basis (simplex.hpp) and the QP's active set (qp.hpp, min-norm with r ≠ 2);
 //   * the last valid tensions (those of the last OPTIMAL or FEASIBLE answer);
 //   * the bases of the relax LP's two stages, and every scratch array it needs.
@@ -61,6 +63,8 @@
 #include "taut/types.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 
 namespace taut {
 
@@ -236,6 +240,7 @@ public:
     const Tensions& last_tensions() const noexcept { return last_tensions_; }
     const simplex::Basis& basis() const noexcept { return basis_; }       // the simplex's warm start
     const qp::ActiveSet& active_set() const noexcept { return active_set_; }  // the QP's warm start
+    const ouyang_shang::WarmFactors& warm_factors() const noexcept { return factors_; }  // Ouyang–Shang's, same A
 
     // Forgets every warm start and the last valid tensions.
     void reset() noexcept {
@@ -246,15 +251,17 @@ public:
         have_last_ = false;
         problem_.preferred_free_cables[0] = problem_.preferred_free_cables[1] = -1;
         problem_.plane_warm_start = PlaneWarmStart();
+        factors_.forget();
     }
 
     // One pose: A (n × m) and w (n). Returns out.status.
     Status solve(const StructureMatrix& A, const Wrench& w, Result& out) noexcept {
         if (A.rows() != problem_.n_dof() || A.cols() != problem_.n_cables() || w.size() != problem_.n_dof())
             return invalid(out);
+        const bool unchanged = same_bits(problem_.A, A);
         problem_.A = A;
         problem_.w = w;
-        return solve_loaded(out);
+        return solve_known(out, unchanged);
     }
 
     // One pose of the configured geometry: position p, orientation R (kinematics.hpp). A cable of
@@ -262,29 +269,23 @@ public:
     Status solve(const Eigen::Vector3d& position, const Eigen::Matrix3d& orientation, const Wrench& w,
                  Result& out) noexcept {
         if (!has_geometry_ || w.size() != problem_.n_dof()) return invalid(out);
-        if (structure_matrix(geometry_, position, orientation, problem_.A) >= 0) return invalid(out);
+        StructureMatrix A;
+        if (structure_matrix(geometry_, position, orientation, A) >= 0) return invalid(out);
+        const bool unchanged = same_bits(problem_.A, A);
+        problem_.A = A;
         problem_.w = w;
-        return solve_loaded(out);
+        return solve_known(out, unchanged);
     }
 
     // problem() as it stands (A and w included): the normal solve, the on_infeasible mode, commit().
-    Status solve_loaded(Result& out) noexcept {
-        if (!valid_options_) return invalid(out);
-        attempt(out);
-        give_way(out);
-        commit(out);
-        return out.status;
-    }
+    Status solve_loaded(Result& out) noexcept { return solve_known(out, false); }
 
     // Whether the sizes and options are usable (else every solve is INVALID_INPUT).
     bool configured() const noexcept { return valid_options_; }
 
     // The lower level, for a caller that tries several limits per sample (solve_trajectory's rate
     // band): the normal solve of problem() with the warm starts, and no on_infeasible mode ...
-    void attempt(Result& out) noexcept {
-        out.wrench_error.resize(0);
-        solve_untimed(problem_, options_.method, out, &basis_, options_.settings, &active_set_);
-    }
+    void attempt(Result& out) noexcept { attempt(out, false); }
     // ... then the on_infeasible mode on an attempt that failed (nothing on one that succeeded), on
     // problem() as it stands ...
     void give_way(Result& out) noexcept {
@@ -313,6 +314,28 @@ public:
     }
 
 private:
+    // solve_loaded(), told whether problem().A is, bit for bit, the one of the previous solve (then
+    // Ouyang–Shang reuses its factors: ouyang_shang::WarmFactors).
+    Status solve_known(Result& out, bool matrix_unchanged) noexcept {
+        if (!valid_options_) return invalid(out);
+        attempt(out, matrix_unchanged);
+        give_way(out);
+        commit(out);
+        return out.status;
+    }
+
+    void attempt(Result& out, bool matrix_unchanged) noexcept {
+        out.wrench_error.resize(0);
+        factors_.matrix_unchanged = matrix_unchanged;
+        if (!matrix_unchanged) factors_.has_factors = false;  // they factor an earlier A
+        solve_untimed(problem_, options_.method, out, &basis_, options_.settings, &active_set_, &factors_);
+    }
+
+    static bool same_bits(const StructureMatrix& a, const StructureMatrix& b) noexcept {
+        return a.rows() == b.rows() && a.cols() == b.cols() &&
+               std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+    }
+
     Status invalid(Result& out) noexcept {
         out.wrench_error.resize(0);
         out.method = resolve_method(options_.method, problem_.n_dof(), problem_.n_cables());
@@ -344,6 +367,7 @@ private:
     bool has_geometry_ = false;
     simplex::Basis basis_;
     qp::ActiveSet active_set_;
+    ouyang_shang::WarmFactors factors_;
     relax::Scratch relax_;
     Tensions last_tensions_;
     bool have_last_ = false;

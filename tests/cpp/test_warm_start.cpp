@@ -88,6 +88,19 @@ std::vector<Problem> through_a_degenerate_pose() {
     return steps;
 }
 
+// Fig. 11: the paper robot held at (0.5, 0.5, 0.5) while w2 = w3 = 6 sin φ sweeps φ = 45 … 90°, walked
+// there and back: A is the same at every step, so the Solver reuses its factors (WarmFactors).
+std::vector<Problem> fig11_sweep() {
+    std::vector<Problem> steps;
+    for (int i = 0; i <= 180; ++i) {
+        const double phi = (45.0 + 0.5 * (i <= 90 ? i : 180 - i)) * kPi / 180.0;
+        Wrench w(6);
+        w << 5.0, 6.0 * std::sin(phi), 6.0 * std::sin(phi), 0.4, 0.4, 0.4;
+        steps.push_back(paper_robot(0.5, 0.5, 0.5, w));
+    }
+    return steps;
+}
+
 struct Tally {
     int steps = 0, optimal = 0, warm_elimination = 0, same_pair = 0, refreshed = 0;
 };
@@ -145,6 +158,13 @@ TEST(WarmStart, TrajectoriesOfRandomRobotsGiveTheColdAnswers) {
         for (double reach : {0.2, 0.6, 1.2}) compare_along(smooth_path(rng, g, 400, reach, 1.0, 100.0), tally, "random");
     }
     compare_along(through_a_degenerate_pose(), tally, "degenerate");
+    compare_along(fig11_sweep(), tally, "Fig. 11");
+    // A held, then another A at an infeasible pose (the warm starts are forgotten), then that A
+    // held: the factors of the first must not be taken for the second.
+    std::vector<Problem> held_lost_held(3, fig11_sweep()[0]);
+    held_lost_held.push_back(paper_robot(0.55, 0.45, 0.5, 200.0 * table1_wrench()));
+    for (int i = 0; i < 4; ++i) held_lost_held.push_back(paper_robot(0.55, 0.45, 0.5, table1_wrench()));
+    compare_along(held_lost_held, tally, "held, lost, held");
     std::printf("warm start: %d steps, %d optimal; of those with a hint, %d kept the warm elimination, %d "
                 "refreshed the reference, %d kept the pair of lines\n",
                 tally.steps, tally.optimal, tally.warm_elimination, tally.refreshed, tally.same_pair);
@@ -254,4 +274,26 @@ TEST(WarmStart, PreferredFreeCablesBasicInThePivotOrderWin) {
     EXPECT_EQ(with_hint.free_cables[0], by_rule.free_cables[0]);
     EXPECT_EQ(with_hint.free_cables[1], by_rule.free_cables[1]);
     EXPECT_TRUE(same_objective(with_hint.objective, cold.objective));
+}
+
+TEST(WarmStart, AHeldMatrixReusesItsFactors) {
+    // Along Fig. 11 the Solver stores the factors the second time it meets A and uses them after;
+    // a new A (another position) makes it forget them. The bits are those of solve() handed the same
+    // hints (TrajectoriesOfRandomRobotsGiveTheColdAnswers, "Fig. 11").
+    const std::vector<Problem> sweep = fig11_sweep();
+    SolverOptions o;
+    o.method = Method::OUYANG_SHANG;
+    Solver solver(6, 8, sweep[0].t_min.data(), sweep[0].t_max.data(), sweep[0].cost.data(), o);
+    Result out;
+    int with_factors = 0;
+    for (const Problem& p : sweep) {
+        ASSERT_EQ(solver.solve(p.A, p.w, out), Status::OPTIMAL);
+        with_factors += solver.warm_factors().has_factors;
+    }
+    EXPECT_GE(with_factors, static_cast<int>(sweep.size()) - 2);
+    const Problem moved = paper_robot(0.51, 0.5, 0.5, sweep[0].w);
+    ASSERT_EQ(solver.solve(moved.A, moved.w, out), Status::OPTIMAL);
+    EXPECT_FALSE(solver.warm_factors().has_factors);
+    solver.reset();
+    EXPECT_FALSE(solver.warm_factors().has_factors);
 }
