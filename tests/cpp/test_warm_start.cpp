@@ -159,11 +159,11 @@ TEST(WarmStart, TrajectoriesOfRandomRobotsGiveTheColdAnswers) {
     }
     compare_along(through_a_degenerate_pose(), tally, "degenerate");
     compare_along(fig11_sweep(), tally, "Fig. 11");
-    // A held, then another A at an infeasible pose (the warm starts are forgotten), then that A
-    // held: the factors of the first must not be taken for the second.
+    // A held, then infeasible there (the warm starts are forgotten), then a nearby A held: the
+    // factors of the first must not be taken for the second.
     std::vector<Problem> held_lost_held(3, fig11_sweep()[0]);
-    held_lost_held.push_back(paper_robot(0.55, 0.45, 0.5, 200.0 * table1_wrench()));
-    for (int i = 0; i < 4; ++i) held_lost_held.push_back(paper_robot(0.55, 0.45, 0.5, table1_wrench()));
+    held_lost_held.push_back(paper_robot(0.5, 0.5, 0.5, 200.0 * table1_wrench()));
+    for (int i = 0; i < 4; ++i) held_lost_held.push_back(paper_robot(0.5 + 1e-7, 0.5, 0.5, fig11_sweep()[0].w));
     compare_along(held_lost_held, tally, "held, lost, held");
     std::printf("warm start: %d steps, %d optimal; of those with a hint, %d kept the warm elimination, %d "
                 "refreshed the reference, %d kept the pair of lines\n",
@@ -292,6 +292,13 @@ TEST(WarmStart, AHeldMatrixReusesItsFactors) {
     }
     EXPECT_GE(with_factors, static_cast<int>(sweep.size()) - 2);
     const Problem moved = paper_robot(0.51, 0.5, 0.5, sweep[0].w);
+    ASSERT_EQ(solver.solve(moved.A, moved.w, out), Status::OPTIMAL);
+    EXPECT_FALSE(solver.warm_factors().has_factors);
+    // Also when the new A is solved without the warm elimination (no pivot order to start from):
+    // the factors are of an A that is gone.
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(solver.solve(sweep[0].A, sweep[0].w, out), Status::OPTIMAL);
+    ASSERT_TRUE(solver.warm_factors().has_factors);
+    solver.problem().plane_warm_start = PlaneWarmStart();
     ASSERT_EQ(solver.solve(moved.A, moved.w, out), Status::OPTIMAL);
     EXPECT_FALSE(solver.warm_factors().has_factors);
     solver.reset();
