@@ -160,9 +160,11 @@ struct WarmFactors {
 
 namespace detail {
 
-// The plane of a tableau whose two nonbasic cables are the free ones.
-inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
+// The plane of a tableau whose two nonbasic cables are the free ones. kN, kM: the sizes when known
+// at compile time (0: p's), for loops the compiler can unroll; the same arithmetic either way.
+template <int kN, int kM>
+inline void reduce_from_sized(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
+    const int n = kN > 0 ? kN : p.n_dof(), m = kM > 0 ? kM : p.n_cables();
     // x is the lower-numbered free cable, y the other.
     int f = 0;
     for (int j = 0; j < m && f < 2; ++j)
@@ -195,6 +197,14 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const 
     red.tolerance = {settings.feasibility_tolerance, scale};
     red.tol_low = red.tolerance.base();
     for (int j = 0; j < m; ++j) red.tol_hi[j] = red.tolerance.at(p.t_max[j]);
+}
+
+inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (n == 6 && m == 8) return reduce_from_sized<6, 8>(p, t, red, settings);
+    if (n == 3 && m == 5) return reduce_from_sized<3, 5>(p, t, red, settings);
+    if (n == 2 && m == 4) return reduce_from_sized<2, 4>(p, t, red, settings);
+    reduce_from_sized<0, 0>(p, t, red, settings);
 }
 
 }  // namespace detail
