@@ -891,7 +891,8 @@ def _extra_sections(extra: dict) -> tuple[list[str], list[str]]:
             header, body, align = _run_rows(t["results"], p999=True)
             txt += [title, ""] + table_text(header, body, align) + [""]
             md += [f"### {title}", ""] + table_md(header, body, align) + [""]
-        note = ("taut's methods through one taut::Solver each (warm starts: free cables, simplex basis, QP active set); "
+        note = ("taut's methods through one taut::Solver each (warm starts: free cables, simplex basis, QP active set, "
+                "Ouyang–Shang's pivot order, optimal pair of lines and, while A is unchanged, its factors); "
                 "GLPK, qpOASES and DAQP keep their problem objects and warm-start from the previous step as they say "
                 "below; DAQP 'cold' resets its working set at every step. A short path is walked back and forth.")
         txt += ["  " + note, ""]
