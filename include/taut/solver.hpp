@@ -223,6 +223,9 @@ public:
         last_tensions_.setZero(m);
     }
 
+    // An unconfigured Solver (every solve INVALID_INPUT), for a holder that assigns a configured one.
+    Solver() noexcept : Solver(0, 0, kNoLimits, kNoLimits, kNoLimits) {}
+
     // With a geometry: solve(position, orientation, w, out) builds A(pose) itself (kinematics.hpp).
     Solver(const Geometry& geometry, const double* t_min, const double* t_max, const double* cost,
            const SolverOptions& options = SolverOptions()) noexcept
@@ -283,6 +286,16 @@ public:
     // Whether the sizes and options are usable (else every solve is INVALID_INPUT).
     bool configured() const noexcept { return valid_options_; }
 
+    // The normal solve of problem() as it stands, with the warm starts carried over (commit()) and
+    // no on_infeasible mode, for a caller that has checked the input itself (valid_input:
+    // check_problem() passes; a workspace sweep checks the shared limits once) and knows whether A
+    // is, bit for bit, the previous solve's (matrix_unchanged).
+    Status solve_checked(bool valid_input, bool matrix_unchanged, Result& out) noexcept {
+        attempt_checked(out, valid_input && valid_options_, matrix_unchanged);
+        commit(out);
+        return out.status;
+    }
+
     // The lower level, for a caller that tries several limits per sample (solve_trajectory's rate
     // band): the normal solve of problem() with the warm starts, and no on_infeasible mode ...
     void attempt(Result& out) noexcept { attempt(out, false); }
@@ -325,10 +338,15 @@ private:
     }
 
     void attempt(Result& out, bool matrix_unchanged) noexcept {
+        attempt_checked(out, check_problem(problem_).error == InputError::NONE, matrix_unchanged);
+    }
+
+    void attempt_checked(Result& out, bool valid_input, bool matrix_unchanged) noexcept {
         out.wrench_error.resize(0);
         factors_.matrix_unchanged = matrix_unchanged;
         if (!matrix_unchanged) factors_.has_factors = false;  // they factor an earlier A
-        solve_untimed(problem_, options_.method, out, &basis_, options_.settings, &active_set_, &factors_);
+        detail::solve_checked(problem_, valid_input, options_.method, out, &basis_, options_.settings, &active_set_,
+                              &factors_);
     }
 
     static bool same_bits(const StructureMatrix& a, const StructureMatrix& b) noexcept {
@@ -359,6 +377,8 @@ private:
         out.objective = p.cost.head(m).dot(out.tensions);
         out.margin = tension_margin(p, out.tensions);
     }
+
+    static constexpr double kNoLimits[1] = {0.0};  // the unconfigured Solver's one cable
 
     SolverOptions options_;
     bool valid_options_ = false;

@@ -45,7 +45,10 @@
 //
 // Every position is evaluated by evaluate_pose() without touching the heap; workspace() runs the
 // positions on several threads (parallel_for) with one scratch per thread. The limits are checked
-// once per scratch (per pose with sag), A and w per solve.
+// once per scratch (per pose with sag), A and w per solve. The feasibility solves run on the
+// scratch's Solver (solver.hpp), so each starts from the previous one's warm start (Ouyang–Shang's
+// pivot order and optimal vertex; its factors across the wrenches of one orientation): the same
+// statuses as cold solves (test_workspace), faster along a grid whose neighbours share them.
 #pragma once
 
 #include "taut/kinematics.hpp"
@@ -54,6 +57,7 @@
 #include "taut/parallel.hpp"
 #include "taut/sag.hpp"
 #include "taut/solve.hpp"
+#include "taut/solver.hpp"
 #include "taut/types.hpp"
 
 #include <Eigen/Core>
@@ -98,6 +102,7 @@ struct PoseVerdict {
 // Per-thread working memory, so that evaluate_pose() never allocates.
 struct WorkspaceScratch {
     Problem problem;          // A, w and the robot's limits
+    Solver solver;            // the feasibility solves, with the warm starts one position hands the next
     Problem closure_problem;  // A, w = 0 and limits [0, 2]: ρ for r ≠ 2
     Result result;
     Result margin_result;
@@ -139,6 +144,10 @@ inline void prepare_scratch(const WorkspaceQuery& query, WorkspaceScratch& scrat
     p.t_max = query.t_max;
     p.cost.setOnes(m);
     scratch.limits_valid = check_shared(p).error == InputError::NONE;
+    SolverOptions options;
+    options.method = query.method;
+    options.settings = query.settings;
+    scratch.solver = Solver(n, m, p.t_min.data(), p.t_max.data(), p.cost.data(), options);
     Problem& c = scratch.closure_problem;
     c.w.setZero(n);
     c.t_min.setZero(m);
@@ -212,12 +221,19 @@ inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vecto
         }
         if (!still_feasible && !query.margin) continue;
         const double* w = query.wrenches + static_cast<std::ptrdiff_t>(o) * query.n_wrenches * n;
+        bool solver_has_A = false;  // the Solver's A is this orientation's (its wrenches share A)
         for (int j = 0; j < query.n_wrenches; ++j, w += n) {
             for (int i = 0; i < n; ++i) p.w[i] = w[i];
             if (verdict.status == Status::NOT_RUN || succeeded(verdict.status)) {
                 const bool valid = scratch.limits_valid && check_pose(p).error == InputError::NONE;
-                detail::solve_checked(p, valid, query.method, scratch.result, nullptr, query.settings, nullptr);
-                verdict.status = scratch.result.status;
+                Problem& q = scratch.solver.problem();
+                if (!solver_has_A) {
+                    q.A = p.A;
+                    if (query.sag) q.t_min = p.t_min;
+                }
+                q.w = p.w;
+                verdict.status = scratch.solver.solve_checked(valid, solver_has_A, scratch.result);
+                solver_has_A = true;
             }
             if (query.margin && !margin_lost) {
                 const double s = max_margin_value(scratch, query.settings);

@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "problems.hpp"
 #include "taut/taut.hpp"
 
 #include <vector>
 
 using namespace taut;
+using taut_test::paper_geometry;
 
 namespace {
 
@@ -154,6 +156,56 @@ TEST(Workspace, ThreadsDoNotChangeTheAnswer) {
     WorkspaceOutput no_ratio{status3.data(), nullptr, nullptr};
     workspace(robot.query, k, positions.data(), 2, no_ratio);
     for (std::ptrdiff_t i = 0; i < k; ++i) EXPECT_EQ(status1[i], status3[i]) << i;
+}
+
+TEST(Workspace, WarmStartedSweepsGiveTheStatusesOfColdSolves) {
+    // The paper robot on a 17³ grid reaching beyond its workspace, two orientations with two
+    // wrenches each: the statuses of workspace() (warm starts carried from position to position,
+    // factors across one orientation's wrenches) are those of cold solve()s, pose by pose.
+    WorkspaceQuery query;
+    query.geometry = paper_geometry();
+    query.t_min.setConstant(8, 1.0);
+    query.t_max.setConstant(8, 540.0);
+    const double deg = 3.14159265358979323846 / 180.0;
+    std::vector<double> rotations;
+    for (const Eigen::Matrix3d& R : {rotation_zyx(2 * deg, 3 * deg, 1 * deg), rotation_zyx(-10 * deg, 5 * deg, 8 * deg)})
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) rotations.push_back(R(i, j));
+    std::vector<double> wrenches;
+    const double w[4][6] = {{5.0, 5.5, 5.0, 0.5, 0.4, 0.5}, {6.0, 4.0, 7.0, 0.6, 0.3, 0.5},
+                            {5.5, 5.0, 5.5, 0.4, 0.5, 0.4}, {4.0, 6.0, 5.0, 0.3, 0.6, 0.4}};
+    for (const auto& row : w) wrenches.insert(wrenches.end(), row, row + 6);
+    query.n_orientations = 2;
+    query.rotations = rotations.data();
+    query.n_wrenches = 2;
+    query.wrenches = wrenches.data();
+    std::vector<double> positions;
+    for (int i = 0; i < 17; ++i)
+        for (int j = 0; j < 17; ++j)
+            for (int l = 0; l < 17; ++l)
+                for (int v : {i, j, l}) positions.push_back(0.25 + 0.5 * v / 16.0);
+    const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(positions.size() / 3);
+    std::vector<int> status(k);
+    workspace(query, k, positions.data(), 2, {status.data(), nullptr, nullptr});
+    int feasible = 0;
+    for (std::ptrdiff_t s = 0; s < k; ++s) {
+        Status expected = Status::NOT_RUN;
+        for (int o = 0; o < 2 && (expected == Status::NOT_RUN || succeeded(expected)); ++o)
+            for (int j = 0; j < 2 && (expected == Status::NOT_RUN || succeeded(expected)); ++j) {
+                Problem p;
+                const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotations.data() + 9 * o);
+                structure_matrix(query.geometry, Eigen::Vector3d(positions[3 * s], positions[3 * s + 1], positions[3 * s + 2]), R, p.A);
+                p.w = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(wrenches.data() + 6 * (2 * o + j));
+                p.t_min = query.t_min;
+                p.t_max = query.t_max;
+                p.cost.setOnes(8);
+                expected = solve(p).status;
+            }
+        ASSERT_EQ(status[s], static_cast<int>(expected)) << s;
+        feasible += succeeded(expected);
+    }
+    EXPECT_GT(feasible, k / 5);
+    EXPECT_LT(feasible, k);
 }
 
 TEST(Workspace, TheMarginIsTheSmallestMaxMarginValueOverTheSet) {
