@@ -21,6 +21,15 @@
 // kPreferredPivotRatio times the smallest pivot of the default choice, i.e. while their A₁ is not
 // much worse conditioned than the best; otherwise it answers the default. reduce(p, red) is the
 // default alone.
+// With a warm start (Problem::plane_warm_start: the previous solve's pivot order and reference
+// pivot, the smallest pivot of the last complete pivoting), the elimination runs first on the
+// previous basic cables in their pivot order (partial pivoting) and is accepted while its smallest
+// pivot is at least kPreferredPivotRatio times the reference: one elimination instead of two. The
+// reference is that of the last complete pivoting, not of this pose: the rule bounds how far the
+// conditioning may fall along the way. When the test fails, complete pivoting runs (and refreshes
+// the reference), and the warm tableau is still kept if it passes the rule above against the new
+// best. A caller's preferred free cables that are basic in the pivot order win over it (the rule
+// above, from scratch).
 //
 // Projection (paper §4.1). Fourier–Motzkin elimination of one coordinate: for a direction d, every
 // pair of strips (i, j) with non-parallel normals n_i, n_j gives one implied bound. Write
@@ -38,6 +47,16 @@
 // certificate). When it does not — the polygon is empty, λ is parallel to an edge (a tie), lines
 // are (nearly) parallel, or the polygon is a segment or a point — every vertex (pairwise
 // intersection of the 2m lines) is enumerated and checked, which is exact and decides emptiness.
+//
+// Warm start of the vertex. Along a trajectory the optimal vertex is usually met by the same two
+// lines as at the previous pose (Problem::plane_warm_start: strips i, j and which side of each).
+// That pair's bound for d = λ, with the arithmetic of the projection's winner, is a valid lower
+// bound whenever its dual weights α, β have the signs that pick those sides; if it is not a tie
+// (Extreme::tie), its vertex lies in every strip (Reduced::contains) and no other strip's side
+// passes within its τ of the vertex (not degenerate), the vertex attains the bound and is the
+// optimum by weak duality, without the projection over every pair. Otherwise (and for infeasible,
+// flat-objective and degenerate cases) the cold path runs. Either way the answer is the same vertex
+// as the cold path's whenever the projection's winner is that pair, bit for bit.
 //
 // Feasible means: some point violates no strip side by more than its tolerance τ (types.hpp: relative
 // to the limit of that side and to the scale of B⁻¹w), i.e. the polygon with its strips widened by τ
@@ -58,6 +77,7 @@
 #include "taut/types.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace taut {
 namespace ouyang_shang {
@@ -108,11 +128,44 @@ struct Reduced {
     }
 };
 
+// What a warm elimination keeps for the next one on the same A (a pose held while the wrench
+// changes, as along Fig. 11): the tableau's free columns depend on A alone, and B⁻¹w is computed
+// again from the stored row swaps, multipliers and triangular factor with the full elimination's
+// arithmetic, so the answer is the same, bit for bit, as without them. The Solver owns one and
+// sets matrix_unchanged when it knows that A is, bit for bit, the previous solve's; the factors are
+// stored only then (the second time a matrix is met), so a trajectory whose A changes at every step
+// does not pay for them.
+struct WarmFactors {
+    bool matrix_unchanged = false;  // set by the owner before each solve
+    bool has_factors = false;
+    int n = 0, m = 0;
+    double rank_tolerance = 0.0;
+    double smallest_pivot = NAN;
+    int cable[kMaxCables];                     // the basic cables in pivot order, then the free ones
+    double free_column[kMaxDof][kMaxCables];   // the tableau's entry of row i, column cable[c] (c ≥ n)
+    int swap_row[kMaxDof];                     // step k swapped rows k and swap_row[k]
+    double multiplier[kMaxDof][kMaxDof];       // step k took multiplier[k][i] × row k from row i > k
+    double upper[kMaxDof][kMaxDof];            // the triangular factor: upper[i][l], l > i
+    double inv_pivot[kMaxDof];
+
+    void forget() noexcept { matrix_unchanged = has_factors = false; }
+
+    // Whether they factor this problem's A pivoted on columns with this rank tolerance.
+    bool hold(int rows, int cols, const int* columns, double tolerance) const noexcept {
+        if (!(matrix_unchanged && has_factors) || rows != n || cols != m || tolerance != rank_tolerance) return false;
+        for (int k = 0; k < n; ++k)
+            if (columns[k] != cable[k]) return false;
+        return true;
+    }
+};
+
 namespace detail {
 
-// The plane of a tableau whose two nonbasic cables are the free ones.
-inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
+// The plane of a tableau whose two nonbasic cables are the free ones. kN, kM: the sizes when known
+// at compile time (0: p's), for loops the compiler can unroll; the same arithmetic either way.
+template <int kN, int kM>
+inline void reduce_from_sized(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
+    const int n = kN > 0 ? kN : p.n_dof(), m = kM > 0 ? kM : p.n_cables();
     // x is the lower-numbered free cable, y the other.
     int f = 0;
     for (int j = 0; j < m && f < 2; ++j)
@@ -147,6 +200,189 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const 
     for (int j = 0; j < m; ++j) red.tol_hi[j] = red.tolerance.at(p.t_max[j]);
 }
 
+inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (n == 6 && m == 8) return reduce_from_sized<6, 8>(p, t, red, settings);
+    if (n == 3 && m == 5) return reduce_from_sized<3, 5>(p, t, red, settings);
+    if (n == 2 && m == 4) return reduce_from_sized<2, 4>(p, t, red, settings);
+    reduce_from_sized<0, 0>(p, t, red, settings);
+}
+
+}  // namespace detail
+
+namespace detail {
+
+// The tableau of [A | w] on the n given basic columns, pivoted in that order with partial pivoting
+// (tableau.hpp's rule for given columns), for the warm start: the columns are gathered in pivot
+// order once, so the elimination needs neither a column search nor column swaps, and the sizes are
+// known at compile time where eliminate() knows them (the loops are unrolled: the warm step's
+// largest cost). False as eliminate() with columns: a pivot below rank_tolerance·max|A|, or a
+// column out of range or repeated. smallest_pivot receives the smallest |pivot| relative to max|A|.
+// factors (optional, the Solver's): with the A, columns and rank tolerance of the elimination they
+// hold, only B⁻¹w is computed, from them, with the same arithmetic (the same bits); otherwise they
+// receive this elimination's.
+template <int N, int M>
+inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
+                                       double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
+    const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
+    t.n = n;
+    t.m = m;
+    if (m < n) return false;
+    if (factors && factors->hold(n, m, columns, rank_tolerance)) {
+        double r[kMaxDof];
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) r[i] = w[i];
+        _Pragma("GCC unroll 16")
+        for (int k = 0; k < n; ++k) {
+            std::swap(r[k], r[factors->swap_row[k]]);
+            _Pragma("GCC unroll 16")
+            for (int i = k + 1; i < n; ++i) r[i] -= factors->multiplier[k][i] * r[k];
+        }
+        _Pragma("GCC unroll 16")
+        for (int i = n - 1; i >= 0; --i) {
+            double v = r[i];
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) v -= factors->upper[i][l] * r[l];
+            r[i] = v * factors->inv_pivot[i];
+        }
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int c = n; c < m; ++c) t.M[i][factors->cable[c]] = factors->free_column[i][c];
+            t.M[i][m] = r[i];
+            t.basic_of_row[i] = factors->cable[i];
+        }
+        _Pragma("GCC unroll 16")
+        for (int c = 0; c < m; ++c) t.row_of[factors->cable[c]] = c < n ? c : -1;
+        smallest_pivot = factors->smallest_pivot;
+        return true;
+    }
+    const bool keep = factors && factors->matrix_unchanged;  // met twice: its factors are worth keeping
+    if (factors) factors->has_factors = false;
+    int cable[kMaxCables];  // column c of L is cable[c]: the basic ones in pivot order, then the free ones
+    bool basic[kMaxCables] = {};
+    _Pragma("GCC unroll 16")
+    for (int k = 0; k < n; ++k) {
+        const int j = columns[k];
+        if (j < 0 || j >= m || basic[j]) return false;
+        basic[j] = true;
+        cable[k] = j;
+    }
+    _Pragma("GCC unroll 16")
+    for (int j = 0, c = n; j < m; ++j)
+        if (!basic[j]) cable[c++] = j;
+    double L[kMaxDof][kMaxCables + 1];
+    double a_max = 0.0;
+    _Pragma("GCC unroll 16")
+    for (int i = 0; i < n; ++i) {
+        _Pragma("GCC unroll 16")
+        for (int c = 0; c < m; ++c) {
+            L[i][c] = A(i, cable[c]);
+            a_max = max_of(a_max, std::fabs(L[i][c]));
+        }
+        L[i][m] = w[i];
+    }
+    if (!(a_max > 0.0)) return false;
+    const double threshold = rank_tolerance * a_max;
+    double smallest = INFINITY, inv_pivot_of[kMaxDof], multiplier[kMaxDof][kMaxDof];
+    int swap_row[kMaxDof];
+    _Pragma("GCC unroll 16")
+    for (int k = 0; k < n; ++k) {
+        int best_row = k;
+        double best = std::fabs(L[k][k]);
+        _Pragma("GCC unroll 16")
+        for (int i = k + 1; i < n; ++i) {
+            const double v = std::fabs(L[i][k]);
+            if (v > best) { best = v; best_row = i; }
+        }
+        if (!(best > threshold)) return false;
+        smallest = min_of(smallest, best);
+        swap_row[k] = best_row;
+        _Pragma("GCC unroll 16")
+        for (int c = k; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);  // the entries left of k are not read again
+        const double inv_pivot = inv_pivot_of[k] = 1.0 / L[k][k];
+        _Pragma("GCC unroll 16")
+        for (int i = k + 1; i < n; ++i) {
+            const double f = multiplier[k][i] = L[i][k] * inv_pivot;
+            _Pragma("GCC unroll 16")
+            for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
+        }
+    }
+    smallest_pivot = smallest / a_max;
+    if (keep) {  // the factors of the free columns and of w
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) factors->upper[i][l] = L[i][l];
+            factors->inv_pivot[i] = inv_pivot_of[i];
+            factors->swap_row[i] = swap_row[i];
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) factors->multiplier[i][l] = multiplier[i][l];
+        }
+    }
+    _Pragma("GCC unroll 16")
+    for (int i = n - 1; i >= 0; --i) {  // back substitution of the free columns and w
+        const double inv_pivot = inv_pivot_of[i];
+        _Pragma("GCC unroll 16")
+        for (int c = n; c <= m; ++c) {
+            double v = L[i][c];
+            _Pragma("GCC unroll 16")
+            for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
+            L[i][c] = v * inv_pivot;
+        }
+    }
+    _Pragma("GCC unroll 16")
+    for (int i = 0; i < n; ++i) {
+        _Pragma("GCC unroll 16")
+        for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
+        t.M[i][m] = L[i][m];
+        t.basic_of_row[i] = cable[i];
+    }
+    _Pragma("GCC unroll 16")
+    for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    if (keep) {
+        factors->n = n;
+        factors->m = m;
+        factors->rank_tolerance = rank_tolerance;
+        _Pragma("GCC unroll 16")
+        for (int c = 0; c < m; ++c) factors->cable[c] = cable[c];
+        _Pragma("GCC unroll 16")
+        for (int i = 0; i < n; ++i) {
+            _Pragma("GCC unroll 16")
+            for (int c = n; c < m; ++c) factors->free_column[i][c] = L[i][c];
+        }
+        factors->smallest_pivot = smallest_pivot;
+        factors->has_factors = true;
+    }
+    return true;
+}
+
+inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
+                                 double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
+    const Eigen::Index n = A.rows(), m = A.cols();
+    if (n == 6 && m == 8) return eliminate_on_columns_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 3 && m == 5) return eliminate_on_columns_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    if (n == 2 && m == 4) return eliminate_on_columns_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    return eliminate_on_columns_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+}
+
+// Whether the warm start's pivot order can be used with the preferred free cables: none preferred,
+// or neither of them basic in it.
+inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2], int n) noexcept {
+    if (!hint.has_pivot_order()) return false;
+    if (preferred[0] < 0) return true;
+    for (int k = 0; k < n; ++k)
+        if (hint.pivot_order[k] == preferred[0] || hint.pivot_order[k] == preferred[1]) return false;
+    return true;
+}
+
+// The warm start a reduction hands on: the pivot order of the tableau it chose and the reference.
+inline void record_reduction(const Tableau& t, double reference_pivot, PlaneWarmStart* next) noexcept {
+    if (!next) return;
+    for (int k = 0; k < t.n; ++k) next->pivot_order[k] = t.basic_of_row[k];
+    next->reference_pivot = reference_pivot;
+}
+
 }  // namespace detail
 
 // Reduction (eqs. 4–7) from the tableau of complete pivoting (tableau.hpp), keeping the cables
@@ -154,30 +390,49 @@ inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const 
 // preferred = {-1, -1} is the default choice. Returns RANK_DEFICIENT when rank(A) < n, else
 // OPTIMAL (meaning: done).
 // smallest_pivot (optional) receives the smallest pivot of the chosen A₁, relative to max|A|.
+// hint (optional): the warm start of "Choice of free cables"; next (optional) receives the one for
+// the following solve (its pivot order and reference; the vertex is optimum()'s to fill).
+// factors (optional): the warm elimination's, kept between calls (WarmFactors).
 inline Status reduce(const Problem& p, Reduced& red, const int preferred[2], const Settings& settings = Settings(),
-                     double* smallest_pivot = nullptr) noexcept {
+                     double* smallest_pivot = nullptr, const PlaneWarmStart* hint = nullptr,
+                     PlaneWarmStart* next = nullptr, WarmFactors* factors = nullptr) noexcept {
+    const int n = p.n_dof();
+    red.factors.valid = false;  // until the complete pivoting below keeps its own
+    Tableau kept;
+    double kept_pivot = NAN;
+    const bool warm = hint && detail::pivot_order_fits(*hint, preferred, n);
+    const bool kept_valid =
+        warm && detail::eliminate_on_columns(p.A, p.w, kept, hint->pivot_order, kept_pivot, settings.rank_tolerance, factors);
+    if (kept_valid && kept_pivot >= kPreferredPivotRatio * hint->reference_pivot) {
+        detail::reduce_from(p, kept, red, settings);
+        if (smallest_pivot) *smallest_pivot = kept_pivot;
+        detail::record_reduction(kept, hint->reference_pivot, next);
+        return Status::OPTIMAL;
+    }
     Tableau t;
     double best_pivot;
     if (!eliminate(p.A, p.w, t, nullptr, &best_pivot, settings.rank_tolerance, &red.factors))
         return Status::RANK_DEFICIENT;
     if (smallest_pivot) *smallest_pivot = best_pivot;
     const int f0 = preferred[0], f1 = preferred[1];
-    if (f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
+    bool keep = kept_valid && kept_pivot >= kPreferredPivotRatio * best_pivot;  // the warm tableau, against this best
+    if (!warm && f0 >= 0 && f1 >= 0 && (t.is_basic(f0) || t.is_basic(f1))) {
         int columns[kMaxDof];
         int k = 0;
         for (int j = 0; j < p.n_cables(); ++j)
             if (j != f0 && j != f1) columns[k++] = j;
-        Tableau kept;
-        double kept_pivot;
-        if (eliminate(p.A, p.w, kept, columns, &kept_pivot, settings.rank_tolerance) &&
-            kept_pivot >= kPreferredPivotRatio * best_pivot) {
-            detail::reduce_from(p, kept, red, settings);
-            red.factors.valid = false;  // those are of the default choice's basis
-            if (smallest_pivot) *smallest_pivot = kept_pivot;
-            return Status::OPTIMAL;
-        }
+        keep = eliminate(p.A, p.w, kept, columns, &kept_pivot, settings.rank_tolerance) &&
+               kept_pivot >= kPreferredPivotRatio * best_pivot;
+    }
+    if (keep) {
+        detail::reduce_from(p, kept, red, settings);
+        red.factors.valid = false;  // those are of the default choice's basis
+        if (smallest_pivot) *smallest_pivot = kept_pivot;
+        detail::record_reduction(kept, best_pivot, next);
+        return Status::OPTIMAL;
     }
     detail::reduce_from(p, t, red, settings);
+    detail::record_reduction(t, best_pivot, next);
     return Status::OPTIMAL;
 }
 
@@ -444,15 +699,93 @@ inline PlanePoint theorem1_point(const Reduced& red) noexcept {
     return v;
 }
 
-// The LP optimum on the plane.
-inline PlanePoint optimum(const Reduced& red, const Problem& p) noexcept {
+namespace detail {
+
+// The bound and vertex of the pair of lines (strips i, j, sides upper) along d, with exactly the
+// arithmetic of project_strips_sized's winner; strip[0] = −1 when the pair does not apply: an index
+// out of range, (nearly) parallel lines, or dual weights whose signs pick other sides (then its
+// bound is not a valid one).
+inline Extreme pair_extreme(const Reduced& red, const int strip[2], const bool upper[2], double dx, double dy) noexcept {
+    Extreme e;
+    const bool ordered = strip[0] < strip[1];  // the projection's pairs have i < j
+    const int i = ordered ? strip[0] : strip[1], j = ordered ? strip[1] : strip[0];
+    const bool upper_i = ordered ? upper[0] : upper[1], upper_j = ordered ? upper[1] : upper[0];
+    if (i < 0 || j >= red.m || i == j) return e;
+    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
+    const double D = ai * bj - bi * aj;
+    const double size_i = std::fabs(ai) + std::fabs(bi), size_j = std::fabs(aj) + std::fabs(bj);
+    if (!(std::fabs(D) > kParallelTolerance * size_i * size_j)) return e;
+    const double inv_D = 1.0 / (ai * bj - bi * aj);
+    const double alpha = (dy * aj - dx * bj) * inv_D;
+    const double beta = (dx * bi - dy * ai) * inv_D;
+    if ((alpha >= 0.0) != upper_i || (beta >= 0.0) != upper_j) return e;
+    const double si = upper_i ? red.hi[i] : red.lo[i], sj = upper_j ? red.hi[j] : red.lo[j];
+    e.value = -(alpha * si + beta * sj);
+    e.strip[0] = i; e.strip[1] = j;
+    e.upper[0] = upper_i; e.upper[1] = upper_j;
+    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
+    e.x = (si * bj - bi * sj) * inv_D;
+    e.y = (ai * sj - si * aj) * inv_D;
+    return e;
+}
+
+// Reduced::contains(e.x, e.y), and no strip other than e's two has a side within its τ of that
+// vertex (it is not degenerate), in one pass over the strips.
+template <int kM>
+inline bool simple_vertex_inside_sized(const Reduced& red, const Extreme& e) noexcept {
+    const int m = kM > 0 ? kM : red.m;
+    const double x = e.x, y = e.y;
+    double worst = -INFINITY;  // Reduced::excess(x, y)
+    bool near = false;
+    for (int k = 0; k < m; ++k) {
+        const double v = red.a[k] * x + red.b[k] * y;
+        worst = max_of(worst, max_of(red.lo[k] - red.tol_low - v, v - red.hi[k] - red.tol_hi[k]));
+        const bool other = (k != e.strip[0]) & (k != e.strip[1]);
+        near |= other & ((std::fabs(v - red.lo[k]) <= red.tol_low) | (std::fabs(v - red.hi[k]) <= red.tol_hi[k]));
+    }
+    return std::isfinite(x) && std::isfinite(y) && worst <= 0.0 && !near;
+}
+
+inline bool simple_vertex_inside(const Reduced& red, const Extreme& e) noexcept {
+    switch (red.m) {
+        case 8: return simple_vertex_inside_sized<8>(red, e);
+        case 5: return simple_vertex_inside_sized<5>(red, e);
+        case 4: return simple_vertex_inside_sized<4>(red, e);
+        default: return simple_vertex_inside_sized<0>(red, e);
+    }
+}
+
+inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
+    if (!next) return;
+    next->strip[0] = e.strip[0]; next->strip[1] = e.strip[1];
+    next->upper[0] = e.upper[0]; next->upper[1] = e.upper[1];
+}
+
+}  // namespace detail
+
+// The LP optimum on the plane. hint (optional): the previous optimal vertex's pair of lines, tried
+// first (header comment, "Warm start of the vertex"); next (optional) receives the pair of this
+// answer's vertex, or none (−1) when the answer is not a vertex found by the projection.
+inline PlanePoint optimum(const Reduced& red, const Problem& p, const PlaneWarmStart* hint = nullptr,
+                          PlaneWarmStart* next = nullptr) noexcept {
+    if (next) next->strip[0] = next->strip[1] = -1;
     if (objective_is_flat(red, p)) {  // every feasible point is optimal: the Theorem 1 point
         PlanePoint v = theorem1_point(red);
         if (v.status == Status::FEASIBLE) v.status = Status::OPTIMAL;
         return v;
     }
+    if (hint && hint->has_vertex()) {
+        const Extreme w = detail::pair_extreme(red, hint->strip, hint->upper, red.lambda[0], red.lambda[1]);
+        if (w.strip[0] >= 0 && !w.tie() && detail::simple_vertex_inside(red, w)) {
+            detail::record_vertex(w, next);
+            return {Status::OPTIMAL, w.x, w.y};
+        }
+    }
     const Extreme e = project(red, red.lambda[0], red.lambda[1]);
-    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) return {Status::OPTIMAL, e.x, e.y};
+    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) {
+        detail::record_vertex(e, next);
+        return {Status::OPTIMAL, e.x, e.y};
+    }
     return decide(red, false);
 }
 
