@@ -457,6 +457,27 @@ struct Extreme {
 
 namespace detail {
 
+// The pair of strips i < j along d, each line on the side its dual weight picks: side_i and side_j
+// hold (lower, upper) of each strip. value is the pair's bound −(α·s_i + β·s_j) and (x, y) the
+// lines' intersection: the arithmetic of every pair of the projection below, written once.
+// D = a_i·b_j − b_i·a_j ≠ 0 is the caller's to ensure.
+inline Extreme pair_of_lines(const Reduced& red, int i, int j, const double side_i[2], const double side_j[2],
+                             double dx, double dy) noexcept {
+    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
+    const double inv_D = 1.0 / (ai * bj - bi * aj);
+    const double alpha = (dy * aj - dx * bj) * inv_D;
+    const double beta = (dx * bi - dy * ai) * inv_D;
+    const double si = side_i[alpha >= 0.0], sj = side_j[beta >= 0.0];
+    Extreme e;
+    e.value = -(alpha * si + beta * sj);
+    e.strip[0] = i; e.strip[1] = j;
+    e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
+    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
+    e.x = (si * bj - bi * sj) * inv_D;
+    e.y = (ai * sj - si * aj) * inv_D;
+    return e;
+}
+
 // Fourier–Motzkin projection along d (header comment), of the strips widened by widen·τ when
 // kWidened; the plain projection is the hot path and computes no widening. kM is m when known at
 // compile time (0: red.m).
@@ -498,23 +519,13 @@ inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, do
     }
     double best = -INFINITY;  // NaN bounds are never chosen
     for (int k = 0; k < count; ++k) best = max_of(bound[k], best);
-    Extreme e;
-    if (!(best > -INFINITY)) return e;
+    if (!(best > -INFINITY)) return Extreme();
     int winner = 0;  // the first pair attaining it: one jump that the data decide
     while (bound[winner] != best) ++winner;
     // The winner's lines, with the arithmetic that gave its bound.
     const int i = first_of[winner], j = second_of[winner];
-    const double ai = red.a[i], bi = red.b[i], aj = red.a[j], bj = red.b[j];
-    const double inv_D = 1.0 / (ai * bj - bi * aj);
-    const double alpha = (dy * aj - dx * bj) * inv_D;
-    const double beta = (dx * bi - dy * ai) * inv_D;
-    const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];
+    Extreme e = pair_of_lines(red, i, j, side[i], side[j], dx, dy);
     e.value = best;
-    e.strip[0] = i; e.strip[1] = j;
-    e.upper[0] = alpha >= 0.0; e.upper[1] = beta >= 0.0;
-    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
-    e.x = (si * bj - bi * sj) * inv_D;
-    e.y = (ai * sj - si * aj) * inv_D;
     return e;
 }
 
@@ -715,18 +726,10 @@ inline Extreme pair_extreme(const Reduced& red, const int strip[2], const bool u
     const double D = ai * bj - bi * aj;
     const double size_i = std::fabs(ai) + std::fabs(bi), size_j = std::fabs(aj) + std::fabs(bj);
     if (!(std::fabs(D) > kParallelTolerance * size_i * size_j)) return e;
-    const double inv_D = 1.0 / (ai * bj - bi * aj);
-    const double alpha = (dy * aj - dx * bj) * inv_D;
-    const double beta = (dx * bi - dy * ai) * inv_D;
-    if ((alpha >= 0.0) != upper_i || (beta >= 0.0) != upper_j) return e;
-    const double si = upper_i ? red.hi[i] : red.lo[i], sj = upper_j ? red.hi[j] : red.lo[j];
-    e.value = -(alpha * si + beta * sj);
-    e.strip[0] = i; e.strip[1] = j;
-    e.upper[0] = upper_i; e.upper[1] = upper_j;
-    e.weight[0] = std::fabs(alpha); e.weight[1] = std::fabs(beta);
-    e.x = (si * bj - bi * sj) * inv_D;
-    e.y = (ai * sj - si * aj) * inv_D;
-    return e;
+    const double side_i[2] = {red.lo[i], red.hi[i]}, side_j[2] = {red.lo[j], red.hi[j]};
+    const Extreme pair = pair_of_lines(red, i, j, side_i, side_j, dx, dy);
+    if (pair.upper[0] != upper_i || pair.upper[1] != upper_j) return e;
+    return pair;
 }
 
 // Reduced::contains(e.x, e.y), and no strip other than e's two has a side within its τ of that
