@@ -195,10 +195,12 @@ inline Answer plane_answer(const Problem& p, const ouyang_shang::Reduced& red, c
 }
 
 // The reduction to the plane for the r = 2 methods (the caller's preferred free cables kept where
-// they can be), recording the free cables in the result.
+// they can be), recording the free cables in the result. hint, next and factors: Ouyang–Shang's warm
+// start (ouyang_shang::reduce), or null.
 inline Status reduce_plane(const Problem& p, ouyang_shang::Reduced& red, Result& out, const Settings& settings,
-                           double& smallest_pivot) noexcept {
-    const Status s = ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &smallest_pivot);
+                           double& smallest_pivot, const PlaneWarmStart* hint = nullptr,
+                           PlaneWarmStart* next = nullptr, ouyang_shang::WarmFactors* factors = nullptr) noexcept {
+    const Status s = ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &smallest_pivot, hint, next, factors);
     if (succeeded(s)) {
         out.free_cables[0] = red.free_cables[0];
         out.free_cables[1] = red.free_cables[1];
@@ -215,15 +217,13 @@ inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Se
     double pivot = NAN;
     const PlaneWarmStart& hint = p.plane_warm_start;
     PlaneWarmStart* next = optimum ? &out.plane_warm_start : nullptr;
-    const Status reduced = optimum ? ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot, &hint, next, factors)
-                                   : ouyang_shang::reduce(p, red, p.preferred_free_cables, settings, &pivot);
+    const Status reduced = optimum ? reduce_plane(p, red, out, settings, pivot, &hint, next, factors)
+                                   : reduce_plane(p, red, out, settings, pivot);
     if (!succeeded(reduced)) {
         Answer failed;
         failed.status = reduced;
         return failed;
     }
-    out.free_cables[0] = red.free_cables[0];
-    out.free_cables[1] = red.free_cables[1];
     const ouyang_shang::PlanePoint pt =
         optimum ? ouyang_shang::optimum(red, p, &hint, next) : ouyang_shang::theorem1_point(red);
     Answer answer = plane_answer(p, red, pt, out);
