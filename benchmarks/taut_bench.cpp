@@ -794,6 +794,8 @@ struct CountJob {
     const TautMethod* method = nullptr;
     Peer* peer = nullptr;
     taut_peer* handle = nullptr;
+    taut::Solver* solver = nullptr;  // the trajectory family: taut's method through a Solver, warm
+    std::size_t infeasible = 0, fallbacks = 0, refined = 0;  // tallies of taut's results
 };
 
 double count_loop(CountJob& job) {
@@ -820,9 +822,13 @@ double count_loop(CountJob& job) {
         } else {
             prob.A = *As[i];
             prob.w = *ws[i];
-            if (method) {
-                taut::solve_untimed(prob, method->method, result);
+            if (job.solver || method) {
+                if (job.solver) job.solver->solve(prob.A, prob.w, result);
+                else taut::solve_untimed(prob, method->method, result);
                 if (taut::succeeded(result.status)) checksum += result.objective;
+                job.infeasible += result.status == taut::Status::INFEASIBLE;
+                job.fallbacks += result.info.fallback;
+                job.refined += result.info.refined;
             } else {
                 checksum += prob.w[0];
             }
@@ -938,7 +944,8 @@ Options parse(int argc, char** argv) {
         else if (a == "--solves") o.solves = static_cast<std::size_t>(count(value(), 1, 1000000000));
         else if (a == "--family") {
             o.family = value();
-            if (o.family != "paper" && o.family != "random") die("--family needs 'paper' or 'random', got '" + o.family + "'");
+            if (o.family != "paper" && o.family != "random" && o.family != "trajectory")
+                die("--family needs 'paper', 'random' or 'trajectory', got '" + o.family + "'");
         }
         else if (a == "--robot") o.robot_file = value();
         else if (a == "--json") o.json_file = value();
@@ -963,7 +970,9 @@ Options parse(int argc, char** argv) {
                 "                    alone), untimed, in taut_bench_count_loop(), for valgrind\n"
                 "                    --tool=callgrind --toggle-collect=taut_bench_count_loop\n"
                 "  --solves N        solves for --count-only (default: one pass over the family)\n"
-                "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order) or random\n"
+                "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order), random,\n"
+                "                    or trajectory (Figs. 9-10 walked for --steps steps, through a\n"
+                "                    taut::Solver with warm starts)\n"
                 "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
                 "  --json FILE       write every figure as JSON to FILE\n"
                 "  --peers-dir DIR   where the taut_peer_*.so plugins are (default: beside this program)\n"
@@ -1037,6 +1046,7 @@ int main(int argc, char** argv) {
     if (!opt.count_only.empty()) {
         std::vector<Case> cases;
         if (opt.family == "paper") cases = paper_cases(robot, opt.every);
+        else if (opt.family == "trajectory") cases.push_back(trajectory_cases(robot, opt.steps, 0).front());
         else cases.push_back(random_case(opt.random ? opt.random : 2000, 2016));
         std::vector<const taut::StructureMatrix*> As;
         std::vector<const taut::Wrench*> ws;
@@ -1065,11 +1075,22 @@ int main(int argc, char** argv) {
                                          job.prob.t_max.data(), job.prob.cost.data())
                           : nullptr;
         if (peer && !job.handle) die("--count-only " + opt.count_only + ": the peer could not create its problem object");
+        std::unique_ptr<taut::Solver> solver;
+        if (opt.family == "trajectory" && method) {
+            taut::SolverOptions so;
+            so.method = method->method;
+            solver = std::make_unique<taut::Solver>(6, static_cast<int>(job.prob.t_min.size()), job.prob.t_min.data(),
+                                                    job.prob.t_max.data(), job.prob.cost.data(), so);
+            job.solver = solver.get();
+        }
         const std::size_t solves = job.solves = opt.solves ? opt.solves : job.As.size();
         const double checksum = taut_bench_count_loop(&job);
         if (peer) peer->destroy(job.handle);
         std::printf("count-only %s: %zu solves on the %s family (%zu problems), checksum %.17g\n",
                     opt.count_only.c_str(), solves, opt.family.c_str(), job.As.size(), checksum);
+        if (method)
+            std::printf("  %zu infeasible, %zu checked by the simplex (fallback), %zu refined by the exactness step\n",
+                        job.infeasible, job.fallbacks, job.refined);
         return 0;
     }
 
