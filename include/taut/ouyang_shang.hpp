@@ -488,8 +488,12 @@ inline Extreme pair_of_lines(const Reduced& red, int i, int j, const double side
 // depends on the data (on random problems the branches of a loop that skips and compares
 // mispredict about half the time). The winner is exactly the pair, with the same arithmetic, of a loop that keeps
 // the first strictly larger bound.
-template <bool kWidened, int kM>
-inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, double widen) noexcept {
+// kOpposite: the projection along −d as well, into *opposite, from the same pairs: along −d a
+// pair's α and β change sign (exactly), so its D, 1/D and sides are shared and only the bound and
+// the max are computed twice; each result is the one-direction call's, up to the sign of a zero.
+template <bool kWidened, bool kOpposite, int kM>
+inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, double widen,
+                                    Extreme* opposite = nullptr) noexcept {
     const int m = kM > 0 ? kM : red.m;
     const double low = kWidened ? widen * red.tol_low : 0.0;
     double side[kMaxCables][2], size[kMaxCables];  // side[j][1] the upper side, side[j][0] the lower
@@ -499,7 +503,7 @@ inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, do
         size[j] = std::fabs(red.a[j]) + std::fabs(red.b[j]);
     }
     constexpr int kPairs = (kM > 0 ? kM : kMaxCables) * ((kM > 0 ? kM : kMaxCables) - 1) / 2;
-    double bound[kPairs];
+    double bound[kPairs], bound_opposite[kOpposite ? kPairs : 1];
     int first_of[kPairs], second_of[kPairs];
     int count = 0;
     for (int i = 0; i < m; ++i) {
@@ -513,29 +517,39 @@ inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, do
             const double beta = (dx * bi - dy * ai) * inv_D;
             const double si = side[i][alpha >= 0.0], sj = side[j][beta >= 0.0];  // an index, not a jump
             bound[count] = crossing ? -(alpha * si + beta * sj) : -INFINITY;
+            if (kOpposite) {
+                const double oi = side[i][-alpha >= 0.0], oj = side[j][-beta >= 0.0];
+                bound_opposite[count] = crossing ? -(-alpha * oi + -beta * oj) : -INFINITY;
+            }
             first_of[count] = i;
             second_of[count] = j;
         }
     }
-    double best = -INFINITY;  // NaN bounds are never chosen
-    for (int k = 0; k < count; ++k) best = max_of(bound[k], best);
-    if (!(best > -INFINITY)) return Extreme();
-    int winner = 0;  // the first pair attaining it: one jump that the data decide
-    while (bound[winner] != best) ++winner;
-    // The winner's lines, with the arithmetic that gave its bound.
-    const int i = first_of[winner], j = second_of[winner];
-    Extreme e = pair_of_lines(red, i, j, side[i], side[j], dx, dy);
-    e.value = best;
-    return e;
+    // The first pair attaining the largest bound (NaN bounds are never chosen): one jump that the
+    // data decide; then the winner's lines, with the arithmetic that gave its bound.
+    auto extreme = [&](const double* bounds, double ex, double ey) {
+        double best = -INFINITY;
+        for (int k = 0; k < count; ++k) best = max_of(bounds[k], best);
+        if (!(best > -INFINITY)) return Extreme();
+        int winner = 0;
+        while (bounds[winner] != best) ++winner;
+        const int i = first_of[winner], j = second_of[winner];
+        Extreme e = pair_of_lines(red, i, j, side[i], side[j], ex, ey);
+        e.value = best;
+        return e;
+    };
+    if (kOpposite) *opposite = extreme(bound_opposite, -dx, -dy);
+    return extreme(bound, dx, dy);
 }
 
-template <bool kWidened>
-inline Extreme project_strips(const Reduced& red, double dx, double dy, double widen) noexcept {
+template <bool kWidened, bool kOpposite = false>
+inline Extreme project_strips(const Reduced& red, double dx, double dy, double widen,
+                              Extreme* opposite = nullptr) noexcept {
     switch (red.m) {  // the common robots' sizes, with loops the compiler can unroll
-        case 8: return project_strips_sized<kWidened, 8>(red, dx, dy, widen);
-        case 5: return project_strips_sized<kWidened, 5>(red, dx, dy, widen);
-        case 4: return project_strips_sized<kWidened, 4>(red, dx, dy, widen);
-        default: return project_strips_sized<kWidened, 0>(red, dx, dy, widen);
+        case 8: return project_strips_sized<kWidened, kOpposite, 8>(red, dx, dy, widen, opposite);
+        case 5: return project_strips_sized<kWidened, kOpposite, 5>(red, dx, dy, widen, opposite);
+        case 4: return project_strips_sized<kWidened, kOpposite, 4>(red, dx, dy, widen, opposite);
+        default: return project_strips_sized<kWidened, kOpposite, 0>(red, dx, dy, widen, opposite);
     }
 }
 
@@ -549,6 +563,12 @@ inline Extreme project(const Reduced& red, double dx, double dy) noexcept {
 // The same, of the polygon whose strip sides are moved out by widen·τ.
 inline Extreme project(const Reduced& red, double dx, double dy, double widen) noexcept {
     return detail::project_strips<true>(red, dx, dy, widen);
+}
+
+// The widened projections along +e_y and −e_y (the y-range of §4.1), from one pass over the pairs:
+// the same as project(red, 0, 1, widen) and project(red, 0, −1, widen).
+inline void project_y_range(const Reduced& red, double widen, Extreme& bottom, Extreme& top) noexcept {
+    bottom = detail::project_strips<true, true>(red, 0.0, 1.0, widen, &top);
 }
 
 // The projection of §4.1: the polygon's x- and y-ranges and the lines at its extreme points.
@@ -646,7 +666,8 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
 // polygon with its strips widened by τ is non-empty.
 inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
-    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0)};
+    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true, {}, {}};
+    project_y_range(red, 1.0, empty.bottom, empty.top);
     const double y_min = empty.bottom.value, y_max = -empty.top.value;
     if (y_min > y_max + 1e-3 * red.tolerance.base()) return empty;
     const PlanePoint exact = enumerate_vertices(red, theorem1);
@@ -688,7 +709,9 @@ inline bool certificate(const Reduced& red, const Problem& p, const Extreme& bot
 // The same, for a verdict pt on the plane (its projections when decide() kept them).
 inline bool certificate(const Reduced& red, const Problem& p, const PlanePoint& pt, double* y) noexcept {
     if (pt.has_range) return certificate(red, p, pt.bottom, pt.top, y);
-    return certificate(red, p, project(red, 0.0, 1.0, 1.0), project(red, 0.0, -1.0, 1.0), y);
+    Extreme bottom, top;
+    project_y_range(red, 1.0, bottom, top);
+    return certificate(red, p, bottom, top, y);
 }
 
 // λ below this (relative to the cost's size) is zero: every feasible point is optimal.

@@ -337,8 +337,31 @@ private:
         return out.status;
     }
 
-    void attempt(Result& out, bool matrix_unchanged) noexcept {
-        attempt_checked(out, check_problem(problem_).error == InputError::NONE, matrix_unchanged);
+    void attempt(Result& out, bool matrix_unchanged) noexcept { attempt_checked(out, input_valid(), matrix_unchanged); }
+
+    // check_problem(problem_) passes. Its check_shared() part is made again only when what it reads
+    // (limits, cost, weights, t_ref, preferred free cables) differs, bit for bit, from what it
+    // passed or refused last time: along a trajectory only A and w change.
+    bool input_valid() noexcept {
+        const Problem& p = problem_;
+        if (check_sizes(p).error != InputError::NONE || check_pose(p).error != InputError::NONE) return false;
+        SharedData& c = checked_;
+        const bool same = has_checked_ && same_bits(c.t_min, p.t_min) && same_bits(c.t_max, p.t_max) &&
+                          same_bits(c.cost, p.cost) && same_bits(c.weights, p.weights) &&
+                          same_bits(c.t_ref, p.t_ref) && c.preferred_free_cables[0] == p.preferred_free_cables[0] &&
+                          c.preferred_free_cables[1] == p.preferred_free_cables[1];
+        if (!same) {
+            shared_valid_ = check_shared(p).error == InputError::NONE;
+            c.t_min = p.t_min;
+            c.t_max = p.t_max;
+            c.cost = p.cost;
+            c.weights = p.weights;
+            c.t_ref = p.t_ref;
+            c.preferred_free_cables[0] = p.preferred_free_cables[0];
+            c.preferred_free_cables[1] = p.preferred_free_cables[1];
+            has_checked_ = true;
+        }
+        return shared_valid_;
     }
 
     void attempt_checked(Result& out, bool valid_input, bool matrix_unchanged) noexcept {
@@ -349,7 +372,8 @@ private:
                               &factors_);
     }
 
-    static bool same_bits(const StructureMatrix& a, const StructureMatrix& b) noexcept {
+    template <typename Dense>
+    static bool same_bits(const Dense& a, const Dense& b) noexcept {
         return a.rows() == b.rows() && a.cols() == b.cols() &&
                std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
     }
@@ -391,6 +415,12 @@ private:
     relax::Scratch relax_;
     Tensions last_tensions_;
     bool have_last_ = false;
+    struct SharedData {  // what check_shared() reads
+        Tensions t_min, t_max, cost, weights, t_ref;
+        int preferred_free_cables[2] = {-1, -1};
+    };
+    SharedData checked_;  // as input_valid() last checked it
+    bool has_checked_ = false, shared_valid_ = false;
 };
 
 }  // namespace taut

@@ -295,20 +295,47 @@ struct Balance {
     bool within(double tolerance) const noexcept { return size < INFINITY && residual <= tolerance * size; }
 };
 
-inline Balance balance(const Problem& p, const double* T) noexcept {
-    Balance b;
-    b.size = 1.0 + p.w.cwiseAbs().maxCoeff();
-    for (int i = 0; i < p.n_dof(); ++i) {
-        double sum = -p.w[i], magnitude = 0.0;
-        for (int j = 0; j < p.n_cables(); ++j) {
-            const double term = p.A(i, j) * T[j];
-            sum += term;
-            magnitude += std::fabs(term);
+namespace detail {
+
+// balance() with the sizes known at compile time where kN, kM > 0 (0: p's). A is walked column by
+// column (its storage order) with a running sum per row; each row still adds its terms in the
+// order j = 0, 1, …, so the sums are the same bits whichever way the loops are nested.
+template <int kN, int kM>
+inline Balance balance_sized(const Problem& p, const double* T) noexcept {
+    const int n = kN > 0 ? kN : p.n_dof(), m = kM > 0 ? kM : p.n_cables();
+    const double* A = p.A.data();  // column-major, leading dimension n
+    const double* w = p.w.data();
+    double sum[kMaxDof], magnitude[kMaxDof], w_max = 0.0;
+    for (int i = 0; i < n; ++i) {
+        sum[i] = -w[i];
+        magnitude[i] = 0.0;
+        w_max = max_of(w_max, std::fabs(w[i]));
+    }
+    for (int j = 0; j < m; ++j) {
+        const double t = T[j];
+        for (int i = 0; i < n; ++i) {
+            const double term = A[j * n + i] * t;
+            sum[i] += term;
+            magnitude[i] += std::fabs(term);
         }
-        b.residual = max_of(b.residual, std::fabs(sum));
-        b.size = max_of(b.size, magnitude);
+    }
+    Balance b;
+    b.size = 1.0 + w_max;
+    for (int i = 0; i < n; ++i) {
+        b.residual = max_of(b.residual, std::fabs(sum[i]));
+        b.size = max_of(b.size, magnitude[i]);
     }
     return b;
+}
+
+}  // namespace detail
+
+inline Balance balance(const Problem& p, const double* T) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (n == 6 && m == 8) return detail::balance_sized<6, 8>(p, T);
+    if (n == 3 && m == 5) return detail::balance_sized<3, 5>(p, T);
+    if (n == 2 && m == 4) return detail::balance_sized<2, 4>(p, T);
+    return detail::balance_sized<0, 0>(p, T);
 }
 
 }  // namespace taut
@@ -361,29 +388,45 @@ inline bool least_norm_solution(const StructureMatrix& E, const Wrench& rho, dou
 // 4(n + m)·ε times the magnitudes summed), no tensions within the limits balance w. Returns that
 // margin divided by max_j |g_j| (newtons of tension the limits lack), > 0 when y certifies, ≤ 0
 // (or NaN) when it does not.
-inline double certify_infeasible(const Problem& p, const double* y) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
+namespace detail {
+
+// certify_infeasible() with the sizes known at compile time where kN, kM > 0 (0: p's).
+template <int kN, int kM>
+inline double certify_infeasible_sized(const Problem& p, const double* y) noexcept {
+    const int n = kN > 0 ? kN : p.n_dof(), m = kM > 0 ? kM : p.n_cables();
+    const double* A = p.A.data();  // column-major, leading dimension n
+    const double *w = p.w.data(), *t_min = p.t_min.data(), *t_max = p.t_max.data();
     double yw = 0.0, magnitude = 0.0;
     for (int i = 0; i < n; ++i) {
-        yw += y[i] * p.w[i];
-        magnitude += std::fabs(y[i] * p.w[i]);
+        yw += y[i] * w[i];
+        magnitude += std::fabs(y[i] * w[i]);
     }
     double top = 0.0, bottom = 0.0, g_max = 0.0;
     for (int j = 0; j < m; ++j) {
         double g = 0.0, g_size = 0.0;
         for (int i = 0; i < n; ++i) {
-            g += p.A(i, j) * y[i];
-            g_size += std::fabs(p.A(i, j) * y[i]);
+            g += A[j * n + i] * y[i];
+            g_size += std::fabs(A[j * n + i] * y[i]);
         }
-        const double lo = g * p.t_min[j], hi = g * p.t_max[j];
+        const double lo = g * t_min[j], hi = g * t_max[j];
         top += max_of(lo, hi);
         bottom += min_of(lo, hi);
-        magnitude += (g_size + std::fabs(g)) * max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j]));
+        magnitude += (g_size + std::fabs(g)) * max_of(std::fabs(t_min[j]), std::fabs(t_max[j]));
         g_max = max_of(g_max, std::fabs(g));
     }
     const double rounding = 4.0 * (n + m) * 2.220446049250313e-16 * magnitude;
     const double gap = max_of(yw - top, bottom - yw) - rounding;
     return g_max > 0.0 ? gap / g_max : NAN;
+}
+
+}  // namespace detail
+
+inline double certify_infeasible(const Problem& p, const double* y) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (n == 6 && m == 8) return detail::certify_infeasible_sized<6, 8>(p, y);
+    if (n == 3 && m == 5) return detail::certify_infeasible_sized<3, 5>(p, y);
+    if (n == 2 && m == 4) return detail::certify_infeasible_sized<2, 4>(p, y);
+    return detail::certify_infeasible_sized<0, 0>(p, y);
 }
 
 }  // namespace taut

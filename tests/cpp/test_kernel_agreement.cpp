@@ -114,8 +114,11 @@ ouyang_shang::Extreme reference_project(const ouyang_shang::Reduced& red, double
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
 
-void expect_same_extreme(const ouyang_shang::Extreme& got, const ouyang_shang::Extreme& want, int trial) {
-    EXPECT_TRUE(same_bits(got.value, want.value)) << "trial " << trial << ": " << got.value << " vs " << want.value;
+// any_zero: a value of 0 may have either sign (project_y_range()'s opposite direction).
+void expect_same_extreme(const ouyang_shang::Extreme& got, const ouyang_shang::Extreme& want, int trial,
+                         bool any_zero = false) {
+    const bool zeros = any_zero && got.value == 0.0 && want.value == 0.0;
+    EXPECT_TRUE(zeros || same_bits(got.value, want.value)) << "trial " << trial << ": " << got.value << " vs " << want.value;
     for (int k = 0; k < 2; ++k) {
         EXPECT_EQ(got.strip[k], want.strip[k]) << "trial " << trial;
         if (want.strip[0] < 0) continue;
@@ -268,6 +271,13 @@ TEST(KernelAgreement, ProjectionChoosesThePairOfThePlainLoop) {
         }
         const double dx = normal(rng), dy = normal(rng);
         expect_same_extreme(ouyang_shang::project(red, dx, dy), reference_project(red, dx, dy, 0.0), trial);
+        // The y-range of decide() and certificate(), both directions from one pass.
+        for (double widen : {1.0, 0.5}) {
+            ouyang_shang::Extreme bottom, top;
+            ouyang_shang::project_y_range(red, widen, bottom, top);
+            expect_same_extreme(bottom, reference_project(red, 0.0, 1.0, widen), trial, true);
+            expect_same_extreme(top, reference_project(red, 0.0, -1.0, widen), trial, true);
+        }
     }
 }
 
