@@ -180,3 +180,15 @@ def test_random_family_is_the_same_problems_every_run():
     cmd = [str(reproduce.find_bench()), "--count-only", "ouyang-shang", "--family", "random", "--random", "500"]
     first, second = (subprocess.run(cmd, check=True, capture_output=True, text=True).stdout for _ in range(2))
     assert "500 solves on the random family" in first and first == second
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_count_only_walks_a_trajectory_through_the_solver():
+    import subprocess
+
+    # Figs. 9-10 through a warm Solver: every step feasible (the paper's figures), none needing the
+    # simplex to confirm a verdict.
+    cmd = [str(reproduce.find_bench()), "--count-only", "ouyang-shang", "--family", "trajectory", "--steps", "400"]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    assert "400 solves on the trajectory family (400 problems)" in out, out
+    assert "0 infeasible, 0 checked by the simplex (fallback)" in out, out
