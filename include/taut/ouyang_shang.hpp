@@ -201,11 +201,7 @@ inline void reduce_from_sized(const Problem& p, const Tableau& t, Reduced& red, 
 }
 
 inline void reduce_from(const Problem& p, const Tableau& t, Reduced& red, const Settings& settings) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
-    if (n == 6 && m == 8) return reduce_from_sized<6, 8>(p, t, red, settings);
-    if (n == 3 && m == 5) return reduce_from_sized<3, 5>(p, t, red, settings);
-    if (n == 2 && m == 4) return reduce_from_sized<2, 4>(p, t, red, settings);
-    reduce_from_sized<0, 0>(p, t, red, settings);
+    with_common_sizes(p.n_dof(), p.n_cables(), [&](auto N, auto M) { reduce_from_sized<N, M>(p, t, red, settings); });
 }
 
 }  // namespace detail
@@ -359,11 +355,9 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
 
 inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
                                  double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
-    const Eigen::Index n = A.rows(), m = A.cols();
-    if (n == 6 && m == 8) return eliminate_on_columns_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    if (n == 3 && m == 5) return eliminate_on_columns_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    if (n == 2 && m == 4) return eliminate_on_columns_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    return eliminate_on_columns_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    return with_common_sizes(static_cast<int>(A.rows()), static_cast<int>(A.cols()), [&](auto N, auto M) {
+        return eliminate_on_columns_sized<N, M>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    });
 }
 
 // Whether the warm start's pivot order can be used with the preferred free cables: none preferred,

@@ -232,11 +232,9 @@ using Factors = BasisFactors<kMaxDof, kMaxCables>;
 inline bool eliminate(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns = nullptr,
                       double* smallest_pivot = nullptr, double rank_tolerance = kRankTolerance,
                       Factors* factors = nullptr) noexcept {
-    const Eigen::Index n = A.rows(), m = A.cols();
-    if (n == 6 && m == 8) return eliminate_sized<6, 8>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    if (n == 3 && m == 5) return eliminate_sized<3, 5>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    if (n == 2 && m == 4) return eliminate_sized<2, 4>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
-    return eliminate_sized<0, 0>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    return with_common_sizes(static_cast<int>(A.rows()), static_cast<int>(A.cols()), [&](auto N, auto M) {
+        return eliminate_sized<N, M>(A, w, t, columns, smallest_pivot, rank_tolerance, factors);
+    });
 }
 
 // Any other size and capacity (the LPs of margin.hpp).
@@ -331,11 +329,7 @@ inline Balance balance_sized(const Problem& p, const double* T) noexcept {
 }  // namespace detail
 
 inline Balance balance(const Problem& p, const double* T) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
-    if (n == 6 && m == 8) return detail::balance_sized<6, 8>(p, T);
-    if (n == 3 && m == 5) return detail::balance_sized<3, 5>(p, T);
-    if (n == 2 && m == 4) return detail::balance_sized<2, 4>(p, T);
-    return detail::balance_sized<0, 0>(p, T);
+    return with_common_sizes(p.n_dof(), p.n_cables(), [&](auto N, auto M) { return detail::balance_sized<N, M>(p, T); });
 }
 
 }  // namespace taut
@@ -422,11 +416,8 @@ inline double certify_infeasible_sized(const Problem& p, const double* y) noexce
 }  // namespace detail
 
 inline double certify_infeasible(const Problem& p, const double* y) noexcept {
-    const int n = p.n_dof(), m = p.n_cables();
-    if (n == 6 && m == 8) return detail::certify_infeasible_sized<6, 8>(p, y);
-    if (n == 3 && m == 5) return detail::certify_infeasible_sized<3, 5>(p, y);
-    if (n == 2 && m == 4) return detail::certify_infeasible_sized<2, 4>(p, y);
-    return detail::certify_infeasible_sized<0, 0>(p, y);
+    return with_common_sizes(p.n_dof(), p.n_cables(),
+                             [&](auto N, auto M) { return detail::certify_infeasible_sized<N, M>(p, y); });
 }
 
 }  // namespace taut

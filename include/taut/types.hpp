@@ -57,6 +57,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <type_traits>
 
 namespace taut {
 
@@ -115,12 +116,37 @@ inline const char* status_message(Status s) noexcept {
 #define TAUT_NOINLINE inline
 #endif
 
+// A dispatcher that must not add a call of its own.
+#if defined(__GNUC__) || defined(__clang__)
+#define TAUT_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define TAUT_ALWAYS_INLINE inline
+#endif
+
 // A kernel of short loops that GCC's auto-vectoriser makes slower (measured, see its comment).
 #if defined(__GNUC__) && !defined(__clang__)
 #define TAUT_SCALAR_KERNEL __attribute__((optimize("no-tree-vectorize"))) inline
 #else
 #define TAUT_SCALAR_KERNEL inline
 #endif
+
+// The kernels are templates on the sizes n × m, 0 meaning "at run time": with the sizes of the
+// common robots (6 × 8, 3 × 5, 2 × 4) known at compile time their short loops unroll. Calls
+// kernel(N, M) with N, M std::integral_constant<int, …> of those sizes, or of 0 for any other.
+template <class Kernel>
+TAUT_ALWAYS_INLINE decltype(auto) with_common_sizes(int n, int m, Kernel&& kernel) noexcept {
+    using Six = std::integral_constant<int, 6>;
+    using Eight = std::integral_constant<int, 8>;
+    using Three = std::integral_constant<int, 3>;
+    using Five = std::integral_constant<int, 5>;
+    using Two = std::integral_constant<int, 2>;
+    using Four = std::integral_constant<int, 4>;
+    using Any = std::integral_constant<int, 0>;
+    if (n == 6 && m == 8) return kernel(Six(), Eight());
+    if (n == 3 && m == 5) return kernel(Three(), Five());
+    if (n == 2 && m == 4) return kernel(Two(), Four());
+    return kernel(Any(), Any());
+}
 
 // max/min for finite values: unlike std::fmax these inline to one instruction.
 inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
