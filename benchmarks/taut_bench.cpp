@@ -557,7 +557,7 @@ struct Progress {
 
 struct Options {
     int repeat = 3, peer_repeat = 3, every = 1;
-    std::size_t random = 20000, steps = 20000, random_steps = 20000, solves = 0;
+    std::size_t random = 20000, steps = 20000, random_steps = 20000, solves = 0, verdicts = 0;
     std::string robot_file, json_file, peers_dir, count_only, family = "paper";
     bool peers = true, progress_lines = false, quiet = false, trajectory = false;
 };
@@ -938,6 +938,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--every") o.every = static_cast<int>(count(value(), 1, 1000000));
         else if (a == "--random") o.random = static_cast<std::size_t>(count(value(), 0, 10000000));
         else if (a == "--trajectory") o.trajectory = true;
+        else if (a == "--verdicts") o.verdicts = static_cast<std::size_t>(count(value(), 1, 1000));
         else if (a == "--steps") o.steps = static_cast<std::size_t>(count(value(), 2, 100000000));
         else if (a == "--random-steps") o.random_steps = static_cast<std::size_t>(count(value(), 2, 100000000));
         else if (a == "--count-only") o.count_only = value();
@@ -962,6 +963,10 @@ Options parse(int argc, char** argv) {
                 "  --every K         use every K-th problem of each grid (default 1: all)\n"
                 "  --random N        random 6x8 box-in-box problems in random order, one pass (default 20000;\n"
                 "                    0: none)\n"
+                "  --verdicts K      instead: each problem of the random family timed K times (taut's\n"
+                "                    methods, one after another), the fastest of the K kept per problem,\n"
+                "                    and their median and p99 by verdict: the cost of each path without\n"
+                "                    the machine's noise\n"
                 "  --trajectory      instead: the paper's Figs. 9-11 trajectories and a long random smooth\n"
                 "                    path through taut::Solver (warm starts), the thread pinned\n"
                 "  --steps N         steps per paper trajectory, walked back and forth (default 20000)\n"
@@ -1091,6 +1096,48 @@ int main(int argc, char** argv) {
         if (method)
             std::printf("  %zu infeasible, %zu checked by the simplex (fallback), %zu refined by the exactness step\n",
                         job.infeasible, job.fallbacks, job.refined);
+        return 0;
+    }
+
+    if (opt.verdicts) {
+        pin_this_thread();
+        const Case c = random_case(opt.random ? opt.random : 20000, 2016);
+        taut::Problem prob;
+        prob.t_min = c.t_min;
+        prob.t_max = c.t_max;
+        prob.cost = c.cost;
+        taut::Result result;
+        std::printf("taut_bench %s --verdicts %zu: %zu random problems, each timed %zu times, the fastest kept\n",
+                    taut::kVersion, opt.verdicts, c.size(), opt.verdicts);
+        std::printf("%-14s %-10s %8s %10s %10s %10s\n", "method", "verdict", "problems", "median ns", "p99 ns", "p99/all");
+        for (const auto& tm : methods) {
+            if (!tm.available) continue;
+            std::vector<double> fastest(c.size(), INFINITY);
+            std::vector<char> infeasible(c.size(), 0);
+            for (std::size_t pass = 0; pass < opt.verdicts; ++pass)
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    prob.A = c.A_of(i);
+                    prob.w = c.wrenches[i];
+                    const auto start = Clock::now();
+                    taut::solve_untimed(prob, tm.method, result);
+                    const auto stop = Clock::now();
+                    fastest[i] = std::min(fastest[i], std::chrono::duration<double, std::nano>(stop - start).count());
+                    infeasible[i] = result.status == taut::Status::INFEASIBLE;
+                }
+            std::vector<double> all = fastest;
+            std::sort(all.begin(), all.end());
+            const double all_median = all[all.size() / 2];
+            for (int v = 0; v < 3; ++v) {
+                std::vector<double> d;
+                for (std::size_t i = 0; i < c.size(); ++i)
+                    if (v == 2 || infeasible[i] == v) d.push_back(fastest[i]);
+                if (d.empty()) continue;
+                std::sort(d.begin(), d.end());
+                const double median = d[d.size() / 2], p99 = d[std::min(d.size() - 1, d.size() * 99 / 100)];
+                std::printf("%-14s %-10s %8zu %10.0f %10.0f %9.2fx\n", tm.name.c_str(),
+                            v == 0 ? "feasible" : v == 1 ? "infeasible" : "all", d.size(), median, p99, p99 / all_median);
+            }
+        }
         return 0;
     }
 
