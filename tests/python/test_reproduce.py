@@ -192,3 +192,19 @@ def test_count_only_walks_a_trajectory_through_the_solver():
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     assert "400 solves on the trajectory family (400 problems)" in out, out
     assert "0 infeasible, 0 checked by the simplex (fallback)" in out, out
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_verdicts_split_the_random_family_as_the_solver_does():
+    import subprocess
+
+    bench = str(reproduce.find_bench())
+    out = subprocess.run([bench, "--verdicts", "1", "--random", "400"], check=True, capture_output=True, text=True).stdout
+    rows = {tuple(line.split()[:2]): int(line.split()[2]) for line in out.splitlines()[2:]}
+    counted = subprocess.run([bench, "--count-only", "ouyang-shang", "--family", "random", "--random", "400"],
+                             check=True, capture_output=True, text=True).stdout
+    infeasible = int(counted.split("\n")[1].split()[0])
+    for method in ("ouyang-shang", "simplex", "min-norm"):
+        assert rows[(method, "all")] == 400, out
+        assert rows[(method, "infeasible")] == infeasible, (out, counted)
+        assert rows[(method, "feasible")] == 400 - infeasible, out
