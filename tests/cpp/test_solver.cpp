@@ -215,6 +215,44 @@ TEST(Solver, InvalidInputIsAStatus) {
     EXPECT_EQ(solver->solve(Eigen::Vector3d(0, 0, 0), Eigen::Matrix3d::Identity(), p.w, r), Status::INVALID_INPUT);  // no geometry
 }
 
+// The Solver checks the limits, cost, weights, t_ref and preferred free cables again only when they
+// change: every change made through problem() between solves is still seen, and each solve agrees
+// with check_problem() and solve() on the problem as it then stands.
+TEST(Solver, SeesEveryChangeOfTheSharedDataBetweenSolves) {
+    std::mt19937 rng(23);
+    for (Method method : {Method::OUYANG_SHANG, Method::MIN_NORM, Method::SIMPLEX}) {
+        const Problem p = random_problem(rng, 6, 8);
+        const auto solver = solver_for(p, options_for(method));
+        Result got, expected;
+        for (int change = 0; change < 14; ++change) {
+            Problem& q = solver->problem();
+            switch (change % 7) {
+                case 0: q.t_min[2] = NAN; break;
+                case 1: q.t_min[2] = p.t_min[2]; q.t_max[5] = q.t_min[5] - 1.0; break;  // t_min > t_max
+                case 2: q.t_max[5] = p.t_max[5]; q.cost[0] = INFINITY; break;
+                case 3: q.cost[0] = p.cost[0]; q.weights = Tensions::Constant(8, 1.0); q.weights[3] = -1.0; break;
+                case 4: q.weights.resize(0); q.t_ref = Tensions::Constant(8, NAN); break;
+                case 5: q.t_ref.resize(0); q.preferred_free_cables[0] = q.preferred_free_cables[1] = 4; break;
+                case 6: q.preferred_free_cables[0] = q.preferred_free_cables[1] = -1; break;  // valid again
+            }
+            // The second solve meets the same data unchanged, except that a failure forgets the
+            // preferred free cables (commit()) and a success sets them.
+            for (int again = 0; again < 2; ++again) {
+                Problem now = q;
+                now.A = p.A;
+                now.w = p.w;
+                const bool valid = check_problem(now).error == InputError::NONE;
+                if (again == 0) EXPECT_EQ(valid, change % 7 == 6) << change;
+                const Status s = solver->solve(p.A, p.w, got);
+                EXPECT_EQ(s == Status::INVALID_INPUT, !valid) << method_name(method) << " change " << change;
+                if (!valid) continue;
+                solve_untimed(now, method, expected);
+                EXPECT_EQ(s, expected.status) << method_name(method) << " change " << change;
+            }
+        }
+    }
+}
+
 TEST(Solver, PoseOverloadBuildsTheStructureMatrix) {
     const Geometry g = paper_geometry();
     const Problem p = paper_robot(0.45, 0.52, 0.55, table1_wrench());
