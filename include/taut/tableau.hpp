@@ -376,12 +376,6 @@ inline bool least_norm_solution(const StructureMatrix& E, const Wrench& rho, dou
     return true;
 }
 
-// The Farkas test of types.hpp, on the problem's own data: with g = Aᵀy, every T with A·T = w has
-// gᵀT = yᵀw, and over the box gᵀT ranges over [Σ_j min(g_j t_min_j, g_j t_max_j), Σ_j max(…)]. When
-// yᵀw lies outside that range by more than the rounding of the sums can explain (a bound of
-// 4(n + m)·ε times the magnitudes summed), no tensions within the limits balance w. Returns that
-// margin divided by max_j |g_j| (newtons of tension the limits lack), > 0 when y certifies, ≤ 0
-// (or NaN) when it does not.
 namespace detail {
 
 // certify_infeasible() with the sizes known at compile time where kN, kM > 0 (0: p's).
@@ -415,6 +409,12 @@ inline double certify_infeasible_sized(const Problem& p, const double* y) noexce
 
 }  // namespace detail
 
+// The Farkas test of types.hpp, on the problem's own data: with g = Aᵀy, every T with A·T = w has
+// gᵀT = yᵀw, and over the box gᵀT ranges over [Σ_j min(g_j t_min_j, g_j t_max_j), Σ_j max(…)]. When
+// yᵀw lies outside that range by more than the rounding of the sums can explain (a bound of
+// 4(n + m)·ε times the magnitudes summed), no tensions within the limits balance w. Returns that
+// margin divided by max_j |g_j| (newtons of tension the limits lack), > 0 when y certifies, ≤ 0
+// (or NaN) when it does not.
 inline double certify_infeasible(const Problem& p, const double* y) noexcept {
     return with_common_sizes(p.n_dof(), p.n_cables(),
                              [&](auto N, auto M) { return detail::certify_infeasible_sized<N, M>(p, y); });
