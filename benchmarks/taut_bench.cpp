@@ -1084,7 +1084,7 @@ int main(int argc, char** argv) {
         if (opt.family == "trajectory" && method) {
             taut::SolverOptions so;
             so.method = method->method;
-            solver = std::make_unique<taut::Solver>(6, static_cast<int>(job.prob.t_min.size()), job.prob.t_min.data(),
+            solver = std::make_unique<taut::Solver>(n, static_cast<int>(job.prob.t_min.size()), job.prob.t_min.data(),
                                                     job.prob.t_max.data(), job.prob.cost.data(), so);
             job.solver = solver.get();
         }
@@ -1124,18 +1124,16 @@ int main(int argc, char** argv) {
                     fastest[i] = std::min(fastest[i], std::chrono::duration<double, std::nano>(stop - start).count());
                     infeasible[i] = result.status == taut::Status::INFEASIBLE;
                 }
-            std::vector<double> all = fastest;
-            std::sort(all.begin(), all.end());
-            const double all_median = all[all.size() / 2];
+            const double all_median = stats_of(fastest).median;
             for (int v = 0; v < 3; ++v) {
                 std::vector<double> d;
                 for (std::size_t i = 0; i < c.size(); ++i)
                     if (v == 2 || infeasible[i] == v) d.push_back(fastest[i]);
                 if (d.empty()) continue;
-                std::sort(d.begin(), d.end());
-                const double median = d[d.size() / 2], p99 = d[std::min(d.size() - 1, d.size() * 99 / 100)];
+                const Stats st = stats_of(d);
                 std::printf("%-14s %-10s %8zu %10.0f %10.0f %9.2fx\n", tm.name.c_str(),
-                            v == 0 ? "feasible" : v == 1 ? "infeasible" : "all", d.size(), median, p99, p99 / all_median);
+                            v == 0 ? "feasible" : v == 1 ? "infeasible" : "all", st.samples, st.median, st.p99,
+                            st.p99 / all_median);
             }
         }
         return 0;
