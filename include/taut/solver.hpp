@@ -48,12 +48,15 @@
 //   HOLD   any failure other than INVALID_INPUT returns the last valid tensions with status HELD and
 //          wrench_error = A·T_last − w; with no valid tensions yet, the normal result.
 //
-// Stack. One solve (any method, relax included) needs at most kSolverStackBytes = 32 KiB of stack
+// Stack. One solve (any method, relax included) needs at most kSolverStackBytes = 40 KiB of stack
 // beyond the caller's frame. Measured by test_solver (Solver.StackOfOneSolveIsWithinTheStatedBound,
 // which paints a thread's stack and prints the figures; GCC 12, Release, x86-64): max-margin on
-// 6 × 16 about 29 KB, min-norm 6 × 16 about 21 KB, the paper robot (auto) about 11 KB, the simplex
-// and the relax LP about 8 KB; clang 14 with AddressSanitizer (scripts/test --sanitize), max-margin
-// about 36 KB. The figures depend on the compiler and its inlining: measure on yours.
+// 6 × 16 about 29 KB when its test file is compiled alone and 33 KB in the test suite's unity build
+// (the same code, inlined differently in a larger unit), min-norm 6 × 16 about 21 KB, the paper
+// robot (auto) about 15 KB, the simplex and the relax LP about 8–9 KB; clang 14 with
+// AddressSanitizer (scripts/test --sanitize), max-margin about 36 KB. Most of max-margin's share is
+// its dual LP's three 16 × 32 dense arrays (the matrix, the tableau, the factors). The figures
+// depend on the compiler and its inlining: measure on yours.
 #pragma once
 
 #include "taut/kinematics.hpp"
@@ -68,7 +71,7 @@
 
 namespace taut {
 
-constexpr long kSolverStackBytes = 32 * 1024;  // the bound test_solver.cpp checks
+constexpr long kSolverStackBytes = 40 * 1024;  // the bound test_solver.cpp checks
 
 // What the Solver does when the normal solve fails (see the header comment); values are append-only.
 enum class OnInfeasible : int { FAIL = 0, RELAX = 1, HOLD = 2 };

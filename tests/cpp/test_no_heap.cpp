@@ -1,46 +1,14 @@
 // The solve path never touches the heap: every method runs once with Eigen's runtime malloc guard
-// armed, and with every C++ allocation (operator new) counted.
-//
-// Eigen's guard (EIGEN_RUNTIME_NO_MALLOC) is an eigen_assert, so this target is built with
-// -UNDEBUG (tests/cpp/CMakeLists.txt); one test below proves that the guard does fire.
+// armed, and with every C++ allocation (operator new) counted (heap_guard.hpp; one test below
+// proves that the guard does fire).
 #include <gtest/gtest.h>
 
+#include "heap_guard.hpp"
 #include "problems.hpp"
 #include "taut/taut.hpp"
 
-#include <atomic>
-#include <cstdlib>
 #include <new>
 #include <vector>
-
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "test_no_heap must be compiled with EIGEN_RUNTIME_NO_MALLOC"
-#endif
-#ifdef NDEBUG
-#error "test_no_heap must be compiled without NDEBUG, or Eigen's guard checks nothing"
-#endif
-
-// Every operator new in this program passes through here (Eigen itself uses malloc: its guard
-// covers that).
-static std::atomic<long> g_allocations{0};
-
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {  // the C ABI's create uses it
-    ++g_allocations;
-    return std::malloc(size ? size : 1);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 // The C ABI's own source, compiled here under the guard: its calls after taut_solver_create must
 // not allocate either (the shared library taut_c is the same code without the guard).
@@ -48,20 +16,6 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace taut;
 using namespace taut_test;
-
-namespace {
-
-// Runs f with Eigen's guard armed; returns the number of operator-new calls it made.
-template <typename F>
-long without_heap(F&& f) {
-    const long before = g_allocations.load();
-    Eigen::internal::set_is_malloc_allowed(false);
-    f();
-    Eigen::internal::set_is_malloc_allowed(true);
-    return g_allocations.load() - before;
-}
-
-}  // namespace
 
 TEST(NoHeap, EveryMethodSolvesWithoutAllocating) {
     // Problems built beforehand; each method gets a size it handles and a non-trivial answer.

@@ -1,12 +1,9 @@
 // Swivelling pulleys in the C++ core: the structure matrix is minus the gradient of the cable
 // lengths (finite differences, translation and small rotations exp([δθ]×)·R), the tangent point's
-// defining properties, and no heap on the pulley path (Eigen's guard, armed here before any Eigen
-// header; NDEBUG would remove it).
-#define EIGEN_RUNTIME_NO_MALLOC
-#undef NDEBUG
-
+// defining properties, and no heap on the pulley path (Eigen's guard: heap_guard.hpp).
 #include <gtest/gtest.h>
 
+#include "heap_guard.hpp"
 #include "taut/taut.hpp"
 
 #include <Eigen/Geometry>

@@ -1,50 +1,23 @@
 // The smooth solve paths (min-norm, centroid, max-margin, the polygon, the trajectory loop with its
-// warm starts) never touch the heap: Eigen's runtime guard (an eigen_assert, hence NDEBUG undone
-// here) and a count of every operator new. Each path is shown to be reached: the statuses are
-// asserted, and the warm-started QP of an r = 3 trajectory is shown to start from the previous
-// sample's active set.
-#undef NDEBUG
-#define EIGEN_RUNTIME_NO_MALLOC
+// warm starts) never touch the heap: Eigen's runtime guard and a count of every operator new
+// (heap_guard.hpp; test_no_heap shows that both fire). Each path is shown to be reached: the
+// statuses are asserted, and the warm-started QP of an r = 3 trajectory is shown to start from the
+// previous sample's active set.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
+#include "heap_guard.hpp"
 #include "problems.hpp"
 #include "taut/taut.hpp"
 
-namespace {
-std::atomic<long> allocations{0};
-}
-
-// GCC cannot tell that these replace the global pair, and warns about free() after new.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-    ++allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
 using namespace taut;
+using namespace taut_test;
 
 namespace {
-
-// Runs f with Eigen's guard armed; returns the number of operator-new calls it made.
-template <typename F>
-long without_heap(F&& f) {
-    const long before = allocations.load();
-    Eigen::internal::set_is_malloc_allowed(false);
-    f();
-    Eigen::internal::set_is_malloc_allowed(true);
-    return allocations.load() - before;
-}
 
 // k samples along a trajectory: A_s = A + (s/k)·0.05·ΔA, w_s = A_s·T0 with T0 within the limits,
 // so every sample is feasible; row-major as TrajectoryInput wants.
@@ -81,22 +54,6 @@ Problem sample_problem(const Samples& s, const Problem& limits, int t) {
 }
 
 }  // namespace
-
-TEST(SmoothNoHeap, TheCounterCounts) {
-    const long before = allocations;
-    std::vector<int> v(3);
-    EXPECT_GT(allocations - before, 0);
-}
-
-TEST(SmoothNoHeapDeathTest, EigensGuardFires) {
-    EXPECT_DEATH(
-        {
-            Eigen::internal::set_is_malloc_allowed(false);
-            Eigen::MatrixXd dynamic(20, 20);
-            dynamic.setZero();
-        },
-        "heap allocation is forbidden");
-}
 
 TEST(SmoothNoHeap, EverySmoothMethodOnEveryRedundancy) {
     // Feasible by construction (w = A·T0, T0 within the limits), with weights and a reference.

@@ -1,12 +1,8 @@
-// Workspace sweeps on robots whose workspaces are known by hand.
-//
-// Eigen's malloc guard is an eigen_assert, which NDEBUG removes: it is switched on here, before any
-// Eigen header, so that evaluate_pose() is checked to run without the heap.
-#define EIGEN_RUNTIME_NO_MALLOC
-#undef NDEBUG
-
+// Workspace sweeps on robots whose workspaces are known by hand; evaluate_pose() is checked to run
+// without the heap (Eigen's guard: heap_guard.hpp).
 #include <gtest/gtest.h>
 
+#include "heap_guard.hpp"
 #include "problems.hpp"
 #include "taut/taut.hpp"
 
