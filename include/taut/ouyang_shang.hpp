@@ -217,6 +217,12 @@ namespace detail {
 // factors (optional, the Solver's): with the A, columns and rank tolerance of the elimination they
 // hold, only B⁻¹w is computed, from them, with the same arithmetic (the same bits); otherwise they
 // receive this elimination's.
+#if defined(__clang__)
+#pragma clang diagnostic push
+// The unroll requests below are for the compile-time sizes: with run-time sizes (N = M = 0) clang
+// cannot honour them, and would warn in every program that includes taut (-Werror breaks on it).
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
 template <int N, int M>
 inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
                                        double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
@@ -352,6 +358,9 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     }
     return true;
 }
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 
 inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
                                  double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {

@@ -11,7 +11,8 @@
 //                   frame anchor of cable i (see kinematics.hpp).
 //   w      (n)      the wrench the cables must supply: w = −(F ; M), F and M the external force
 //                   and moment on the platform (gravity included).
-//   T      (m)      cable tensions [N]; t_min, t_max (m) their limits; c (m) the cost vector.
+//   T      (m)      cable tensions [N]; t_min, t_max (m) their limits, 0 ≤ t_min ≤ t_max (a cable
+//                   can only pull); c (m) the cost vector.
 //   n ≤ kMaxDof, m ≤ kMaxCables; r = m − n is the redundancy.
 //
 // Every size is bounded at compile time, so nothing on the solve path touches the heap.
@@ -104,7 +105,7 @@ inline const char* status_message(Status s) noexcept {
         case Status::METHOD_FAILED: return "method failed: this method found no tensions within the limits (the problem may be feasible)";
         case Status::ITERATION_LIMIT: return "iteration limit: the method stopped before reaching an answer";
         case Status::ILL_CONDITIONED: return "ill conditioned: rounding hides whether the wrench can be balanced (neither tensions nor a certificate of infeasibility check out)";
-        case Status::INVALID_INPUT: return "invalid input: wrong size, non-finite value or t_min > t_max";
+        case Status::INVALID_INPUT: return "invalid input: wrong size, non-finite value, negative limit or t_min > t_max";
     }
     return "unknown status";
 }
@@ -305,6 +306,7 @@ enum class InputError : int {
     LIMITS_ORDER,    // t_min[i] > t_max[i]
     NOT_POSITIVE,    // weights[i] ≤ 0
     BAD_INDEX,       // preferred_free_cables: out of range, or twice the same cable
+    NEGATIVE_LIMIT,  // t_min[i] < 0 or t_max[i] < 0: a cable can only pull
 };
 
 struct InputCheck {
@@ -364,6 +366,11 @@ inline InputCheck check_shared(const Problem& p) noexcept {
             if (!std::isfinite(p.t_min[j])) return {InputError::NOT_FINITE, "t_min", j};
             if (!std::isfinite(p.t_max[j])) return {InputError::NOT_FINITE, "t_max", j};
         }
+    // The order of Python's check (_checks.limits): t_min's sign, t_max's, then their order.
+    for (int j = 0; j < m; ++j)
+        if (p.t_min[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_min", j};
+    for (int j = 0; j < m; ++j)
+        if (p.t_max[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_max", j};
     for (int j = 0; j < m; ++j)
         if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
     if (p.weights.size() != 0 && p.weights.size() != m) return {InputError::BAD_SIZE, "weights", -1};

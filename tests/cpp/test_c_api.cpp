@@ -45,6 +45,14 @@ TEST(CApi, BadArgumentsAreNullOrInvalidInput) {
         for (int j = 0; j < 4; ++j) Aq[i * 4 + j] = q.A(i, j);
     EXPECT_EQ(taut_solve(s, Aq, bad, T, nullptr), TAUT_INVALID_INPUT);
     EXPECT_TRUE(std::isnan(T[0]));
+    // A cable can only pull: a negative limit makes every solve INVALID_INPUT, as in C++ and Python.
+    const double pushing[4] = {1, -1, 1, 1};
+    taut_solver* negative = taut_solver_create(2, 4, pushing, hi, nullptr, nullptr);
+    ASSERT_NE(negative, nullptr);
+    const double w_q[2] = {q.w[0], q.w[1]};
+    EXPECT_EQ(taut_solve(negative, Aq, w_q, T, nullptr), TAUT_INVALID_INPUT);
+    EXPECT_EQ(taut_solve(s, Aq, w_q, T, nullptr), TAUT_OPTIMAL);  // the same pose with the limits above
+    taut_solver_destroy(negative);
     taut_solver_destroy(s);
     taut_solver_destroy(nullptr);
 }

@@ -74,6 +74,36 @@ TEST(OuyangShang, InvalidInputIsAStatusInCpp) {
     EXPECT_STREQ(check_problem(q).argument, "w");
 }
 
+TEST(OuyangShang, ANegativeLimitIsInvalidInput) {
+    // A cable can only pull (Python's rule too): t_min's sign, then t_max's, then their order, as
+    // Python checks them; every method and the Solver refuse the problem.
+    struct Case {
+        double t_min, t_max;
+        const char* argument;
+    };
+    for (const Case& c : {Case{-1.0, 100.0, "t_min"}, Case{-2.0, -1.0, "t_min"}, Case{-1.0, -2.0, "t_min"},
+                          Case{0.0, -1.0, "t_max"}, Case{-0.0, 100.0, ""}}) {
+        Problem p = square_point_mass(3.0, -2.0);
+        p.t_min[1] = c.t_min;
+        p.t_max[1] = c.t_max;
+        const InputCheck check = check_problem(p);
+        if (*c.argument == '\0') {  // −0 is not negative
+            EXPECT_EQ(check.error, InputError::NONE);
+            EXPECT_EQ(solve(p, Method::OUYANG_SHANG).status, Status::OPTIMAL);
+            continue;
+        }
+        EXPECT_EQ(check.error, InputError::NEGATIVE_LIMIT) << c.t_min << " " << c.t_max;
+        EXPECT_STREQ(check.argument, c.argument);
+        EXPECT_EQ(check.index, 1);
+        for (Method method : {Method::AUTO, Method::OUYANG_SHANG, Method::SIMPLEX, Method::MIN_NORM,
+                              Method::MAX_MARGIN, Method::CLOSED_FORM})
+            EXPECT_EQ(solve(p, method).status, Status::INVALID_INPUT) << method_name(method);
+        Solver solver(2, 4, p.t_min.data(), p.t_max.data(), p.cost.data());
+        Result r;
+        EXPECT_EQ(solver.solve(p.A, p.w, r), Status::INVALID_INPUT);
+    }
+}
+
 TEST(OuyangShang, StatusesHaveMessages) {
     for (Status s : {Status::OPTIMAL, Status::FEASIBLE, Status::NOT_RUN, Status::INFEASIBLE, Status::RANK_DEFICIENT,
                      Status::NUMERICAL_ERROR, Status::METHOD_FAILED, Status::ITERATION_LIMIT, Status::INVALID_INPUT})

@@ -10,7 +10,7 @@
 //   A          per column a mode byte: 4 an exact duplicate of an earlier column, 5 a zero column,
 //              6 an earlier column times (1 + ε) plus ε on one entry (near-parallel, ε = 10^−(3…15)),
 //              7 a plain column times an extra 10^(−6 … 12), else plain (n values)
-//   limits     per cable (SCALAR_LIMITS: once for all): RAW: t_min, t_max as read (either order);
+//   limits     per cable (SCALAR_LIMITS: once for all): RAW: t_min, t_max as read (any order, any sign);
 //              else t_min ≥ 0 and a width mode: zero width, t_max = 1e12 (the user's "no limit"),
 //              [0, wide], or t_min + a positive width
 //   w          FEASIBLE_W: A·T0 with T0 within the limits (each entry at t_min, at t_max or between),
@@ -241,6 +241,10 @@ inline bool really_wrong(const Problem& p, const InputCheck& c) {
             if (a == "t_ref") return not_finite(p.t_ref);
             return false;
         }
+        case InputError::NEGATIVE_LIMIT: {
+            const Tensions& v = a == "t_min" ? p.t_min : p.t_max;
+            return (a == "t_min" || a == "t_max") && c.index >= 0 && c.index < v.size() && v[c.index] < 0.0;
+        }
         case InputError::LIMITS_ORDER:
             return c.index >= 0 && c.index < p.t_min.size() && c.index < p.t_max.size() && p.t_min[c.index] > p.t_max[c.index];
         case InputError::NOT_POSITIVE:
@@ -262,7 +266,7 @@ inline bool well_formed(const Problem& p) {
     if (!p.A.allFinite() || !p.w.allFinite() || !p.cost.allFinite() || !p.t_min.allFinite() || !p.t_max.allFinite()) return false;
     if (!p.weights.allFinite() || !p.t_ref.allFinite()) return false;
     for (int j = 0; j < m; ++j)
-        if (p.t_min[j] > p.t_max[j]) return false;
+        if (p.t_min[j] < 0.0 || p.t_max[j] < 0.0 || p.t_min[j] > p.t_max[j]) return false;
     for (int j = 0; j < p.weights.size(); ++j)
         if (!(p.weights[j] > 0.0)) return false;
     const int f0 = p.preferred_free_cables[0], f1 = p.preferred_free_cables[1];
