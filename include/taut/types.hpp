@@ -366,13 +366,25 @@ inline InputCheck check_shared(const Problem& p) noexcept {
             if (!std::isfinite(p.t_min[j])) return {InputError::NOT_FINITE, "t_min", j};
             if (!std::isfinite(p.t_max[j])) return {InputError::NOT_FINITE, "t_max", j};
         }
-    // The order of Python's check (_checks.limits): t_min's sign, t_max's, then their order.
-    for (int j = 0; j < m; ++j)
-        if (p.t_min[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_min", j};
-    for (int j = 0; j < m; ++j)
-        if (p.t_max[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_max", j};
-    for (int j = 0; j < m; ++j)
-        if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
+    // 0 ≤ t_min ≤ t_max in one pass without a jump per cable (this runs on every solve()); where it
+    // fails, the first wrong entry in the order of Python's check (_checks.limits): t_min's sign,
+    // t_max's, then their order.
+    // (For finite values t_max − t_min ≥ 0 exactly when t_min ≤ t_max: with gradual underflow,
+    // IEEE's default, the difference of two doubles is zero only when they are equal.)
+    const double slack = with_common_sizes(p.n_dof(), m, [&](auto, auto M) {
+        const int cables = M > 0 ? int(M) : m;
+        double least = INFINITY;
+        for (int j = 0; j < cables; ++j) least = min_of(least, min_of(p.t_min[j], p.t_max[j] - p.t_min[j]));
+        return least;
+    });
+    if (!(slack >= 0.0)) {
+        for (int j = 0; j < m; ++j)
+            if (p.t_min[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_min", j};
+        for (int j = 0; j < m; ++j)
+            if (p.t_max[j] < 0.0) return {InputError::NEGATIVE_LIMIT, "t_max", j};
+        for (int j = 0; j < m; ++j)
+            if (p.t_min[j] > p.t_max[j]) return {InputError::LIMITS_ORDER, "t_min", j};
+    }
     if (p.weights.size() != 0 && p.weights.size() != m) return {InputError::BAD_SIZE, "weights", -1};
     if (p.t_ref.size() != 0 && p.t_ref.size() != m) return {InputError::BAD_SIZE, "t_ref", -1};
     for (int j = 0; j < p.weights.size(); ++j) {
