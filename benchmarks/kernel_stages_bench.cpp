@@ -10,8 +10,9 @@
 //   solve            the whole checked solve (solve_untimed: the plane point, the tensions, the final
 //                    check, the certificate when the plane is empty)
 //   simplex          taut's simplex on the same problems, for scale
-// Differences between the rows are what a stage costs. With the default limits [-8, 8] about half
-// the problems are infeasible (the certificate path); --feasible widens them to ±10⁶ so that none is.
+// Differences between the rows are what a stage costs. With the default limits (T in [-8, 8], shifted
+// to [0, 16]) about half the problems are infeasible (the certificate path); --feasible widens them
+// to ±10⁶ so that none is.
 //
 //   kernel_stages_bench [--rounds N] [--feasible]
 #include "taut/solve.hpp"
@@ -72,11 +73,18 @@ int main(int argc, char** argv) {
             for (int j = 0; j < 8; ++j) p.A(i, j) = normal(rng);
             p.w[i] = 10.0 * normal(rng);
         }
-        p.t_min.setConstant(8, -limit);
-        p.t_max.setConstant(8, limit);
+        // Limits [−L, L] on T are [0, 2L] on T' = T + L (tensions cannot be negative): the same
+        // problem, with w' = w + A·(L, …, L).
+        p.w += p.A * Eigen::VectorXd::Constant(8, limit);
+        p.t_min.setZero(8);
+        p.t_max.setConstant(8, 2.0 * limit);
         p.cost.setOnes(8);
         Result r;
         solve_untimed(p, Method::OUYANG_SHANG, r);
+        if (r.status == Status::INVALID_INPUT) {
+            std::fprintf(stderr, "kernel_stages_bench: a problem is invalid input (%s)\n", status_message(r.status));
+            return 1;
+        }
         infeasible += r.status == Status::INFEASIBLE;
     }
     std::printf("kernel_stages_bench: 256 random 6 x 8 problems, %d infeasible; median of %d passes\n",

@@ -217,45 +217,33 @@ namespace detail {
 // factors (optional, the Solver's): with the A, columns and rank tolerance of the elimination they
 // hold, only B⁻¹w is computed, from them, with the same arithmetic (the same bits); otherwise they
 // receive this elimination's.
-#if defined(__clang__)
-#pragma clang diagnostic push
-// The unroll requests below are for the compile-time sizes: with run-time sizes (N = M = 0) clang
-// cannot honour them, and would warn in every program that includes taut (-Werror breaks on it).
-#pragma clang diagnostic ignored "-Wpass-failed"
-#endif
 template <int N, int M>
 inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
                                        double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
     const int n = N > 0 ? N : static_cast<int>(A.rows()), m = M > 0 ? M : static_cast<int>(A.cols());
+    constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
     t.n = n;
     t.m = m;
     if (m < n) return false;
     if (factors && factors->hold(n, m, columns, rank_tolerance)) {
         double r[kMaxDof];
-        _Pragma("GCC unroll 16")
-        for (int i = 0; i < n; ++i) r[i] = w[i];
-        _Pragma("GCC unroll 16")
-        for (int k = 0; k < n; ++k) {
+        for_each_index<kFixed>(0, n, [&](int i) { r[i] = w[i]; });
+        for_each_index<kFixed>(0, n, [&](int k) {
             std::swap(r[k], r[factors->swap_row[k]]);
-            _Pragma("GCC unroll 16")
-            for (int i = k + 1; i < n; ++i) r[i] -= factors->multiplier[k][i] * r[k];
-        }
-        _Pragma("GCC unroll 16")
-        for (int i = n - 1; i >= 0; --i) {
+            for_each_index<kFixed>(k + 1, n, [&](int i) { r[i] -= factors->multiplier[k][i] * r[k]; });
+        });
+        for_each_index<kFixed>(0, n, [&](int from_bottom) {
+            const int i = n - 1 - from_bottom;
             double v = r[i];
-            _Pragma("GCC unroll 16")
-            for (int l = i + 1; l < n; ++l) v -= factors->upper[i][l] * r[l];
+            for_each_index<kFixed>(i + 1, n, [&](int l) { v -= factors->upper[i][l] * r[l]; });
             r[i] = v * factors->inv_pivot[i];
-        }
-        _Pragma("GCC unroll 16")
-        for (int i = 0; i < n; ++i) {
-            _Pragma("GCC unroll 16")
-            for (int c = n; c < m; ++c) t.M[i][factors->cable[c]] = factors->free_column[i][c];
+        });
+        for_each_index<kFixed>(0, n, [&](int i) {
+            for_each_index<kFixed>(n, m, [&](int c) { t.M[i][factors->cable[c]] = factors->free_column[i][c]; });
             t.M[i][m] = r[i];
             t.basic_of_row[i] = factors->cable[i];
-        }
-        _Pragma("GCC unroll 16")
-        for (int c = 0; c < m; ++c) t.row_of[factors->cable[c]] = c < n ? c : -1;
+        });
+        for_each_index<kFixed>(0, m, [&](int c) { t.row_of[factors->cable[c]] = c < n ? c : -1; });
         smallest_pivot = factors->smallest_pivot;
         return true;
     }
@@ -263,104 +251,88 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     if (factors) factors->has_factors = false;
     int cable[kMaxCables];  // column c of L is cable[c]: the basic ones in pivot order, then the free ones
     bool basic[kMaxCables] = {};
-    _Pragma("GCC unroll 16")
-    for (int k = 0; k < n; ++k) {
+    const bool distinct = for_each_index<kFixed>(0, n, [&](int k) {
         const int j = columns[k];
         if (j < 0 || j >= m || basic[j]) return false;
         basic[j] = true;
         cable[k] = j;
-    }
-    _Pragma("GCC unroll 16")
-    for (int j = 0, c = n; j < m; ++j)
-        if (!basic[j]) cable[c++] = j;
+        return true;
+    });
+    if (!distinct) return false;
+    int next_free = n;
+    for_each_index<kFixed>(0, m, [&](int j) {
+        if (!basic[j]) cable[next_free++] = j;
+    });
     double L[kMaxDof][kMaxCables + 1];
     double a_max = 0.0;
-    _Pragma("GCC unroll 16")
-    for (int i = 0; i < n; ++i) {
-        _Pragma("GCC unroll 16")
-        for (int c = 0; c < m; ++c) {
+    for_each_index<kFixed>(0, n, [&](int i) {
+        for_each_index<kFixed>(0, m, [&](int c) {
             L[i][c] = A(i, cable[c]);
             a_max = max_of(a_max, std::fabs(L[i][c]));
-        }
+        });
         L[i][m] = w[i];
-    }
+    });
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
     double smallest = INFINITY, inv_pivot_of[kMaxDof], multiplier[kMaxDof][kMaxDof];
     int swap_row[kMaxDof];
-    _Pragma("GCC unroll 16")
-    for (int k = 0; k < n; ++k) {
+    const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
         int best_row = k;
         double best = std::fabs(L[k][k]);
-        _Pragma("GCC unroll 16")
-        for (int i = k + 1; i < n; ++i) {
+        for_each_index<kFixed>(k + 1, n, [&](int i) {
             const double v = std::fabs(L[i][k]);
             if (v > best) { best = v; best_row = i; }
-        }
+        });
         if (!(best > threshold)) return false;
         smallest = min_of(smallest, best);
         swap_row[k] = best_row;
-        _Pragma("GCC unroll 16")
-        for (int c = k; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);  // the entries left of k are not read again
+        // The entries left of k are not read again.
+        for_each_index<kFixed>(k, m + 1, [&](int c) { std::swap(L[k][c], L[best_row][c]); });
         const double inv_pivot = inv_pivot_of[k] = 1.0 / L[k][k];
-        _Pragma("GCC unroll 16")
-        for (int i = k + 1; i < n; ++i) {
+        for_each_index<kFixed>(k + 1, n, [&](int i) {
             const double f = multiplier[k][i] = L[i][k] * inv_pivot;
-            _Pragma("GCC unroll 16")
-            for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
-        }
-    }
+            for_each_index<kFixed>(k + 1, m + 1, [&](int c) { L[i][c] -= f * L[k][c]; });
+        });
+        return true;
+    });
+    if (!pivoted) return false;
     smallest_pivot = smallest / a_max;
     if (keep) {  // the factors of the free columns and of w
-        _Pragma("GCC unroll 16")
-        for (int i = 0; i < n; ++i) {
-            _Pragma("GCC unroll 16")
-            for (int l = i + 1; l < n; ++l) factors->upper[i][l] = L[i][l];
+        for_each_index<kFixed>(0, n, [&](int i) {
+            for_each_index<kFixed>(i + 1, n, [&](int l) { factors->upper[i][l] = L[i][l]; });
             factors->inv_pivot[i] = inv_pivot_of[i];
             factors->swap_row[i] = swap_row[i];
-            _Pragma("GCC unroll 16")
-            for (int l = i + 1; l < n; ++l) factors->multiplier[i][l] = multiplier[i][l];
-        }
+            for_each_index<kFixed>(i + 1, n, [&](int l) { factors->multiplier[i][l] = multiplier[i][l]; });
+        });
     }
-    _Pragma("GCC unroll 16")
-    for (int i = n - 1; i >= 0; --i) {  // back substitution of the free columns and w
+    for_each_index<kFixed>(0, n, [&](int from_bottom) {  // back substitution of the free columns and w
+        const int i = n - 1 - from_bottom;
         const double inv_pivot = inv_pivot_of[i];
-        _Pragma("GCC unroll 16")
-        for (int c = n; c <= m; ++c) {
+        for_each_index<kFixed>(n, m + 1, [&](int c) {
             double v = L[i][c];
-            _Pragma("GCC unroll 16")
-            for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
+            for_each_index<kFixed>(i + 1, n, [&](int l) { v -= L[i][l] * L[l][c]; });
             L[i][c] = v * inv_pivot;
-        }
-    }
-    _Pragma("GCC unroll 16")
-    for (int i = 0; i < n; ++i) {
-        _Pragma("GCC unroll 16")
-        for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
+        });
+    });
+    for_each_index<kFixed>(0, n, [&](int i) {
+        for_each_index<kFixed>(n, m, [&](int c) { t.M[i][cable[c]] = L[i][c]; });
         t.M[i][m] = L[i][m];
         t.basic_of_row[i] = cable[i];
-    }
-    _Pragma("GCC unroll 16")
-    for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    });
+    for_each_index<kFixed>(0, m, [&](int c) { t.row_of[cable[c]] = c < n ? c : -1; });
     if (keep) {
         factors->n = n;
         factors->m = m;
         factors->rank_tolerance = rank_tolerance;
-        _Pragma("GCC unroll 16")
-        for (int c = 0; c < m; ++c) factors->cable[c] = cable[c];
-        _Pragma("GCC unroll 16")
-        for (int i = 0; i < n; ++i) {
-            _Pragma("GCC unroll 16")
-            for (int c = n; c < m; ++c) factors->free_column[i][c] = L[i][c];
-        }
+        for_each_index<kFixed>(0, m, [&](int c) { factors->cable[c] = cable[c]; });
+        for_each_index<kFixed>(0, n, [&](int i) {
+            for_each_index<kFixed>(n, m, [&](int c) { factors->free_column[i][c] = L[i][c]; });
+        });
         factors->smallest_pivot = smallest_pivot;
         factors->has_factors = true;
     }
     return true;
 }
-#if defined(__clang__)
-#pragma clang diagnostic pop
-#endif
 
 inline bool eliminate_on_columns(const StructureMatrix& A, const Wrench& w, Tableau& t, const int* columns,
                                  double& smallest_pivot, double rank_tolerance, WarmFactors* factors) noexcept {
@@ -499,19 +471,20 @@ inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, do
                                     Extreme* opposite = nullptr) noexcept {
     const int m = kM > 0 ? kM : red.m;
     const double low = kWidened ? widen * red.tol_low : 0.0;
+    constexpr bool kFixed = kM > 0;  // the loops below unrolled in full (for_each_index)
     double side[kMaxCables][2], size[kMaxCables];  // side[j][1] the upper side, side[j][0] the lower
-    for (int j = 0; j < m; ++j) {
+    for_each_index<kFixed>(0, m, [&](int j) {
         side[j][0] = red.lo[j] - low;
         side[j][1] = kWidened ? red.hi[j] + widen * red.tol_hi[j] : red.hi[j];
         size[j] = std::fabs(red.a[j]) + std::fabs(red.b[j]);
-    }
+    });
     constexpr int kPairs = (kM > 0 ? kM : kMaxCables) * ((kM > 0 ? kM : kMaxCables) - 1) / 2;
     double bound[kPairs], bound_opposite[kOpposite ? kPairs : 1];
     int first_of[kPairs], second_of[kPairs];
     int count = 0;
-    for (int i = 0; i < m; ++i) {
+    for_each_index<kFixed>(0, m, [&](int i) {
         const double ai = red.a[i], bi = red.b[i], parallel_i = kParallelTolerance * size[i];
-        for (int j = i + 1; j < m; ++j, ++count) {
+        for_each_index<kFixed>(i + 1, m, [&](int j) {
             const double aj = red.a[j], bj = red.b[j];
             const double D = ai * bj - bi * aj;
             const bool crossing = std::fabs(D) > parallel_i * size[j];  // false for NaN
@@ -526,13 +499,14 @@ inline Extreme project_strips_sized(const Reduced& red, double dx, double dy, do
             }
             first_of[count] = i;
             second_of[count] = j;
-        }
-    }
+            ++count;
+        });
+    });
     // The first pair attaining the largest bound (NaN bounds are never chosen): one jump that the
     // data decide; then the winner's lines, with the arithmetic that gave its bound.
     auto extreme = [&](const double* bounds, double ex, double ey) {
         double best = -INFINITY;
-        for (int k = 0; k < count; ++k) best = max_of(bounds[k], best);
+        for_each_index<kFixed>(0, count, [&](int k) { best = max_of(bounds[k], best); });
         if (!(best > -INFINITY)) return Extreme();
         int winner = 0;
         while (bounds[winner] != best) ++winner;
@@ -598,6 +572,11 @@ struct PlanePoint {
     // combines, so that it need not project again (has_range false: not known).
     bool has_range = false;
     Extreme bottom, top;
+
+    PlanePoint() = default;
+    // A verdict and its point, the projections not known (a constructor rather than an aggregate's
+    // braces, which -Wextra would flag in every program that includes taut with -I).
+    PlanePoint(Status verdict, double px, double py) noexcept : status(verdict), x(px), y(py) {}
 };
 
 // Exact fallback: every vertex of the polygon is the intersection of two lines of different strips.
@@ -669,7 +648,8 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
 // polygon with its strips widened by τ is non-empty.
 inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
-    PlanePoint empty{Status::INFEASIBLE, NAN, NAN, true, {}, {}};
+    PlanePoint empty(Status::INFEASIBLE, NAN, NAN);
+    empty.has_range = true;
     project_y_range(red, 1.0, empty.bottom, empty.top);
     const double y_min = empty.bottom.value, y_max = -empty.top.value;
     if (y_min > y_max + 1e-3 * red.tolerance.base()) return empty;

@@ -127,7 +127,7 @@ struct BasisFactors {
 // Its basic columns are the identity and are not written (fill_basic_columns() does, for pivot()).
 //
 // N and M, when not 0, are the sizes known at compile time: the same code, with loops the compiler
-// can unroll; eliminate() picks them for the common robots and falls back to run-time sizes.
+// unrolls in full; eliminate() picks them for the common robots and falls back to run-time sizes.
 // Matrix and Vector are Eigen types (or anything with rows(), cols(), (i, j) and [i]) of at most
 // R × C entries. smallest_pivot is relative to max|A|.
 // Compiled without GCC's auto-vectoriser (TAUT_SCALAR_KERNEL): its two-lane code for these short rows
@@ -147,81 +147,89 @@ TAUT_SCALAR_KERNEL bool eliminate_sized(const Matrix& A, const Vector& w, Tablea
     auto& L = kept.work;
     auto& cable = kept.cable;
     int* row = kept.row;
+    constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
     double a_max = 0.0;
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < m; ++j) {
+    for_each_index<kFixed>(0, n, [&](int i) {
+        for_each_index<kFixed>(0, m, [&](int j) {
             L[i][j] = A(i, j);
             a_max = max_of(a_max, std::fabs(L[i][j]));
-        }
+        });
         L[i][m] = w[i];
-    }
-    for (int j = 0; j < m; ++j) cable[j] = j;
-    for (int i = 0; i < n; ++i) row[i] = i;
+    });
+    for_each_index<kFixed>(0, m, [&](int j) { cable[j] = j; });
+    for_each_index<kFixed>(0, n, [&](int i) { row[i] = i; });
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
-    for (int k = 0; k < n; ++k) {
+    const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
         int best_row = k, best_col = k;
         double best = -1.0;
         if (columns) {
             best_col = -1;
-            for (int c = k; c < m; ++c)
+            for_each_index<kFixed>(k, m, [&](int c) {
                 if (cable[c] == columns[k]) best_col = c;
+            });
             if (best_col < 0) return false;
-            for (int i = k; i < n; ++i) {
+            for_each_index<kFixed>(k, n, [&](int i) {
                 const double v = std::fabs(L[i][best_col]);
                 if (v > best) { best = v; best_row = i; }
-            }
+            });
         } else {
             // The largest entry, then where it first occurs in the scan order (rows, then columns):
             // the pivot of a scan that keeps the first strictly larger entry, found without the
             // compare-and-jump per entry (which mispredicts about once in four on random A) and with
             // short dependency chains (a running maximum per row). NaN entries are never chosen.
             double row_best[R];
-            for (int i = k; i < n; ++i) {
+            for_each_index<kFixed>(k, n, [&](int i) {
                 double b = -1.0;
-                for (int c = k; c < m; ++c) b = max_of(std::fabs(L[i][c]), b);
+                for_each_index<kFixed>(k, m, [&](int c) { b = max_of(std::fabs(L[i][c]), b); });
                 row_best[i] = b;
-            }
-            for (int i = k; i < n; ++i) best = max_of(row_best[i], best);
+            });
+            for_each_index<kFixed>(k, n, [&](int i) { best = max_of(row_best[i], best); });
             // One jump that the data decide per step: where the search below stops.
-            [&] {
-                for (int i = k; i < n; ++i)
-                    for (int c = k; c < m; ++c)
-                        if (std::fabs(L[i][c]) == best) { best_row = i; best_col = c; return; }
-            }();
+            for_each_index<kFixed>(k, n, [&](int i) {
+                return for_each_index<kFixed>(k, m, [&](int c) {
+                    if (std::fabs(L[i][c]) != best) return true;
+                    best_row = i;
+                    best_col = c;
+                    return false;
+                });
+            });
         }
         if (!(best > threshold)) return false;
         if (smallest_pivot) *smallest_pivot = k == 0 ? best : min_of(*smallest_pivot, best);
         // Swapped unconditionally (a row or column swapped with itself is unchanged): cheaper than
         // a branch that the data decides.
-        for (int c = 0; c <= m; ++c) std::swap(L[k][c], L[best_row][c]);
+        for_each_index<kFixed>(0, m + 1, [&](int c) { std::swap(L[k][c], L[best_row][c]); });
         std::swap(row[k], row[best_row]);
-        for (int i = 0; i < n; ++i) std::swap(L[i][k], L[i][best_col]);
+        for_each_index<kFixed>(0, n, [&](int i) { std::swap(L[i][k], L[i][best_col]); });
         std::swap(cable[k], cable[best_col]);
         const double inv_pivot = 1.0 / L[k][k];
-        for (int i = k + 1; i < n; ++i) {
+        for_each_index<kFixed>(k + 1, n, [&](int i) {
             const double f = L[i][k] * inv_pivot;
             L[i][k] = f;  // the multiplier, for BasisFactors (this entry is not read again here)
-            if (f == 0.0) continue;
-            for (int c = k + 1; c <= m; ++c) L[i][c] -= f * L[k][c];
-        }
-    }
+            if (f == 0.0) return;
+            for_each_index<kFixed>(k + 1, m + 1, [&](int c) { L[i][c] -= f * L[k][c]; });
+        });
+        return true;
+    });
+    if (!pivoted) return false;
     if (smallest_pivot) *smallest_pivot /= a_max;
     // Back substitution in place: rows below i already hold B⁻¹ applied to columns n … m.
-    for (int i = n - 1; i >= 0; --i) {
+    for_each_index<kFixed>(0, n, [&](int from_bottom) {
+        const int i = n - 1 - from_bottom;
         const double inv_pivot = 1.0 / L[i][i];
-        for (int c = n; c <= m; ++c) {
+        for_each_index<kFixed>(n, m + 1, [&](int c) {
             double v = L[i][c];
-            for (int l = i + 1; l < n; ++l) v -= L[i][l] * L[l][c];
+            for_each_index<kFixed>(i + 1, n, [&](int l) { v -= L[i][l] * L[l][c]; });
             L[i][c] = v * inv_pivot;
-        }
-    }
-    for (int i = 0; i < n; ++i) {
-        for (int c = n; c < m; ++c) t.M[i][cable[c]] = L[i][c];
+        });
+    });
+    for_each_index<kFixed>(0, n, [&](int i) {
+        for_each_index<kFixed>(n, m, [&](int c) { t.M[i][cable[c]] = L[i][c]; });
         t.M[i][m] = L[i][m];
         t.basic_of_row[i] = cable[i];
-    }
-    for (int c = 0; c < m; ++c) t.row_of[cable[c]] = c < n ? c : -1;
+    });
+    for_each_index<kFixed>(0, m, [&](int c) { t.row_of[cable[c]] = c < n ? c : -1; });
     kept.n = n;
     kept.valid = true;
     return true;

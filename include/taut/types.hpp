@@ -149,6 +149,35 @@ TAUT_ALWAYS_INLINE decltype(auto) with_common_sizes(int n, int m, Kernel&& kerne
     return kernel(Any(), Any());
 }
 
+// body(i) for i = begin, …, end − 1, in that order: the loop unrolled in full when kUnrolled (a
+// kernel compiled for sizes known at compile time, so that every trip count is), as written
+// otherwise. GCC's unroll pragma takes only a literal, and on a run-time trip count it multiplies
+// the code (a run-time-size elimination grew from 9 KB to 175 KB) without making it faster. A body
+// that returns bool stops the loop by returning false, and for_each_index then returns false.
+template <bool kUnrolled, class Body>
+TAUT_ALWAYS_INLINE bool for_each_index(int begin, int end, Body&& body) noexcept {
+    constexpr bool kStops = std::is_same_v<decltype(body(begin)), bool>;
+    if constexpr (kUnrolled) {
+        _Pragma("GCC unroll 16")
+        for (int i = begin; i < end; ++i) {
+            if constexpr (kStops) {
+                if (!body(i)) return false;
+            } else {
+                body(i);
+            }
+        }
+    } else {
+        for (int i = begin; i < end; ++i) {
+            if constexpr (kStops) {
+                if (!body(i)) return false;
+            } else {
+                body(i);
+            }
+        }
+    }
+    return true;
+}
+
 // max/min for finite values: unlike std::fmax these inline to one instruction.
 inline double max_of(double a, double b) noexcept { return a > b ? a : b; }
 inline double min_of(double a, double b) noexcept { return a < b ? a : b; }
