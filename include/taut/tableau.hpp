@@ -148,19 +148,28 @@ TAUT_SCALAR_KERNEL bool eliminate_sized(const Matrix& A, const Vector& w, Tablea
     auto& cable = kept.cable;
     int* row = kept.row;
     constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
+    const bool complete = columns == nullptr;  // complete pivoting
+    // Complete pivoting's search (step k): the largest |entry| of each row i ≥ k over the columns
+    // c ≥ k not yet basic (m excluded), computed where the entries are written (here for step 0,
+    // by the elimination's update for the next step), in the order c = k, k + 1, …; NaN entries are
+    // never the largest.
+    double row_best[R];
     double a_max = 0.0;
     for_each_index<kFixed>(0, n, [&](int i) {
+        double b = -1.0;
         for_each_index<kFixed>(0, m, [&](int j) {
             L[i][j] = A(i, j);
             a_max = max_of(a_max, std::fabs(L[i][j]));
+            b = max_of(std::fabs(L[i][j]), b);
         });
+        row_best[i] = b;
         L[i][m] = w[i];
     });
     for_each_index<kFixed>(0, m, [&](int j) { cable[j] = j; });
     for_each_index<kFixed>(0, n, [&](int i) { row[i] = i; });
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
-    const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
+    const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) TAUT_INLINE_BODY {
         int best_row = k, best_col = k;
         double best = -1.0;
         if (columns) {
@@ -175,24 +184,19 @@ TAUT_SCALAR_KERNEL bool eliminate_sized(const Matrix& A, const Vector& w, Tablea
             });
         } else {
             // The largest entry, then where it first occurs in the scan order (rows, then columns):
-            // the pivot of a scan that keeps the first strictly larger entry, found without the
-            // compare-and-jump per entry (which mispredicts about once in four on random A) and with
-            // short dependency chains (a running maximum per row). NaN entries are never chosen.
-            double row_best[R];
-            for_each_index<kFixed>(k, n, [&](int i) {
-                double b = -1.0;
-                for_each_index<kFixed>(k, m, [&](int c) { b = max_of(std::fabs(L[i][c]), b); });
-                row_best[i] = b;
-            });
+            // the pivot of a scan that keeps the first strictly larger entry, found without a
+            // compare-and-jump per entry (which mispredicts about once in four on random A): the
+            // largest row maximum, the first row that has it, the first column of that row that
+            // holds it, each scanned backwards with conditional moves, so that no jump depends on
+            // the data.
             for_each_index<kFixed>(k, n, [&](int i) { best = max_of(row_best[i], best); });
-            // One jump that the data decide per step: where the search below stops.
-            for_each_index<kFixed>(k, n, [&](int i) {
-                return for_each_index<kFixed>(k, m, [&](int c) {
-                    if (std::fabs(L[i][c]) != best) return true;
-                    best_row = i;
-                    best_col = c;
-                    return false;
-                });
+            for_each_index<kFixed>(k, n, [&](int from_end) {
+                const int i = n - 1 - (from_end - k);
+                best_row = row_best[i] == best ? i : best_row;
+            });
+            for_each_index<kFixed>(k, m, [&](int from_end) {
+                const int c = m - 1 - (from_end - k);
+                best_col = std::fabs(L[best_row][c]) == best ? c : best_col;
             });
         }
         if (!(best > threshold)) return false;
@@ -207,8 +211,16 @@ TAUT_SCALAR_KERNEL bool eliminate_sized(const Matrix& A, const Vector& w, Tablea
         for_each_index<kFixed>(k + 1, n, [&](int i) {
             const double f = L[i][k] * inv_pivot;
             L[i][k] = f;  // the multiplier, for BasisFactors (this entry is not read again here)
-            if (f == 0.0) return;
-            for_each_index<kFixed>(k + 1, m + 1, [&](int c) { L[i][c] -= f * L[k][c]; });
+            double b = -1.0;  // row_best for step k + 1
+            if (f != 0.0) {
+                for_each_index<kFixed>(k + 1, m + 1, [&](int c) {
+                    L[i][c] -= f * L[k][c];
+                    if (complete && c < m) b = max_of(std::fabs(L[i][c]), b);
+                });
+            } else if (complete) {
+                for_each_index<kFixed>(k + 1, m, [&](int c) { b = max_of(std::fabs(L[i][c]), b); });
+            }
+            row_best[i] = b;
         });
         return true;
     });

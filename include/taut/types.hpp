@@ -124,6 +124,14 @@ inline const char* status_message(Status s) noexcept {
 #define TAUT_ALWAYS_INLINE inline
 #endif
 
+// A lambda that must be inlined however large it is (a kernel's loop body given to for_each_index:
+// called, it would leave its own loops with trip counts known only at run time).
+#if defined(__GNUC__) || defined(__clang__)
+#define TAUT_INLINE_BODY __attribute__((always_inline))
+#else
+#define TAUT_INLINE_BODY
+#endif
+
 // A kernel of short loops that GCC's auto-vectoriser makes slower (measured, see its comment).
 #if defined(__GNUC__) && !defined(__clang__)
 #define TAUT_SCALAR_KERNEL __attribute__((optimize("no-tree-vectorize"))) inline
