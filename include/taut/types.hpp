@@ -160,8 +160,9 @@ TAUT_ALWAYS_INLINE decltype(auto) with_common_sizes(int n, int m, Kernel&& kerne
 // body(i) for i = begin, …, end − 1, in that order: the loop unrolled in full when kUnrolled (a
 // kernel compiled for sizes known at compile time, so that every trip count is), as written
 // otherwise. GCC's unroll pragma takes only a literal, and on a run-time trip count it multiplies
-// the code (a run-time-size elimination grew from 9 KB to 175 KB) without making it faster. A body
-// that returns bool stops the loop by returning false, and for_each_index then returns false.
+// the code and the compile time (a run-time-size elimination grew from 9 KB to 175 KB, a small
+// program took 2 min 49 s to compile instead of 19 s). A body that returns bool stops the loop by
+// returning false, and for_each_index then returns false.
 template <bool kUnrolled, class Body>
 TAUT_ALWAYS_INLINE bool for_each_index(int begin, int end, Body&& body) noexcept {
     constexpr bool kStops = std::is_same_v<decltype(body(begin)), bool>;
