@@ -22,6 +22,7 @@
 #include "taut/types.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace taut {
 
@@ -126,26 +127,48 @@ inline bool lp_objective(Method m) noexcept {
     return m == Method::OUYANG_SHANG || m == Method::SIMPLEX || m == Method::INTERVAL;
 }
 
+// INFEASIBLE, with the Farkas vector y (n values) that certify_infeasible() passed with margin gap.
+inline void certified_infeasible(const Problem& p, const double* y, double gap, Result& out) noexcept {
+    const int n = p.n_dof();
+    fail(Status::INFEASIBLE, p.n_cables(), out, Evidence::FARKAS_CERTIFICATE);
+    out.info.certificate_gap = gap;
+    out.certificate.resize(n);
+    for (int i = 0; i < n; ++i) out.certificate[i] = y[i];
+}
+
+// Problem::certificate_hint is taken when its margin (certify_infeasible(), newtons of tension the
+// limits lack) exceeds this, relative to the largest of 1, the limits and the wrench: every tension
+// that balances w then violates a limit by at least margin / m (types.hpp), thousands of times the
+// tolerance τ = 1e-10 · S of the methods unless the scale S of their basic solution is over a
+// thousand times the limits and the wrench, so the methods would all have said INFEASIBLE. A pose
+// infeasible by less is left to them.
+constexpr double kCertificateHintMargin = 1e-6;
+
+// INFEASIBLE from p.certificate_hint, when it proves that by the margin above; false otherwise.
+inline bool infeasible_by_hint(const Problem& p, Result& out, const Settings& settings) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    if (p.certificate_hint.size() != n) return false;
+    const double gap = certify_infeasible(p, p.certificate_hint.data());
+    double size = max_of(1.0, p.w.cwiseAbs().maxCoeff());
+    for (int j = 0; j < m; ++j) size = max_of(size, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    if (!(gap > kCertificateHintMargin * size)) return false;
+    certified_infeasible(p, p.certificate_hint.data(), gap, out);
+    out.info.tolerance = tension_tolerance(p, settings).base();
+    return true;
+}
+
 // A method said INFEASIBLE: the certificate it gave, else the simplex's, must check out.
 inline void confirm_infeasible(const Problem& p, const Answer& answer, Method method, Result& out,
                                const Settings& settings) noexcept {
     const int m = p.n_cables();
     const double gap = answer.has_certificate ? certify_infeasible(p, answer.certificate) : NAN;
-    if (gap > 0.0) {
-        fail(Status::INFEASIBLE, m, out, Evidence::FARKAS_CERTIFICATE);
-        out.info.certificate_gap = gap;
-        return;
-    }
+    if (gap > 0.0) return certified_infeasible(p, answer.certificate, gap, out);
     out.info.fallback = true;
     const Answer lp = simplex::solve(p, out.tensions, nullptr, settings);
     out.info.iterations += lp.iterations;
     if (lp.status == Status::INFEASIBLE) {
         const double lp_gap = lp.has_certificate ? certify_infeasible(p, lp.certificate) : NAN;
-        if (lp_gap > 0.0) {
-            fail(Status::INFEASIBLE, m, out, Evidence::FARKAS_CERTIFICATE);
-            out.info.certificate_gap = lp_gap;
-            return;
-        }
+        if (lp_gap > 0.0) return certified_infeasible(p, lp.certificate, lp_gap, out);
         return fail(Status::ILL_CONDITIONED, m, out, Evidence::FAILED_CHECK);
     }
     if (lp.status == Status::OPTIMAL && check_tensions(p, lp.tolerance, out, settings)) {
@@ -343,11 +366,17 @@ inline void solve_checked(const Problem& p, bool valid_input, Method method, Res
     const int n = p.n_dof(), m = p.n_cables();
     out.free_cables[0] = out.free_cables[1] = -1;
     out.plane_warm_start = PlaneWarmStart();
+    out.certificate.resize(0);
     out.info = Info();
     const Method chosen = resolve_method(method, n, m);
     out.method = chosen;
     if (!valid_input || chosen == Method::AUTO || !redundancy_range(chosen).contains(m - n))
         return detail::fail(Status::INVALID_INPUT, m > 0 && m <= kMaxCables ? m : 0, out, Evidence::INPUT_CHECK);
+    // Max-margin reports s* at an infeasible pose too, which the hint cannot give.
+    if (chosen != Method::MAX_MARGIN && detail::infeasible_by_hint(p, out, settings)) {
+        if (active_set) active_set->m = 0;
+        return;
+    }
     Answer answer;
     double s_star = NAN;
     switch (chosen) {

@@ -13,9 +13,12 @@
 //     it kept (ouyang_shang::WarmFactors), the same bits;
 //   * the simplex's basis (simplex.hpp) and the QP's active set (qp.hpp, min-norm with r ≠ 2);
 //   * the last valid tensions (those of the last OPTIMAL or FEASIBLE answer);
+//   * the Farkas vector of the last infeasible pose (Problem::certificate_hint, types.hpp): along an
+//     infeasible stretch, or outside the workspace on a grid, the next pose is usually proved
+//     infeasible by it in one pass over A, with no elimination;
 //   * the bases of the relax LP's two stages, and every scratch array it needs.
 // A solve that does not balance the wrench forgets the warm starts (the next one starts afresh), as
-// solve_trajectory always did.
+// solve_trajectory always did, but for that Farkas vector.
 //
 // At an infeasible pose (OnInfeasible):
 //   FAIL   today's behaviour: the normal result (INFEASIBLE, tensions NaN). The default.
@@ -313,8 +316,10 @@ public:
         }
     }
     // ... then the carry-over: tensions that balance the wrench become the last valid ones and their
-    // free cables the preferred ones; anything else forgets the warm starts.
+    // free cables the preferred ones; anything else forgets the warm starts, but for the Farkas
+    // vector of an infeasible pose (RELAXED and HELD ones too), the next pose's certificate hint.
     void commit(const Result& out) noexcept {
+        problem_.certificate_hint = out.certificate;  // empty unless the normal solve was INFEASIBLE
         if (balances(out.status)) {
             last_tensions_ = out.tensions;
             have_last_ = true;
@@ -383,6 +388,7 @@ private:
 
     Status invalid(Result& out) noexcept {
         out.wrench_error.resize(0);
+        out.certificate.resize(0);
         out.method = resolve_method(options_.method, problem_.n_dof(), problem_.n_cables());
         out.info = Info();
         detail::fail(Status::INVALID_INPUT, problem_.n_cables(), out, Evidence::INPUT_CHECK);

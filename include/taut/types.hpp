@@ -51,6 +51,10 @@
 //     the rounding of those sums. The methods find y from their own work (the plane's
 //     Fourier–Motzkin pair, the simplex's phase 1, the margin LP's multipliers); when a method's
 //     verdict has no certificate that checks, the simplex's phase 1 is run to find one.
+//     A neighbouring problem's certificate (Problem::certificate_hint: along a trajectory or a
+//     workspace grid, the previous pose's) is tried before any method runs: one pass over A. It is
+//     taken only when it proves infeasibility by far more than the tolerance, so that every method
+//     would have said INFEASIBLE too (solve.hpp, kCertificateHintMargin); otherwise the method runs.
 //   * Undecided is a status. When neither tensions nor a certificate check out (rounding of the
 //     order of cond(A)·ε hides which it is), the status is ILL_CONDITIONED, never a guess.
 #pragma once
@@ -316,6 +320,10 @@ struct Problem {
     int preferred_free_cables[2] = {-1, -1};
     // Optional, for Ouyang–Shang: the previous solve's warm start (empty: solve from scratch).
     PlaneWarmStart plane_warm_start;
+    // Optional, for every method but max-margin: a Farkas vector to try first (n values; a
+    // neighbouring infeasible problem's Result::certificate), a hint like the others: one that does
+    // not prove this problem infeasible by the margin of solve.hpp is ignored. Empty: none.
+    Wrench certificate_hint;
 
     int n_dof() const noexcept { return static_cast<int>(A.rows()); }
     int n_cables() const noexcept { return static_cast<int>(A.cols()); }
@@ -333,6 +341,8 @@ struct Result {
                                     // negative (INFEASIBLE: the limits lack −s* on each side)
     Wrench wrench_error;            // RELAXED and HELD: A·T − w (n); empty otherwise (Solver only)
     PlaneWarmStart plane_warm_start;  // Ouyang–Shang: the warm start for the next solve (empty otherwise)
+    Wrench certificate;             // INFEASIBLE (and a Solver's RELAXED or HELD after it): the Farkas vector
+                                    // y that certified the normal solve's verdict (n values); empty otherwise
     Info info;
 };
 

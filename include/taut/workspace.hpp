@@ -47,8 +47,10 @@
 // positions on several threads (parallel_for) with one scratch per thread. The limits are checked
 // once per scratch (per pose with sag), A and w per solve. The feasibility solves run on the
 // scratch's Solver (solver.hpp), so each starts from the previous one's warm start (Ouyang–Shang's
-// pivot order and optimal vertex; its factors across the wrenches of one orientation): the same
-// statuses as cold solves (test_workspace), faster along a grid whose neighbours share them.
+// pivot order and optimal vertex; its factors across the wrenches of one orientation; outside the
+// workspace, the last infeasible pose's Farkas vector, which proves most of its neighbours
+// infeasible without an elimination): the same statuses as cold solves (test_workspace), faster
+// along a grid whose neighbours share them.
 #pragma once
 
 #include "taut/kinematics.hpp"

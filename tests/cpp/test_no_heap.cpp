@@ -99,6 +99,7 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
     const Problem r1 = random_problem(rng, 6, 7);
     const Problem far = random_problem(rng, 6, 10, 1.0);  // infeasible
     const Problem r2_far = paper_robot(0.45, 0.52, 0.55, 200.0 * table1_wrench());  // infeasible, r = 2
+    const Problem r2_far_next = paper_robot(0.46, 0.52, 0.55, 200.0 * table1_wrench());
     Problem r1_far = r1;
     r1_far.w *= 1000.0;
     struct Case {
@@ -135,6 +136,9 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
         {&r2, &r2_far, Method::IMPROVED_CLOSED_FORM, OnInfeasible::RELAX, Status::FEASIBLE, Status::METHOD_FAILED},
         {&r1, &r1_far, Method::INTERVAL, OnInfeasible::RELAX, Status::OPTIMAL, Status::RELAXED},
         {&r2, &r2_far, Method::OUYANG_SHANG, OnInfeasible::HOLD, Status::OPTIMAL, Status::HELD},
+        // The second infeasible pose proved by the first's Farkas vector (Problem::certificate_hint).
+        {&r2_far, &r2_far_next, Method::OUYANG_SHANG, OnInfeasible::FAIL, Status::INFEASIBLE, Status::INFEASIBLE},
+        {&r2_far, &r2_far_next, Method::MIN_NORM, OnInfeasible::HOLD, Status::INFEASIBLE, Status::INFEASIBLE},
     };
     for (const Case& c : cases) {
         SolverOptions options;
@@ -144,11 +148,15 @@ TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {
                       c.first->cost.data(), options);
         Result out;
         Status first = Status::NOT_RUN, second = Status::NOT_RUN;
+        Wrench first_certificate;
         const long allocations = without_heap([&] {
             first = solver.solve(c.first->A, c.first->w, out);
+            first_certificate = out.certificate;
             second = solver.solve(c.second->A, c.second->w, out);
         });
         EXPECT_EQ(allocations, 0) << method_name(c.method);
+        if (first == Status::INFEASIBLE && second == Status::INFEASIBLE)  // the second by the first's vector
+            EXPECT_TRUE(first_certificate.size() > 0 && out.certificate == first_certificate) << method_name(c.method);
         EXPECT_EQ(first, c.expected_first) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
         EXPECT_EQ(second, c.expected_second) << method_name(c.method) << " mode " << static_cast<int>(c.mode);
     }

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -103,7 +104,12 @@ std::vector<Problem> fig11_sweep() {
 
 struct Tally {
     int steps = 0, optimal = 0, warm_elimination = 0, same_pair = 0, refreshed = 0;
+    int infeasible = 0, by_certificate_hint = 0;  // infeasible steps, and those the previous one's Farkas vector proved
 };
+
+bool same_bits(const Wrench& a, const Wrench& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
 
 // The Solver (warm) along the steps against a cold solve() of each: the same status, the same
 // objective (same_objective), tensions that check out; and solve() handed the Solver's hints (the
@@ -115,9 +121,11 @@ void compare_along(const std::vector<Problem>& steps, Tally& tally, const char* 
     Solver solver(first.n_dof(), first.n_cables(), first.t_min.data(), first.t_max.data(), first.cost.data(), o);
     Result warm, cold, chained, previous;
     bool have_previous = false;
+    Wrench previous_certificate;  // the previous step's Farkas vector, when it was infeasible
     for (std::size_t s = 0; s < steps.size(); ++s) {
         const Problem& p = steps[s];
         const PlaneWarmStart hint = solver.problem().plane_warm_start;
+        ASSERT_TRUE(same_bits(solver.problem().certificate_hint, previous_certificate)) << label << " step " << s;
         solver.solve(p.A, p.w, warm);
         solve(p, Method::OUYANG_SHANG, cold);
         ASSERT_EQ(warm.status, cold.status) << label << " step " << s;
@@ -127,9 +135,19 @@ void compare_along(const std::vector<Problem>& steps, Tally& tally, const char* 
             handed.preferred_free_cables[0] = previous.free_cables[0];
             handed.preferred_free_cables[1] = previous.free_cables[1];
         }
+        handed.certificate_hint = previous_certificate;
         solve(handed, Method::OUYANG_SHANG, chained);
         ASSERT_EQ(chained.status, warm.status) << label << " step " << s;
+        ASSERT_TRUE(same_bits(chained.certificate, warm.certificate)) << label << " step " << s;
         ++tally.steps;
+        if (warm.status == Status::INFEASIBLE) {
+            ++tally.infeasible;
+            EXPECT_GT(certify_infeasible(p, warm.certificate.data()), 0.0) << label << " step " << s;
+            if (previous_certificate.size() > 0 && same_bits(warm.certificate, previous_certificate)) ++tally.by_certificate_hint;
+        } else {
+            EXPECT_EQ(warm.certificate.size(), 0) << label << " step " << s;
+        }
+        previous_certificate = chained.certificate;
         if (succeeded(warm.status)) {
             ++tally.optimal;
             EXPECT_TRUE(same_objective(warm.objective, cold.objective))
@@ -166,14 +184,94 @@ TEST(WarmStart, TrajectoriesOfRandomRobotsGiveTheColdAnswers) {
     for (int i = 0; i < 4; ++i) held_lost_held.push_back(paper_robot(0.5 + 1e-7, 0.5, 0.5, fig11_sweep()[0].w));
     compare_along(held_lost_held, tally, "held, lost, held");
     std::printf("warm start: %d steps, %d optimal; of those with a hint, %d kept the warm elimination, %d "
-                "refreshed the reference, %d kept the pair of lines\n",
-                tally.steps, tally.optimal, tally.warm_elimination, tally.refreshed, tally.same_pair);
+                "refreshed the reference, %d kept the pair of lines; %d infeasible, %d of them proved by the "
+                "previous step's certificate\n",
+                tally.steps, tally.optimal, tally.warm_elimination, tally.refreshed, tally.same_pair, tally.infeasible,
+                tally.by_certificate_hint);
     // The paths leave the workspace and come back, and the warm paths are taken most of the time.
     EXPECT_GT(tally.optimal, tally.steps / 4);
     EXPECT_LT(tally.optimal, tally.steps);
     EXPECT_GT(tally.warm_elimination, tally.optimal / 2);
     EXPECT_GT(tally.refreshed, 0);
     EXPECT_GT(tally.same_pair, tally.optimal / 2);
+    EXPECT_GT(tally.by_certificate_hint, tally.infeasible / 2);
+}
+
+// Problem::certificate_hint (types.hpp, solve.hpp): taken only where it proves infeasibility by far
+// more than the tolerance; otherwise, or when it is no proof at all, the method's own answer, bit
+// for bit; ignored by max-margin, whose s* it cannot give.
+TEST(WarmStart, ACertificateHintDecidesOnlyClearlyInfeasiblePoses) {
+    // Four cables of limits [0, 1] pulling along x: w_x beyond 4 is infeasible by w_x − 4, which
+    // y = (3, 0) proves (any positive multiple of e_x does).
+    const auto line = [](double w_x) {
+        Problem p;
+        p.A.resize(2, 4);
+        p.A << 1, 1, 1, 1, 0, 1, 0, -1;
+        p.w.resize(2);
+        p.w << w_x, 0.0;
+        p.t_min.setZero(4);
+        p.t_max.setOnes(4);
+        p.cost.setOnes(4);
+        return p;
+    };
+    Wrench y(2);
+    y << 3.0, 0.0;
+    for (Method method : {Method::OUYANG_SHANG, Method::SIMPLEX, Method::MIN_NORM, Method::FEASIBLE_CENTER}) {
+        Problem far = line(5.0);
+        far.certificate_hint = y;
+        Result r;
+        solve(far, method, r);
+        EXPECT_EQ(r.status, Status::INFEASIBLE) << method_name(method);
+        EXPECT_EQ(r.info.evidence, Evidence::FARKAS_CERTIFICATE);
+        EXPECT_TRUE(same_bits(r.certificate, y)) << method_name(method);  // the hint, not the method's own
+        EXPECT_TRUE(std::isnan(r.info.smallest_pivot));                  // no elimination ran
+        EXPECT_NEAR(r.info.certificate_gap, 1.0, 1e-12);
+        // Infeasible by 1e-7 N, below the hint's margin (1e-6 of |w| = 4): the method decides.
+        Problem near = line(4.0 + 1e-7), plain = near;
+        near.certificate_hint = y;
+        Result hinted, cold;
+        solve(near, method, hinted);
+        solve(plain, method, cold);
+        EXPECT_EQ(hinted.status, Status::INFEASIBLE) << method_name(method);
+        EXPECT_TRUE(same_bits(hinted.certificate, cold.certificate)) << method_name(method);
+    }
+    // Max-margin reports s* = −(w_x − 4)/4 below zero with or without a hint.
+    Problem far = line(5.0), plain = far;
+    far.certificate_hint = y;
+    Result hinted, cold;
+    solve(far, Method::MAX_MARGIN, hinted);
+    solve(plain, Method::MAX_MARGIN, cold);
+    EXPECT_EQ(hinted.status, Status::INFEASIBLE);
+    EXPECT_EQ(hinted.margin, cold.margin);
+    EXPECT_NEAR(hinted.margin, -0.25, 1e-12);
+}
+
+TEST(WarmStart, CertificateHintsThatProveNothingGiveTheColdBits) {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    int compared = 0;
+    for (int i = 0; i < 400; ++i) {
+        const int n = i % 3 == 0 ? 3 : 6, m = n + 2 + (i % 4 == 3 ? 2 : 0);
+        Problem p = random_problem(rng, n, m, i % 5 == 0 ? 0.3 : 0.0, i % 2 == 0);
+        const Method method = i % 4 == 0 ? Method::SIMPLEX : i % 4 == 1 ? Method::MIN_NORM : Method::AUTO;
+        Result cold, hinted;
+        solve(p, method, cold);
+        switch (i % 3) {
+            case 0: p.certificate_hint.resize(n); for (int k = 0; k < n; ++k) p.certificate_hint[k] = normal(rng); break;
+            case 1: p.certificate_hint.setConstant(n, NAN); break;
+            case 2: p.certificate_hint.setOnes(n - 1); break;  // the wrong size
+        }
+        solve(p, method, hinted);
+        if (succeeded(cold.status)) {
+            ++compared;
+            ASSERT_EQ(hinted.status, cold.status) << i;
+            for (int j = 0; j < m; ++j) ASSERT_EQ(hinted.tensions[j], cold.tensions[j]) << i;
+        } else {
+            // A random vector may prove an infeasible problem infeasible: then it is the certificate.
+            ASSERT_EQ(hinted.status, cold.status) << i;
+        }
+    }
+    EXPECT_GT(compared, 150);
 }
 
 TEST(WarmStart, HintsThatDoNotFitGiveTheColdBits) {
