@@ -411,6 +411,10 @@ def _cmd_workspace(args) -> int:
         found = [_orientation(robot, values, args.degrees) for values in args.orientation]
         orientations = np.array(found) if robot.kind == "spatial" else np.array(found, dtype=float)
     wrenches = _workspace_wrenches(robot, args)
+    if args.diameter is not None and not args.interference:
+        raise CommandError(f"--diameter {args.diameter:g} is the cables' diameter for --interference, which was not given")
+    if args.diameter is not None and not (np.isfinite(args.diameter) and args.diameter >= 0):
+        raise CommandError(f"--diameter {args.diameter:g}: the cables' diameter must be a non-negative length in m")
     if args.wrench is None and args.wrench_box is None and not (robot.mass is not None and args.gravity):
         _warn(args, "no --wrench or --wrench-box given (and no weight): the wrench set is w = 0")
     lower, upper = _frame_box(robot)
@@ -438,7 +442,9 @@ def _cmd_workspace(args) -> int:
                                f"got {len(args.acceleration_box)}")
         accelerations = (args.acceleration_box[:n], args.acceleration_box[n:])
     result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, margin=args.margin, closure=args.closure,
-                       method=args.method, threads=args.threads, progress=args.progress, accelerations=accelerations)
+                       method=args.method, threads=args.threads, progress=args.progress, accelerations=accelerations,
+                       interference=args.interference, diameter=args.diameter or 0.0)
+    free = result.interference_free  # None without --interference
     written = []
     if args.output is not None:
         written.append(str(result.save(args.output)))
@@ -473,6 +479,9 @@ def _cmd_workspace(args) -> int:
             "closure": None if result.closure is None else int(result.closure.sum()),
             "closure_fraction": result.closure_fraction,
             "closure_volume": result.closure_volume,
+            "interference_free": None if free is None else int(free.sum()),
+            "feasible_and_interference_free": None if free is None else int((free & result.feasible).sum()),
+            "cable_diameter": None if free is None else result.interference.diameter,
             "elapsed": result.elapsed,
             "threads": result.threads,
             "poses_per_second": result.poses_per_second,
@@ -511,6 +520,11 @@ def _cmd_workspace(args) -> int:
     if result.closure is not None:
         print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
               f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")
+    if free is not None:
+        usable = free & result.feasible
+        print(f"interference     none at {int(free.sum()):,} positions ({100 * free.mean():.2f} %), cable diameter "
+              f"{1000 * result.interference.diameter:g} mm; wrench-feasible and free of it: {int(usable.sum()):,} "
+              f"({100 * usable.mean():.2f} %)")
     print(f"time             {result.elapsed:.3f} s on {result.threads} thread{'s' if result.threads > 1 else ''}, "
           f"{result.poses_per_second:,.0f} poses/s")
     if written:
@@ -930,6 +944,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--no-margin", dest="margin", action="store_false",
                    help="flags only: skip the margin (the max-margin value, a second LP per pose)")
     p.add_argument("--closure", action="store_true", help="wrench-closure as well")
+    p.add_argument("--interference", action="store_true",
+                   help="also check, at every position and orientation, that no two cables come closer than "
+                        "--diameter and no cable passes through the platform (see taut.interference)")
+    p.add_argument("--diameter", type=float, metavar="M",
+                   help="with --interference: the cables' diameter in m (default 0: their axes must not cross)")
     p.add_argument("--method", default="auto", help="feasibility method (default auto: exact for the robot's redundancy)")
     p.add_argument("--threads", type=int, help="worker threads (default: every core)")
     p.add_argument("-o", "--output", metavar="FILE", help="write positions, flags and ratios to FILE (.npz or .csv)")

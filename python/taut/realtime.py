@@ -196,8 +196,12 @@ class Solver:
         if status == Status.INVALID_INPUT:
             self._explain(args)
         error = self.wrench_error.copy() if status in (Status.RELAXED, Status.HELD) else None
+        certificate = None
+        if status < 0 or error is not None:  # the Farkas vector of an infeasible pose
+            y = np.empty(len(self.wrench_error))
+            certificate = y if self._core.certificate(y) else None
         return Result(status, self.tensions.copy(), objective, residual, _core.method_name(ran), seconds, (f0, f1),
-                      None, margin, self._core.info(), error)
+                      None, margin, self._core.info(), error, None, certificate)
 
     def step(self, *args) -> Status:
         """``solve`` for a loop: the same arguments; returns the status, the tensions are in

@@ -166,6 +166,9 @@ class Result:
     #: ouyang-shang only: (pivot order, reference pivot, (strip i, strip j), (upper i, upper j)), the
     #: warm start for the next solve (C++ ``taut::PlaneWarmStart``)
     plane_warm_start: tuple | None = field(default=None, repr=False)
+    #: INFEASIBLE (and a Solver's RELAXED or HELD after it): the Farkas vector y, (n,), that certified
+    #: it: every T with A·T = w has (Aᵀy)·T = y·w, a value no T within the limits reaches. None otherwise.
+    certificate: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def info(self) -> Info:
@@ -308,6 +311,20 @@ def _warm_plane(warm_start, n: int) -> tuple[np.ndarray, float]:
     return plane, float(reference)
 
 
+def _warm_certificate(warm_start, n: int) -> tuple[np.ndarray, bool]:
+    """The core's certificate array (n; in: the hint, out: this answer's Farkas vector) and whether
+    it holds a hint. The core takes the hint only where it proves this problem infeasible."""
+    y = np.empty(n)
+    hint = None if warm_start is None else warm_start.certificate
+    if hint is None:
+        return y, False
+    hint = real_array("warm_start.certificate", hint)
+    if hint.shape != (n,):
+        raise ValueError(f"warm_start holds a certificate for n = {hint.size}; this problem has n = {n}")
+    y[:] = hint
+    return y, True
+
+
 def _sizes(A: np.ndarray) -> tuple[int, int]:
     n, m = A.shape[-2], A.shape[-1]
     if not 1 <= n <= _core.MAX_DOF:
@@ -335,7 +352,10 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     warm_start: the Result of a previous solve of the same robot (e.g. the previous pose of a
     trajectory); the simplex starts from its basis (a basis that does not fit the new problem is
     repaired or dropped, never trusted), Ouyang–Shang from its pivot order and optimal vertex
-    (``Result.plane_warm_start``, each checked before it is used). Other methods ignore it.
+    (``Result.plane_warm_start``, each checked before it is used). A Result that does not balance
+    its wrench hands only its ``certificate`` (INFEASIBLE), which decides this problem when it proves
+    it infeasible by a wide margin (every method but max-margin), as ``taut.Solver`` carries it.
+    Other methods ignore the rest.
     weights, t_ref: for "min-norm" only, min ½ Σ (weights_j (T_j − t_ref_j))²; weights (m,) or a
     scalar, > 0 (default 1), t_ref (m,) in N (default 0).
     prefer_free_cables: for m = n + 2, two cable indices (0-based) to keep as the plane coordinates
@@ -356,13 +376,19 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     chosen = _method(method, n, m)
     d, ref = _objective_options(method, chosen, weights, t_ref, m)
     preferred = _preferred_free_cables(prefer_free_cables, n, m)
-    basis, warm = _warm_basis(warm_start, n, m)
-    plane, reference = _warm_plane(warm_start, n)
+    if warm_start is not None and not isinstance(warm_start, Result):
+        raise TypeError(f"warm_start must be a taut.Result from a previous solve, or None; got {type(warm_start).__name__}")
+    # What a taut.Solver carries over: the warm starts of an answer that balanced the wrench, the
+    # certificate of one that did not.
+    balanced = warm_start if warm_start is not None and warm_start.status in (Status.OPTIMAL, Status.FEASIBLE) else None
+    basis, warm = _warm_basis(balanced, n, m)
+    plane, reference = _warm_plane(balanced, n)
+    certificate, hinted = _warm_certificate(warm_start, n)
     config = _settings(settings)
     tensions = np.empty(m)
-    status, ran, objective, residual, seconds, free, has_basis, margin, info, has_plane, next_reference = _core.solve(
-        A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred, plane, reference, *config._core_args
-    )
+    (status, ran, objective, residual, seconds, free, has_basis, margin, info, has_plane, next_reference,
+     has_certificate) = _core.solve(A, w, lo, hi, c, chosen, tensions, basis, warm, d, ref, *preferred, plane, reference,
+                                    certificate, hinted, *config._core_args)
     if status == _core.Status.INVALID_INPUT:
         real_array("A", A_in, ndim=2)
         real_array("w", w_in, shape=(n,))
@@ -373,7 +399,7 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     plane_kept = ((tuple(int(j) for j in plane[:n]), float(next_reference), (int(plane[n]), int(plane[n + 1])),
                    (bool(plane[n + 2]), bool(plane[n + 3]))) if has_plane else None)
     return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
-                  margin, info, None, plane_kept)
+                  margin, info, None, plane_kept, certificate if has_certificate else None)
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None, *,

@@ -518,12 +518,13 @@ NB_MODULE(_core, mod) {
         [](In<nb::ndim<2>> A, In<nb::ndim<1>> w, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max,
            In<nb::ndim<1>> cost, Method method, Out<nb::ndim<1>> tensions, Ints basis, bool warm,
            In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref, int preferred0, int preferred1, Ints plane,
-           double plane_reference, double feasibility, double residual, double rank, int iterations) {
+           double plane_reference, Out<nb::ndim<1>> certificate, bool certificate_hint, double feasibility,
+           double residual, double rank, int iterations) {
             Problem p = make_problem(A, w, t_min, t_max, cost);
             const int n = p.n_dof(), m = p.n_cables();
             const std::size_t ms = static_cast<std::size_t>(m);
             if (tensions.shape(0) != ms || basis.shape(0) != static_cast<std::size_t>(n + m) ||
-                plane.shape(0) != static_cast<std::size_t>(n + 4) ||
+                plane.shape(0) != static_cast<std::size_t>(n + 4) || certificate.shape(0) != static_cast<std::size_t>(n) ||
                 (weights.shape(0) != 0 && weights.shape(0) != ms) || (t_ref.shape(0) != 0 && t_ref.shape(0) != ms))
                 throw nb::value_error("solve: inconsistent array shapes");
             if (plane_reference > 0.0) {
@@ -535,6 +536,7 @@ NB_MODULE(_core, mod) {
                 hint.upper[0] = plane(n + 2) != 0;
                 hint.upper[1] = plane(n + 3) != 0;
             }
+            if (certificate_hint) p.certificate_hint = Eigen::Map<const Eigen::VectorXd>(certificate.data(), n);
             if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
             if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(t_ref.shape(0)));
             p.preferred_free_cables[0] = preferred0;
@@ -563,9 +565,11 @@ NB_MODULE(_core, mod) {
                 plane(n + 2) = next.upper[0] ? 1 : 0;
                 plane(n + 3) = next.upper[1] ? 1 : 0;
             }
+            const bool has_certificate = r.certificate.size() == n;
+            for (int i = 0; i < n; ++i) certificate(i) = has_certificate ? r.certificate[i] : NAN;
             return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.solve_time,
                                   nb::make_tuple(r.free_cables[0], r.free_cables[1]), has_basis, r.margin,
-                                  info_tuple(r.info), has_plane, next.reference_pivot);
+                                  info_tuple(r.info), has_plane, next.reference_pivot, has_certificate);
         });
 
     // limit_shortfall (solver.hpp): (shortfall, status of the max-margin solve that decided it).
@@ -658,6 +662,14 @@ NB_MODULE(_core, mod) {
                  return r.status;
              })
         .def("info", [](const Solver&) { return info_tuple(solver_result().info); })
+        // The last answer's Farkas vector into y (n values); false (y untouched) when it has none.
+        .def("certificate",
+             [](const Solver&, Out<nb::ndim<1>> y) {
+                 const Result& r = solver_result();
+                 if (r.certificate.size() == 0 || y.shape(0) != static_cast<std::size_t>(r.certificate.size())) return false;
+                 for (Eigen::Index i = 0; i < r.certificate.size(); ++i) y(i) = r.certificate[i];
+                 return true;
+             })
         .def("reset", &Solver::reset);
 
     // Fills xy (capacity, 2), vertex tensions (capacity, m) and the centroid's tensions (m); returns

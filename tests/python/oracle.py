@@ -315,6 +315,9 @@ RULES = {
                          "numerical rank < n: or RANK_DEFICIENT)",
     "objective": "exact methods within 1e-9·max(1, |reference|) of the oracle (min-norm: the tensions too; max-margin: of max(1, |s*|, 1e-6·‖T‖∞), the margin being a difference of tensions)",
     "contradicts": "no INFEASIBLE where another method's success verifies (in the band too: one verdict per problem)",
+    "certificate": "INFEASIBLE comes with result.certificate, a Farkas vector y that proves it here (long double "
+                   "sums): y·w lies outside the range of (Aᵀy)·T over the box by more than their rounding; any "
+                   "other status has none",
 }
 FEASIBLE_LEVEL = 1e-6  # s* above this (× scale): clearly feasible
 INFEASIBLE_BAND = 1e-9  # INFEASIBLE is allowed below this (× scale): the honest boundary band
@@ -387,6 +390,12 @@ def check(A, w, t_min, t_max, cost, o: Oracle, method: str, result, ill_conditio
         out.violations.append(("no-verdict", f"{status.name}, {s}"))
     if o.clearly_infeasible(FEASIBLE_LEVEL) and status != taut.Status.INFEASIBLE and status not in honest:
         out.violations.append(("missed-infeasible", f"{status.name}, {s}"))
+    y = getattr(result, "certificate", None)
+    if status == taut.Status.INFEASIBLE and (y is None or not farkas_gap(A, w, lo, hi, y) > 0.0):
+        out.violations.append(("certificate", "INFEASIBLE without a certificate" if y is None
+                               else f"certificate {np.asarray(y).tolist()} proves nothing here"))
+    if status != taut.Status.INFEASIBLE and y is not None:
+        out.violations.append(("certificate", f"{status.name} with a certificate"))
     if result.ok and T.shape == (m,) and np.all(np.isfinite(T)):
         if method in LP_METHODS:
             if o.lp_status != "optimal":
@@ -416,6 +425,19 @@ def check(A, w, t_min, t_max, cost, o: Oracle, method: str, result, ill_conditio
             if not out.error <= OBJECTIVE_TOL:
                 out.violations.append(("objective", f"margin {margin!r}, oracle {o.max_margin!r}"))
     return out
+
+
+def farkas_gap(A, w, t_min, t_max, y) -> float:
+    """How far y·w lies outside the range of (Aᵀy)·T over t_min ≤ T ≤ t_max, less a bound on the
+    rounding of the sums (long double): > 0 proves that no T within the limits has A·T = w."""
+    A, y, w = (np.asarray(x, dtype=np.longdouble) for x in (A, y, w))
+    lo, hi = np.asarray(t_min, dtype=np.longdouble), np.asarray(t_max, dtype=np.longdouble)
+    g = A.T @ y
+    top, bottom = np.maximum(g * lo, g * hi).sum(), np.minimum(g * lo, g * hi).sum()
+    yw = y @ w
+    size = (np.abs(A.T) @ np.abs(y) + np.abs(g)) @ np.maximum(np.abs(lo), np.abs(hi)) + np.abs(y) @ np.abs(w)
+    rounding = 16 * (A.shape[0] + A.shape[1]) * np.finfo(np.longdouble).eps * size
+    return float(max(yw - top, bottom - yw) - rounding)
 
 
 def verified_by(A, w, t_min, t_max, results: dict) -> str | None:

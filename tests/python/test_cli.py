@@ -83,3 +83,29 @@ def test_version_and_the_installed_command():
     assert done.returncode == 0 and done.stdout.strip() == f"taut {taut.__version__}"
     done = subprocess.run([sys.executable, "-m", "taut.cli", "solve", "--wrench", "1"], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
+
+
+def test_workspace_interference(capsys, tmp_path):
+    """--interference: the sweep's verdicts are those of taut.interference pose by pose, and the
+    summary counts what the saved file holds (CAROCA: some positions interfere, some are usable)."""
+    out_file = tmp_path / "ws.npz"
+    argv = ["workspace", "--robot", "caroca", "--count", "6", "--no-margin"]
+    code, out, err = run(capsys, *argv, "--interference", "--diameter", "0.05", "--json", "-o", str(out_file))
+    assert code == 0, err
+    summary = json.loads(out)
+    data = np.load(out_file)
+    robot = taut.Robot.load(taut.model_path("caroca"))
+    positions = np.column_stack([data["x"], data["y"], data["z"]])
+    free = np.array([not taut.interference(robot, p, None, diameter=0.05).interferes for p in positions])
+    np.testing.assert_array_equal(data["interference_free"], free)
+    usable = free & data["feasible"]
+    assert 0 < summary["interference_free"] == free.sum() < len(free)
+    assert 0 < summary["feasible_and_interference_free"] == usable.sum() < data["feasible"].sum()
+    assert summary["cable_diameter"] == 0.05
+    code, out, err = run(capsys, *argv, "--interference")
+    touching = sum(not taut.interference(robot, p, None).interferes for p in positions)
+    assert code == 0 and f"interference     none at {touching:,} positions" in out and "cable diameter 0 mm" in out
+    code, out, err = run(capsys, *argv, "--diameter", "0.02")
+    assert code == 2 and "--diameter 0.02 is the cables' diameter for --interference" in err
+    code, out, err = run(capsys, *argv, "--interference", "--diameter", "-1")
+    assert code == 2 and "must be a non-negative length" in err

@@ -152,6 +152,21 @@ def test_reproduction_2_wide_limits_infeasible():
             assert r.status == taut.Status.INFEASIBLE, (method, r.status.name)
 
 
+def test_certificates_prove_infeasibility_and_nothing_else():
+    """The certificate rule has teeth: taut's Farkas vector for w = (0, −150) proves it in long
+    double, the zero vector and a vector with a wrong sign do not, and at a feasible wrench no vector
+    can (the rule is checked on every INFEASIBLE answer of every family above)."""
+    w = np.array([0.0, -150.0])
+    lo, hi = np.full(4, 1.0), np.asarray(SQUARE_T_MAX, dtype=float) * np.ones(4)
+    y = taut.solve(SQUARE, w, lo, hi).certificate
+    assert y is not None and O.farkas_gap(SQUARE, w, lo, hi, y) > 1.0  # s* ≈ −3.5 N: newtons, not rounding
+    assert not O.farkas_gap(SQUARE, w, lo, hi, np.zeros(2)) > 0
+    assert not O.farkas_gap(SQUARE, w, lo, hi, y * np.array([1.0, -1.0])) > 0
+    feasible = taut.solve(SQUARE, np.array([0.0, -5.0]), lo, hi)
+    assert feasible.ok and feasible.certificate is None
+    assert not O.farkas_gap(SQUARE, np.array([0.0, -5.0]), lo, hi, y) > 0
+
+
 def test_reproduction_3_min_norm_on_a_degenerate_set():
     A = np.array([1.841795382135188, -0.067633272158395735, 1.1850196302431564, -0.53686849540965242, -0.1240314553365334,
                   -0.030773289745300015, -0.89290403746949276, -1.3423296262580136, -0.51197121413363222, -1.8064489462105349,

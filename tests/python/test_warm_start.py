@@ -7,6 +7,7 @@ agrees with HiGHS."""
 import numpy as np
 import pytest
 
+import oracle as O
 import problems as P
 import taut
 
@@ -34,8 +35,8 @@ def test_warm_steps_of_shipped_models_give_the_cold_answers(name, rng, count_sca
     k = int(round(400 * count_scale))
     path = smooth(rng, k, dim + 3 + n)
     solver = taut.Solver(robot, method="ouyang-shang")
-    carried = None  # the previous answer, when it balanced: what the Solver carries over
-    counts = {"steps": 0, "optimal": 0, "highs": 0}
+    carried = None  # the previous answer: the Solver carries its warm starts, or its certificate
+    counts = {"steps": 0, "optimal": 0, "highs": 0, "infeasible": 0, "by_certificate": 0}
     mismatches = []
     scale = float(np.max(robot.t_max))
     for s in range(k):
@@ -56,13 +57,19 @@ def test_warm_steps_of_shipped_models_give_the_cold_answers(name, rng, count_sca
             continue
         got = solver.solve(position, orientation, w)
         cold = taut.solve(A, w, robot.t_min, robot.t_max, method="ouyang-shang")
-        prefer = carried.free_cables if carried is not None else None
+        prefer = carried.free_cables if carried is not None and carried.ok else None
         handed = taut.solve(A, w, robot.t_min, robot.t_max, method="ouyang-shang", warm_start=carried,
                             prefer_free_cables=prefer)
         counts["steps"] += 1
         label = f"{name} step {s} at {np.round(position, 3)}"
         if not (got.status == cold.status == handed.status):
             mismatches.append(f"{label}: Solver {got.status.name}, cold {cold.status.name}, handed {handed.status.name}")
+        elif got.status == taut.Status.INFEASIBLE:
+            counts["infeasible"] += 1
+            if not (np.array_equal(got.certificate, handed.certificate) and O.farkas_gap(A, w, robot.t_min, robot.t_max, got.certificate) > 0):
+                mismatches.append(f"{label}: certificate {got.certificate} vs solve handed its hints {handed.certificate}")
+            if carried is not None and carried.certificate is not None and np.array_equal(got.certificate, carried.certificate):
+                counts["by_certificate"] += 1
         elif got.ok:
             counts["optimal"] += 1
             if not np.array_equal(got.tensions, handed.tensions):
@@ -74,8 +81,9 @@ def test_warm_steps_of_shipped_models_give_the_cold_answers(name, rng, count_sca
                 counts["highs"] += 1
                 if not (ref.status == "optimal" and np.isclose(got.objective, ref.objective, rtol=1e-7, atol=1e-7)):
                     mismatches.append(f"{label}: objective {got.objective!r}, HiGHS {ref.status} {ref.objective!r}")
-        carried = handed if handed.ok else None
+        carried = handed
     report(f"warm start: {name}", [f"{counts['steps']} steps, {counts['optimal']} optimal "
-                                   f"({counts['highs']} checked against HiGHS)"])
+                                   f"({counts['highs']} checked against HiGHS), {counts['infeasible']} infeasible "
+                                   f"({counts['by_certificate']} proved by the previous step's certificate)"])
     assert not mismatches, f"{len(mismatches)} mismatches:\n" + "\n".join(mismatches[:10])
     assert 0 < counts["optimal"] < counts["steps"], "the path should leave the workspace and come back"
