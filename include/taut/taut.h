@@ -112,6 +112,10 @@ TAUT_C_API int taut_solve_pose(taut_solver* solver, const double* position, cons
                                double* tensions, double* wrench_error);
 /* The last solve's details. */
 TAUT_C_API void taut_solver_info(const taut_solver* solver, taut_info* info);
+/* The last solve's Farkas vector y (n values into y) when its normal solve was INFEASIBLE (also
+ * under RELAXED and HELD): every T with A T = w has (A'y)'T = y'w, which no T within the limits
+ * reaches. Returns n, or 0 (y untouched) when there is none or an argument is NULL. */
+TAUT_C_API int taut_solver_certificate(const taut_solver* solver, double* y);
 
 /* R = Rz(alpha) Ry(beta) Rx(gamma), radians, row-major into rotation (9 values). */
 TAUT_C_API void taut_rotation_zyx(double alpha, double beta, double gamma, double* rotation);

@@ -228,6 +228,7 @@ def _cmd_solve(args) -> int:
             "residual": float(result.residual) if result.ok else None,
             "solve_time": result.solve_time,
             "free_cable_numbers": [int(c) + 1 for c in result.free_cables if c >= 0],  # from 1, as in the text
+            "certificate": None if result.certificate is None else [float(v) for v in result.certificate],
         }
         print(json.dumps(out, indent=2))
     else:
@@ -244,6 +245,12 @@ def _cmd_solve(args) -> int:
         print(f"wrench w     {', '.join(f'{v:g}' for v in w)}   (the wrench the cables supply, w = −(F; M){source})")
         print(f"method       {result.method}")
         print(f"status       {result.status.name}: {result.message}")
+        if result.certificate is not None:
+            y = result.certificate
+            g = A.T @ y
+            reach = np.sort(np.stack([g * robot.t_min, g * robot.t_max]), axis=0).sum(axis=1)
+            print(f"certificate  y = ({', '.join(f'{v:.6g}' for v in y)}): every T with A·T = w has (Aᵀy)·T = y·w = "
+                  f"{float(y @ w):.6g}, which T within the limits cannot reach ({reach[0]:.6g} … {reach[1]:.6g})")
         if result.ok:
             print()
             print(" cable   tension [N]   limits [N]      (cables numbered from 1)")

@@ -352,10 +352,10 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     warm_start: the Result of a previous solve of the same robot (e.g. the previous pose of a
     trajectory); the simplex starts from its basis (a basis that does not fit the new problem is
     repaired or dropped, never trusted), Ouyang–Shang from its pivot order and optimal vertex
-    (``Result.plane_warm_start``, each checked before it is used). A Result that does not balance
-    its wrench hands only its ``certificate`` (INFEASIBLE), which decides this problem when it proves
-    it infeasible by a wide margin (every method but max-margin), as ``taut.Solver`` carries it.
-    Other methods ignore the rest.
+    (``Result.plane_warm_start``, each checked before it is used), and every method but max-margin
+    from an INFEASIBLE one's ``certificate``, which decides this problem when it proves it
+    infeasible by a wide margin. Other methods ignore the rest. (``taut.Solver`` carries only the
+    certificate from an answer that does not balance its wrench.)
     weights, t_ref: for "min-norm" only, min ½ Σ (weights_j (T_j − t_ref_j))²; weights (m,) or a
     scalar, > 0 (default 1), t_ref (m,) in N (default 0).
     prefer_free_cables: for m = n + 2, two cable indices (0-based) to keep as the plane coordinates
@@ -376,13 +376,8 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     chosen = _method(method, n, m)
     d, ref = _objective_options(method, chosen, weights, t_ref, m)
     preferred = _preferred_free_cables(prefer_free_cables, n, m)
-    if warm_start is not None and not isinstance(warm_start, Result):
-        raise TypeError(f"warm_start must be a taut.Result from a previous solve, or None; got {type(warm_start).__name__}")
-    # What a taut.Solver carries over: the warm starts of an answer that balanced the wrench, the
-    # certificate of one that did not.
-    balanced = warm_start if warm_start is not None and warm_start.status in (Status.OPTIMAL, Status.FEASIBLE) else None
-    basis, warm = _warm_basis(balanced, n, m)
-    plane, reference = _warm_plane(balanced, n)
+    basis, warm = _warm_basis(warm_start, n, m)
+    plane, reference = _warm_plane(warm_start, n)
     certificate, hinted = _warm_certificate(warm_start, n)
     config = _settings(settings)
     tensions = np.empty(m)

@@ -156,6 +156,13 @@ void taut_solver_info(const taut_solver* s, taut_info* info) {
     info->free_cables[1] = r.free_cables[1];
 }
 
+int taut_solver_certificate(const taut_solver* s, double* y) {
+    if (!s || !y) return 0;
+    const Wrench& c = s->result.certificate;
+    for (Eigen::Index i = 0; i < c.size(); ++i) y[i] = c[i];
+    return static_cast<int>(c.size());
+}
+
 void taut_rotation_zyx(double alpha, double beta, double gamma, double* rotation) {
     if (!rotation) return;
     const Eigen::Matrix3d R = rotation_zyx(alpha, beta, gamma);

@@ -74,7 +74,7 @@ TEST(CApi, SameTensionsAsTheCppSolverBitForBit) {
             so.method = static_cast<Method>(method);
             so.on_infeasible = static_cast<OnInfeasible>(mode);
             Solver cpp(6, 9, base.t_min.data(), base.t_max.data(), base.cost.data(), so);
-            int relaxed_or_held = 0;
+            int relaxed_or_held = 0, certified = 0;
             for (int k = 0; k < 30; ++k) {
                 Problem p = base;
                 std::normal_distribution<double> normal;
@@ -97,8 +97,17 @@ TEST(CApi, SameTensionsAsTheCppSolverBitForBit) {
                 taut_solver_info(c, &info);
                 EXPECT_EQ(info.status, status);
                 EXPECT_EQ(info.method, static_cast<int>(r.method));
+                double y[6];
+                const int has = taut_solver_certificate(c, y);
+                ASSERT_EQ(has, static_cast<int>(r.certificate.size())) << k;
+                if (has) {
+                    ++certified;
+                    for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::memcmp(&y[i], &r.certificate[i], sizeof(double)) == 0);
+                    EXPECT_GT(certify_infeasible(p, y), 0.0) << k;
+                }
             }
             if (mode != TAUT_ON_INFEASIBLE_FAIL) EXPECT_GT(relaxed_or_held, 0);
+            EXPECT_GT(certified, 0);
             taut_solver_destroy(c);
         }
     }

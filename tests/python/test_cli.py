@@ -46,6 +46,21 @@ def test_infeasible_is_exit_code_1_with_the_status(capsys):
     code, out, err = run(capsys, "solve", "--position", "0.5", "0.5", "0.5", "--wrench", "5000", "0", "0", "0", "0", "0")
     assert code == 1 and err == ""
     assert "INFEASIBLE" in out and "tension [N]" not in out
+    assert "certificate  y = (" in out and "which T within the limits cannot reach" in out
+
+
+def test_infeasible_json_carries_a_certificate_that_proves_it(capsys):
+    import oracle as O
+
+    code, out, err = run(capsys, "solve", "--position", "0.5", "0.5", "0.5", "--wrench", "5000", "0", "0", "0", "0", "0",
+                         "--json")
+    data = json.loads(out)
+    assert code == 1 and data["status"] == "INFEASIBLE"
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    A = robot.structure_matrix([0.5, 0.5, 0.5], robot.home_orientation)  # the command's default orientation
+    assert O.farkas_gap(A, np.array([5000.0, 0, 0, 0, 0, 0]), robot.t_min, robot.t_max, data["certificate"]) > 1.0
+    code, out, err = run(capsys, "solve", *PAPER_POSE, *PAPER_W, "--json")
+    assert json.loads(out)["certificate"] is None
 
 
 @pytest.mark.parametrize(

@@ -4,6 +4,8 @@ the objective of a cold ``taut.solve``, ``taut.solve`` handed the previous resul
 (``warm_start=``, ``prefer_free_cables=``) gives the Solver's bits, and a sample of the optimal steps
 agrees with HiGHS."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -81,7 +83,8 @@ def test_warm_steps_of_shipped_models_give_the_cold_answers(name, rng, count_sca
                 counts["highs"] += 1
                 if not (ref.status == "optimal" and np.isclose(got.objective, ref.objective, rtol=1e-7, atol=1e-7)):
                     mismatches.append(f"{label}: objective {got.objective!r}, HiGHS {ref.status} {ref.objective!r}")
-        carried = handed
+        # The Solver keeps only the certificate of an answer that does not balance the wrench.
+        carried = handed if handed.ok else dataclasses.replace(handed, plane_warm_start=None, basis=None)
     report(f"warm start: {name}", [f"{counts['steps']} steps, {counts['optimal']} optimal "
                                    f"({counts['highs']} checked against HiGHS), {counts['infeasible']} infeasible "
                                    f"({counts['by_certificate']} proved by the previous step's certificate)"])
