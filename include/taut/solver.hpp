@@ -260,6 +260,7 @@ public:
         have_last_ = false;
         problem_.preferred_free_cables[0] = problem_.preferred_free_cables[1] = -1;
         problem_.plane_warm_start = PlaneWarmStart();
+        problem_.certificate_hint.resize(0);
         factors_.forget();
     }
 

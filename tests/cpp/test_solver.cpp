@@ -92,6 +92,11 @@ TEST(Solver, FailIsTodaysInfeasible) {
     Result r;
     EXPECT_EQ(solver->solve(p.A, p.w, r), Status::INFEASIBLE);
     EXPECT_TRUE(std::isnan(r.tensions[0]));
+    // Its Farkas vector becomes the next pose's hint (types.hpp), which reset() forgets with the rest.
+    ASSERT_EQ(r.certificate.size(), p.n_dof());
+    EXPECT_TRUE(solver->problem().certificate_hint == r.certificate);
+    solver->reset();
+    EXPECT_EQ(solver->problem().certificate_hint.size(), 0);
 }
 
 TEST(Solver, RelaxOnAHandMadeLine) {
