@@ -409,6 +409,31 @@ Case random_case(std::size_t count, std::uint64_t seed) {
     return c;
 }
 
+// The workspace sweep of `taut reproduce` (taut.workspace, benchmarks/workspace_bench.py) on a
+// coarser grid: count³ positions where the platform fits in the frame (x 0.15 … 0.85, y 0.10 … 0.90,
+// z 0.05 … 0.95 m; z fastest, as taut.Grid orders them), the robot's orientation, Table 1's first
+// wrench. --count-only walks it through one taut::Solver, as taut::workspace() does.
+Case workspace_case(const Robot& robot, int count) {
+    Case c;
+    c.label = "workspace grid " + std::to_string(count) + "^3, w = [5, 5.5, 5, 0.5, 0.4, 0.5]";
+    c.t_min = robot.t_min;
+    c.t_max = robot.t_max;
+    c.cost = robot.cost;
+    const double lower[3] = {0.15, 0.10, 0.05}, upper[3] = {0.85, 0.90, 0.95};
+    auto at = [&](int axis, int i) { return lower[axis] + (upper[axis] - lower[axis]) * i / (count - 1); };
+    for (int i = 0; i < count; ++i)
+        for (int j = 0; j < count; ++j)
+            for (int k = 0; k < count; ++k) {
+                const Eigen::Vector3d p(at(0, i), at(1, j), at(2, k));
+                taut::StructureMatrix A;
+                if (taut::structure_matrix(robot.geometry, p, robot.R, A) >= 0) continue;  // not a pose
+                c.positions.push_back(p);
+                c.wrenches.push_back(wrench6(5.0, 5.5, 5.0, 0.5, 0.4, 0.5));
+                c.A.push_back(A);
+            }
+    return c;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Trajectories (taut_bench --trajectory)
 
@@ -559,7 +584,8 @@ struct Options {
     int repeat = 3, peer_repeat = 3, every = 1;
     std::size_t random = 20000, steps = 20000, random_steps = 20000, solves = 0, verdicts = 0;
     std::string robot_file, json_file, peers_dir, count_only, family = "paper";
-    bool peers = true, progress_lines = false, quiet = false, trajectory = false;
+    int grid_count = 41;
+    bool peers = true, progress_lines = false, quiet = false, trajectory = false, certificate_hint = true;
 };
 
 // An answer passes when it balances w and keeps within the limits to 1e-6 relative (DAQP's and
@@ -794,8 +820,9 @@ struct CountJob {
     const TautMethod* method = nullptr;
     Peer* peer = nullptr;
     taut_peer* handle = nullptr;
-    taut::Solver* solver = nullptr;  // the trajectory family: taut's method through a Solver, warm
-    std::size_t infeasible = 0, fallbacks = 0, refined = 0;  // tallies of taut's results
+    taut::Solver* solver = nullptr;  // the trajectory and workspace families: taut's method through a Solver, warm
+    bool without_certificate_hint = false;  // the Solver's Farkas vector forgotten before every solve
+    std::size_t infeasible = 0, fallbacks = 0, refined = 0, by_hint = 0;  // tallies of taut's results
 };
 
 double count_loop(CountJob& job) {
@@ -823,8 +850,15 @@ double count_loop(CountJob& job) {
             prob.A = *As[i];
             prob.w = *ws[i];
             if (job.solver || method) {
-                if (job.solver) job.solver->solve(prob.A, prob.w, result);
-                else taut::solve_untimed(prob, method->method, result);
+                if (job.solver) {
+                    if (job.without_certificate_hint) job.solver->problem().certificate_hint.resize(0);
+                    const bool hinted = job.solver->problem().certificate_hint.size() > 0;
+                    job.solver->solve(prob.A, prob.w, result);
+                    job.by_hint += hinted && result.certificate == job.solver->problem().certificate_hint &&
+                                   std::isnan(result.info.smallest_pivot);
+                } else {
+                    taut::solve_untimed(prob, method->method, result);
+                }
                 if (taut::succeeded(result.status)) checksum += result.objective;
                 job.infeasible += result.status == taut::Status::INFEASIBLE;
                 job.fallbacks += result.info.fallback;
@@ -945,9 +979,11 @@ Options parse(int argc, char** argv) {
         else if (a == "--solves") o.solves = static_cast<std::size_t>(count(value(), 1, 1000000000));
         else if (a == "--family") {
             o.family = value();
-            if (o.family != "paper" && o.family != "random" && o.family != "trajectory")
-                die("--family needs 'paper', 'random' or 'trajectory', got '" + o.family + "'");
+            if (o.family != "paper" && o.family != "random" && o.family != "trajectory" && o.family != "workspace")
+                die("--family needs 'paper', 'random', 'trajectory' or 'workspace', got '" + o.family + "'");
         }
+        else if (a == "--grid-count") o.grid_count = static_cast<int>(count(value(), 2, 201));
+        else if (a == "--no-certificate-hint") o.certificate_hint = false;
         else if (a == "--robot") o.robot_file = value();
         else if (a == "--json") o.json_file = value();
         else if (a == "--peers-dir") o.peers_dir = value();
@@ -976,8 +1012,11 @@ Options parse(int argc, char** argv) {
                 "                    --tool=callgrind --toggle-collect=taut_bench_count_loop\n"
                 "  --solves N        solves for --count-only (default: one pass over the family)\n"
                 "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order), random,\n"
-                "                    or trajectory (Figs. 9-10 walked for --steps steps, through a\n"
-                "                    taut::Solver with warm starts)\n"
+                "                    trajectory (Figs. 9-10 walked for --steps steps, through a\n"
+                "                    taut::Solver with warm starts), or workspace (the workspace sweep's\n"
+                "                    grid, --grid-count N points per axis (default 41), through a Solver)\n"
+                "  --no-certificate-hint  trajectory and workspace: the Solver forgets the last infeasible\n"
+                "                    pose's Farkas vector before every solve (types.hpp, certificate_hint)\n"
                 "  --robot FILE      robot in taut_bench's text format (default: the paper's robot)\n"
                 "  --json FILE       write every figure as JSON to FILE\n"
                 "  --peers-dir DIR   where the taut_peer_*.so plugins are (default: beside this program)\n"
@@ -1052,6 +1091,7 @@ int main(int argc, char** argv) {
         std::vector<Case> cases;
         if (opt.family == "paper") cases = paper_cases(robot, opt.every);
         else if (opt.family == "trajectory") cases.push_back(trajectory_cases(robot, opt.steps, 0).front());
+        else if (opt.family == "workspace") cases.push_back(workspace_case(robot, opt.grid_count));
         else cases.push_back(random_case(opt.random ? opt.random : 2000, 2016));
         std::vector<const taut::StructureMatrix*> As;
         std::vector<const taut::Wrench*> ws;
@@ -1081,12 +1121,13 @@ int main(int argc, char** argv) {
                           : nullptr;
         if (peer && !job.handle) die("--count-only " + opt.count_only + ": the peer could not create its problem object");
         std::unique_ptr<taut::Solver> solver;
-        if (opt.family == "trajectory" && method) {
+        if ((opt.family == "trajectory" || opt.family == "workspace") && method) {
             taut::SolverOptions so;
             so.method = method->method;
             solver = std::make_unique<taut::Solver>(n, static_cast<int>(job.prob.t_min.size()), job.prob.t_min.data(),
                                                     job.prob.t_max.data(), job.prob.cost.data(), so);
             job.solver = solver.get();
+            job.without_certificate_hint = !opt.certificate_hint;
         }
         const std::size_t solves = job.solves = opt.solves ? opt.solves : job.As.size();
         const double checksum = taut_bench_count_loop(&job);
@@ -1094,8 +1135,9 @@ int main(int argc, char** argv) {
         std::printf("count-only %s: %zu solves on the %s family (%zu problems), checksum %.17g\n",
                     opt.count_only.c_str(), solves, opt.family.c_str(), job.As.size(), checksum);
         if (method)
-            std::printf("  %zu infeasible, %zu checked by the simplex (fallback), %zu refined by the exactness step\n",
-                        job.infeasible, job.fallbacks, job.refined);
+            std::printf("  %zu infeasible, %zu checked by the simplex (fallback), %zu refined by the exactness step; "
+                        "%zu proved by the previous pose's certificate\n",
+                        job.infeasible, job.fallbacks, job.refined, job.by_hint);
         return 0;
     }
 

@@ -195,6 +195,25 @@ def test_count_only_walks_a_trajectory_through_the_solver():
 
 
 @pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_count_only_sweeps_the_workspace_grid_with_and_without_the_certificate_hint():
+    import re
+    import subprocess
+
+    # The workspace sweep's grid through a warm Solver: the previous pose's Farkas vector proves
+    # many infeasible poses; forgetting it changes no verdict and no optimum (the same checksum).
+    cmd = [str(reproduce.find_bench()), "--count-only", "ouyang-shang", "--family", "workspace", "--grid-count", "15"]
+    runs = [subprocess.run(cmd + extra, check=True, capture_output=True, text=True).stdout
+            for extra in ([], ["--no-certificate-hint"])]
+    pattern = r"checksum (\S+)\n\s+(\d+) infeasible, 0 checked by the simplex \(fallback\), \d+ refined by the exactness step; (\d+) proved by the previous pose's certificate"
+    found = [re.search(pattern, out) for out in runs]
+    assert all(found), runs
+    (sum_hint, infeasible_hint, by_hint), (sum_cold, infeasible_cold, by_cold) = (f.groups() for f in found)
+    assert "3375 solves on the workspace family (3375 problems)" in runs[0], runs[0]
+    assert sum_hint == sum_cold and infeasible_hint == infeasible_cold
+    assert int(by_cold) == 0 and int(infeasible_hint) // 3 < int(by_hint) < int(infeasible_hint)
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
 def test_verdicts_split_the_random_family_as_the_solver_does():
     import subprocess
 
