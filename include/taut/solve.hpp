@@ -137,11 +137,11 @@ inline void certified_infeasible(const Problem& p, const double* y, double gap, 
 }
 
 // Problem::certificate_hint is taken when its margin (certify_infeasible(), newtons of tension the
-// limits lack) exceeds this, relative to the largest of 1, the limits and the wrench: every tension
-// that balances w then violates a limit by at least margin / m (types.hpp), thousands of times the
-// tolerance τ = 1e-10 · S of the methods unless the scale S of their basic solution is over a
-// thousand times the limits and the wrench, so the methods would all have said INFEASIBLE. A pose
-// infeasible by less is left to them.
+// limits lack) exceeds this, relative to size = max(1, |limits|, ‖w‖∞): every T with A·T = w then
+// violates some limit by at least margin / m ≥ 1e-6 · size / 16 (Σ_j |g_j| v_j ≥ margin · max_j |g_j|
+// for the violations v_j), over 600 times the methods' tolerance τ = 1e-10 · max(S, |limit|) unless
+// the scale S of their basic solution exceeds size by as much, so they would all have said
+// INFEASIBLE. A pose infeasible by less is left to them.
 constexpr double kCertificateHintMargin = 1e-6;
 
 // INFEASIBLE from p.certificate_hint, when it proves that by the margin above; false otherwise.
