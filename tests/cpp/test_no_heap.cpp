@@ -274,6 +274,40 @@ TEST(NoHeap, CApiWithoutAllocatingAfterCreate) {
     taut_solver_destroy(posed);
 }
 
+TEST(NoHeap, WorkspacePosesWithoutAllocating) {
+    // evaluate_pose() (workspace.hpp) along x = y = z, into the paper robot's workspace for a large
+    // moment and out of it, with the margin and the closure ratio: the warm starts, the certificate hint of the
+    // infeasible poses and the margin LPs, all on the scratch prepared before the guard is armed.
+    WorkspaceQuery query;
+    query.geometry = paper_geometry();
+    query.t_min.setConstant(8, 1.0);
+    query.t_max.setConstant(8, 540.0);
+    const Eigen::Matrix3d R = rotation_zyx(0.035, 0.052, 0.017);
+    double rotation[9];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) rotation[3 * i + j] = R(i, j);
+    const double w[6] = {5.0, 5.5, 5.0, 20.0, 16.0, 20.0};  // Table 1's first forces, 40 times its moments
+    query.rotations = rotation;
+    query.n_wrenches = 1;
+    query.wrenches = w;
+    query.margin = true;
+    query.closure = true;
+    WorkspaceScratch scratch;
+    prepare_scratch(query, scratch);
+    int feasible = 0, infeasible = 0;
+    const long allocations = without_heap([&] {
+        for (int i = 0; i <= 60; ++i) {
+            const double x = 0.16 + 0.0113 * i;
+            const PoseVerdict v = evaluate_pose(query, Eigen::Vector3d(x, x, x), scratch);
+            feasible += v.feasible();
+            infeasible += v.status == Status::INFEASIBLE;
+        }
+    });
+    EXPECT_EQ(allocations, 0);
+    EXPECT_GT(feasible, 10);
+    EXPECT_GT(infeasible, 20);
+}
+
 TEST(NoHeap, ForwardKinematicsAndInterferenceWithoutAllocating) {
     Geometry g = paper_geometry();
     Geometry pulleys = g;
