@@ -851,11 +851,12 @@ double count_loop(CountJob& job) {
             prob.w = *ws[i];
             if (job.solver || method) {
                 if (job.solver) {
-                    if (job.without_certificate_hint) job.solver->problem().certificate_hint.resize(0);
-                    const bool hinted = job.solver->problem().certificate_hint.size() > 0;
+                    taut::Wrench& hint = job.solver->problem().certificate_hint;
+                    if (job.without_certificate_hint) hint.resize(0);
+                    const taut::Wrench given = hint;  // the solve's commit replaces it
                     job.solver->solve(prob.A, prob.w, result);
-                    job.by_hint += hinted && result.certificate == job.solver->problem().certificate_hint &&
-                                   std::isnan(result.info.smallest_pivot);
+                    job.by_hint += given.size() > 0 && result.certificate.size() == given.size() &&
+                                   result.certificate == given;  // the given vector came back
                 } else {
                     taut::solve_untimed(prob, method->method, result);
                 }

@@ -94,6 +94,7 @@ TEST(Solver, FailIsTodaysInfeasible) {
     EXPECT_TRUE(std::isnan(r.tensions[0]));
     // Its Farkas vector becomes the next pose's hint (types.hpp), which reset() forgets with the rest.
     ASSERT_EQ(r.certificate.size(), p.n_dof());
+    ASSERT_EQ(solver->problem().certificate_hint.size(), r.certificate.size());
     EXPECT_TRUE(solver->problem().certificate_hint == r.certificate);
     solver->reset();
     EXPECT_EQ(solver->problem().certificate_hint.size(), 0);
