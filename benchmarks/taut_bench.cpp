@@ -583,7 +583,7 @@ struct Progress {
 struct Options {
     int repeat = 3, peer_repeat = 3, every = 1;
     std::size_t random = 20000, steps = 20000, random_steps = 20000, solves = 0, verdicts = 0;
-    std::string robot_file, json_file, peers_dir, count_only, family = "paper";
+    std::string robot_file, json_file, peers_dir, count_only, record_file, family = "paper";
     int grid_count = 41;
     bool peers = true, progress_lines = false, quiet = false, trajectory = false, certificate_hint = true;
 };
@@ -823,6 +823,7 @@ struct CountJob {
     taut::Solver* solver = nullptr;  // the trajectory and workspace families: taut's method through a Solver, warm
     bool without_certificate_hint = false;  // the Solver's Farkas vector forgotten before every solve
     std::size_t infeasible = 0, fallbacks = 0, refined = 0, by_hint = 0;  // tallies of taut's results
+    std::vector<double>* record = nullptr;  // --record: each taut solve's status and m tensions
 };
 
 double count_loop(CountJob& job) {
@@ -861,6 +862,10 @@ double count_loop(CountJob& job) {
                     taut::solve_untimed(prob, method->method, result);
                 }
                 if (taut::succeeded(result.status)) checksum += result.objective;
+                if (job.record) {
+                    job.record->push_back(static_cast<double>(result.status));
+                    job.record->insert(job.record->end(), result.tensions.data(), result.tensions.data() + m);
+                }
                 job.infeasible += result.status == taut::Status::INFEASIBLE;
                 job.fallbacks += result.info.fallback;
                 job.refined += result.info.refined;
@@ -977,6 +982,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--steps") o.steps = static_cast<std::size_t>(count(value(), 2, 100000000));
         else if (a == "--random-steps") o.random_steps = static_cast<std::size_t>(count(value(), 2, 100000000));
         else if (a == "--count-only") o.count_only = value();
+        else if (a == "--record") o.record_file = value();
         else if (a == "--solves") o.solves = static_cast<std::size_t>(count(value(), 1, 1000000000));
         else if (a == "--family") {
             o.family = value();
@@ -1012,6 +1018,8 @@ Options parse(int argc, char** argv) {
                 "                    alone), untimed, in taut_bench_count_loop(), for valgrind\n"
                 "                    --tool=callgrind --toggle-collect=taut_bench_count_loop\n"
                 "  --solves N        solves for --count-only (default: one pass over the family)\n"
+                "  --record FILE     --count-only with a taut method: write each solve's status and its m\n"
+                "                    tensions to FILE as raw doubles, to compare two builds bit for bit\n"
                 "  --family F        --count-only's problems: paper (Tables 1 and 2, grid order), random,\n"
                 "                    trajectory (Figs. 9-10 walked for --steps steps, through a\n"
                 "                    taut::Solver with warm starts), or workspace (the workspace sweep's\n"
@@ -1131,7 +1139,18 @@ int main(int argc, char** argv) {
             job.without_certificate_hint = !opt.certificate_hint;
         }
         const std::size_t solves = job.solves = opt.solves ? opt.solves : job.As.size();
+        std::vector<double> record;
+        if (!opt.record_file.empty()) {
+            if (!method) die("--record needs --count-only with one of taut's methods");
+            record.reserve(solves * (1 + job.prob.t_min.size()));
+            job.record = &record;
+        }
         const double checksum = taut_bench_count_loop(&job);
+        if (!opt.record_file.empty()) {
+            std::FILE* f = std::fopen(opt.record_file.c_str(), "wb");
+            if (!f || std::fwrite(record.data(), sizeof(double), record.size(), f) != record.size() || std::fclose(f) != 0)
+                die("--record " + opt.record_file + ": could not write it");
+        }
         if (peer) peer->destroy(job.handle);
         std::printf("count-only %s: %zu solves on the %s family (%zu problems), checksum %.17g\n",
                     opt.count_only.c_str(), solves, opt.family.c_str(), job.As.size(), checksum);
