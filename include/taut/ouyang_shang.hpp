@@ -57,6 +57,14 @@
 // optimum by weak duality, without the projection over every pair. Otherwise (and for infeasible,
 // flat-objective and degenerate cases) the cold path runs. Either way the answer is the same vertex
 // as the cold path's whenever the projection's winner is that pair, bit for bit.
+// Before any of that, the Ouyang–Shang solve (solve.hpp) tries the same vertex as an LP basis
+// (basis_vertex()): the two lines' cables held on their limits, the other n basic. That needs one
+// n × n factorisation and no plane at all: T_B = A_B⁻¹(w − a_i T_i − a_j T_j) must lie more than τ
+// inside its limits, and the reduced costs c − Aᵀy of the two cables (y = A_B⁻ᵀ c_B) must keep
+// them on their sides, clearly non-zero; these are the conditions above (the dual weights α, β are
+// minus those reduced costs), so the vertex is the same, to rounding rather than bit for bit. Its
+// rows are taken in the order the previous basis vertex pivoted them (PlaneWarmStart::row_order),
+// so that partial pivoting rarely swaps, and a Solver keeps its factors while A is held.
 //
 // Feasible means: some point violates no strip side by more than its tolerance τ (types.hpp: relative
 // to the limit of that side and to the scale of B⁻¹w), i.e. the polygon with its strips widened by τ
@@ -85,6 +93,7 @@ namespace ouyang_shang {
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
 constexpr double kPreferredPivotRatio = 0.125;  // see "Choice of free cables"
+constexpr double kReducedCostTolerance = 1e-9;  // a reduced cost this small (relative to its terms) is zero
 
 // The problem on the plane of the two free cables.
 struct Reduced {
@@ -148,7 +157,22 @@ struct WarmFactors {
     double upper[kMaxDof][kMaxDof];            // the triangular factor: upper[i][l], l > i
     double inv_pivot[kMaxDof];
 
-    void forget() noexcept { matrix_unchanged = has_factors = false; }
+    // The basis vertex's (basis_vertex()): P·A_B = L·U for the vertex's two strips, L's multipliers
+    // below the diagonal of lu, U on and above it; order[r] is the row of A that is row r of P·A_B.
+    struct Vertex {
+        bool valid = false;
+        int strip[2] = {-1, -1};
+        int order[kMaxDof];
+        double rank_tolerance = 0.0;
+        double smallest_pivot = NAN;
+        double lu[kMaxDof][kMaxDof];
+    } vertex;
+
+    void forget() noexcept { matrix_unchanged = has_factors = vertex.valid = false; }
+    // What the owner calls when A is not the previous solve's: every factor is of an A gone.
+    void matrix_changed() noexcept { has_factors = vertex.valid = false; }
+    // Whether any factors are kept (for the next solve on the same A).
+    bool kept() const noexcept { return has_factors || vertex.valid; }
 
     // Whether they factor this problem's A pivoted on columns with this rank tolerance.
     bool hold(int rows, int cols, const int* columns, double tolerance) const noexcept {
@@ -265,13 +289,15 @@ inline bool eliminate_on_columns_sized(const StructureMatrix& A, const Wrench& w
     });
     double L[kMaxDof][kMaxCables + 1];
     double a_max = 0.0;
-    for_each_index<kFixed>(0, n, [&](int i) {
-        for_each_index<kFixed>(0, m, [&](int c) {
-            L[i][c] = A(i, cable[c]);
-            a_max = max_of(a_max, std::fabs(L[i][c]));
+    const double* a = A.data();  // column-major, leading dimension n
+    for_each_index<kFixed>(0, m, [&](int c) {
+        const double* column = a + cable[c] * n;
+        for_each_index<kFixed>(0, n, [&](int i) {
+            L[i][c] = column[i];
+            a_max = max_of(a_max, std::fabs(column[i]));
         });
-        L[i][m] = w[i];
     });
+    for_each_index<kFixed>(0, n, [&](int i) { L[i][m] = w[i]; });
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
     double smallest = INFINITY, inv_pivot_of[kMaxDof], multiplier[kMaxDof][kMaxDof];
@@ -348,6 +374,18 @@ inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2],
     if (preferred[0] < 0) return true;
     for (int k = 0; k < n; ++k)
         if (hint.pivot_order[k] == preferred[0] || hint.pivot_order[k] == preferred[1]) return false;
+    return true;
+}
+
+// pivot_order_fits(), and the pivot order is n distinct cables of the m.
+inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2], int n, int m) noexcept {
+    if (!pivot_order_fits(hint, preferred, n) || m > kMaxCables) return false;
+    bool basic[kMaxCables] = {};
+    for (int k = 0; k < n; ++k) {
+        const int j = hint.pivot_order[k];
+        if (j < 0 || j >= m || basic[j]) return false;
+        basic[j] = true;
+    }
     return true;
 }
 
@@ -771,6 +809,200 @@ inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
 }
 
 }  // namespace detail
+
+namespace detail {
+
+// basis_vertex()'s factorisation: [A_B | w − a_i T_i − a_j T_j] with A's rows taken in `order`,
+// P·A_B = L·U by partial pivoting into L (the multipliers below the diagonal, U on and above it,
+// the eliminated right-hand side in column n), order permuted as the rows are. Along a trajectory
+// the order handed in is the previous pose's, so a swap is rare; it is made with constant indices
+// only (each candidate row tested), so that no index into L depends on the data. False when a
+// pivot is below rank_tolerance·max|A| (max over A_B, a_i and a_j); smallest_pivot receives the
+// smallest, relative to that.
+template <int N>
+inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, const double* a_j, double T_i,
+                         double T_j, double rank_tolerance, int* order, double (&L)[kMaxDof][kMaxDof + 1],
+                         double& smallest_pivot) noexcept {
+    const int n = N > 0 ? N : p.n_dof();
+    constexpr bool kFixed = N > 0;  // every loop below unrolled in full (for_each_index)
+    const double* a = p.A.data();   // column-major, leading dimension n
+    double a_max = 0.0;
+    for_each_index<kFixed>(0, n, [&](int c) {
+        const double* column = a + basic[c] * n;
+        for_each_index<kFixed>(0, n, [&](int r) {
+            L[r][c] = column[order[r]];
+            a_max = max_of(a_max, std::fabs(L[r][c]));
+        });
+    });
+    for_each_index<kFixed>(0, n, [&](int r) {
+        const int i = order[r];
+        L[r][n] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
+        a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i])));
+    });
+    if (!(a_max > 0.0)) return false;
+    const double threshold = rank_tolerance * a_max;
+    double smallest = INFINITY;
+    const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
+        int best_row = k;
+        double best = std::fabs(L[k][k]);
+        for_each_index<kFixed>(k + 1, n, [&](int r) {
+            const double v = std::fabs(L[r][k]);
+            if (v > best) { best = v; best_row = r; }
+        });
+        if (!(best > threshold)) return false;
+        smallest = min_of(smallest, best);
+        if (best_row != k) {
+            for_each_index<kFixed>(k + 1, n, [&](int r) {
+                if (r != best_row) return;
+                for_each_index<kFixed>(0, n + 1, [&](int c) { std::swap(L[k][c], L[r][c]); });
+                std::swap(order[k], order[r]);
+            });
+        }
+        const double inv_pivot = 1.0 / L[k][k];
+        for_each_index<kFixed>(k + 1, n, [&](int r) {
+            const double f = L[r][k] * inv_pivot;
+            L[r][k] = f;
+            for_each_index<kFixed>(k + 1, n + 1, [&](int c) { L[r][c] -= f * L[k][c]; });
+        });
+        return true;
+    });
+    if (!pivoted) return false;
+    smallest_pivot = smallest / a_max;
+    return true;
+}
+
+// basis_vertex() with the sizes known at compile time where N, M > 0 (0: p's).
+template <int N, int M>
+inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, const Settings& settings, double* T,
+                               double& smallest_pivot, Tolerance& tolerance, int* row_order,
+                               WarmFactors* factors) noexcept {
+    const int n = N > 0 ? N : p.n_dof(), m = M > 0 ? M : p.n_cables();
+    constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
+    const int fi = hint.strip[0], fj = hint.strip[1];
+    if (m != n + 2 || fi < 0 || fj < 0 || fi >= m || fj >= m || fi == fj) return false;
+    int basic[kMaxDof];
+    int count = 0;
+    for_each_index<kFixed>(0, m, [&](int j) {
+        basic[count] = j;
+        count += (j != fi) & (j != fj);
+    });
+    const double* a = p.A.data();  // column-major, leading dimension n
+    const double *a_i = a + fi * n, *a_j = a + fj * n;
+    const double T_i = hint.upper[0] ? p.t_max[fi] : p.t_min[fi], T_j = hint.upper[1] ? p.t_max[fj] : p.t_min[fj];
+    // A's rows in the hint's order (when it is a permutation), else in their own.
+    int order[kMaxDof];
+    bool seen[kMaxDof] = {};
+    bool permutation = hint.row_order[0] >= 0;
+    for_each_index<kFixed>(0, n, [&](int r) {
+        const int from = hint.row_order[r];
+        permutation = permutation && from >= 0 && from < n && !seen[from];
+        if (permutation) seen[from] = true;
+    });
+    for_each_index<kFixed>(0, n, [&](int r) { order[r] = permutation ? hint.row_order[r] : r; });
+    double L[kMaxDof][kMaxDof + 1];
+    WarmFactors::Vertex* kept = factors ? &factors->vertex : nullptr;
+    bool held = kept && factors->matrix_unchanged && kept->valid && kept->strip[0] == fi && kept->strip[1] == fj &&
+                kept->rank_tolerance == settings.rank_tolerance;
+    for_each_index<kFixed>(0, n, [&](int r) { held = held && kept->order[r] == order[r]; });
+    if (held) {
+        // The same A, basis and row order: the kept factors, and the right-hand side eliminated with
+        // the arithmetic of factor_basis() (the same bits).
+        for_each_index<kFixed>(0, n, [&](int r) {
+            for_each_index<kFixed>(0, n, [&](int c) { L[r][c] = kept->lu[r][c]; });
+            const int i = order[r];
+            L[r][n] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
+        });
+        for_each_index<kFixed>(0, n, [&](int k) {
+            for_each_index<kFixed>(k + 1, n, [&](int r) { L[r][n] -= L[r][k] * L[k][n]; });
+        });
+        smallest_pivot = kept->smallest_pivot;
+    } else {
+        if (kept) kept->valid = false;
+        if (!factor_basis<N>(p, basic, a_i, a_j, T_i, T_j, settings.rank_tolerance, order, L, smallest_pivot))
+            return false;
+        if (kept && factors->matrix_unchanged) {  // met twice: its factors are worth keeping
+            kept->valid = true;
+            kept->strip[0] = fi;
+            kept->strip[1] = fj;
+            kept->rank_tolerance = settings.rank_tolerance;
+            kept->smallest_pivot = smallest_pivot;
+            for_each_index<kFixed>(0, n, [&](int r) {
+                kept->order[r] = order[r];
+                for_each_index<kFixed>(0, n, [&](int c) { kept->lu[r][c] = L[r][c]; });
+            });
+        }
+    }
+    if (!(smallest_pivot >= kPreferredPivotRatio * hint.reference_pivot)) return false;
+    // T_B = U⁻¹ (L⁻¹ P r), and y = A_B⁻ᵀ c_B: Uᵀ z = c_B, Lᵀ u = z, y = Pᵀ u.
+    double t_basic[kMaxDof], u[kMaxDof], y[kMaxDof];
+    for_each_index<kFixed>(0, n, [&](int from_bottom) {
+        const int r = n - 1 - from_bottom;
+        double v = L[r][n];
+        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= L[r][l] * t_basic[l]; });
+        t_basic[r] = v / L[r][r];
+    });
+    for_each_index<kFixed>(0, n, [&](int k) {
+        double v = p.cost[basic[k]];
+        for_each_index<kFixed>(0, k, [&](int l) { v -= L[l][k] * u[l]; });
+        u[k] = v / L[k][k];
+    });
+    for_each_index<kFixed>(0, n, [&](int from_bottom) {
+        const int r = n - 1 - from_bottom;
+        double v = u[r];
+        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= L[l][r] * u[l]; });
+        u[r] = v;
+    });
+    for_each_index<kFixed>(0, n, [&](int r) { y[order[r]] = u[r]; });  // row order[r] of A is row r of P·A_B
+    // The two reduced costs d = c − aᵀy: each must keep its cable on its side (t_max: d < 0, t_min:
+    // d > 0) and be far from zero, relative to its terms and to the other (not a tie).
+    double d_i = p.cost[fi], d_j = p.cost[fj], size_i = std::fabs(d_i), size_j = std::fabs(d_j);
+    for_each_index<kFixed>(0, n, [&](int r) {
+        d_i -= a_i[r] * y[r];
+        d_j -= a_j[r] * y[r];
+        size_i += std::fabs(a_i[r] * y[r]);
+        size_j += std::fabs(a_j[r] * y[r]);
+    });
+    const bool sides = (hint.upper[0] ? d_i < 0.0 : d_i > 0.0) && (hint.upper[1] ? d_j < 0.0 : d_j > 0.0);
+    const double least = min_of(std::fabs(d_i), std::fabs(d_j)), most = max_of(std::fabs(d_i), std::fabs(d_j));
+    if (!(sides && std::fabs(d_i) > kReducedCostTolerance * size_i && std::fabs(d_j) > kReducedCostTolerance * size_j &&
+          least > kTieTolerance * most))
+        return false;
+    // Every basic cable more than its τ inside its limits: the vertex is not degenerate.
+    double scale = 1.0;
+    for_each_index<kFixed>(0, m, [&](int j) { scale = max_of(scale, std::fabs(p.t_min[j])); });
+    for_each_index<kFixed>(0, n, [&](int k) { scale = max_of(scale, std::fabs(t_basic[k])); });
+    tolerance = {settings.feasibility_tolerance, scale};
+    const double tol_low = tolerance.base();
+    const bool inside = for_each_index<kFixed>(0, n, [&](int k) {
+        const int j = basic[k];
+        return t_basic[k] > p.t_min[j] + tol_low && t_basic[k] < p.t_max[j] - tolerance.at(p.t_max[j]);
+    });
+    if (!inside) return false;
+    for_each_index<kFixed>(0, n, [&](int k) { T[basic[k]] = t_basic[k]; });
+    T[fi] = T_i;
+    T[fj] = T_j;
+    for_each_index<kFixed>(0, n, [&](int r) { row_order[r] = order[r]; });
+    return true;
+}
+
+}  // namespace detail
+
+// The warm start of the vertex as an LP basis (header comment, "Warm start of the vertex"): the
+// hint's two lines held on their limits, the other n cables basic. One factorisation of A_B gives
+// T_B = A_B⁻¹(w − a_i T_i − a_j T_j) and the multipliers y = A_B⁻ᵀ c_B; the vertex is the optimum,
+// by the simplex's test, when T_B lies more than τ inside its limits (primal feasible and not
+// degenerate) and both reduced costs c − aᵀy keep their cables on their sides, clearly non-zero
+// (dual feasible, unique). False, with T unspecified, when any of that fails, A_B is singular or
+// its smallest pivot is below kPreferredPivotRatio times hint.reference_pivot (the rule of the warm
+// elimination); else T (m values), A_B's smallest pivot relative to max|A|, and the tolerance τ
+// (at the scale of 1 N, the lower limits and T_B).
+inline bool basis_vertex(const Problem& p, const PlaneWarmStart& hint, const Settings& settings, double* T,
+                         double& smallest_pivot, Tolerance& tolerance, int* row_order,
+                         WarmFactors* factors = nullptr) noexcept {
+    return with_common_sizes(p.n_dof(), p.n_cables(), [&](auto N, auto M) {
+        return detail::basis_vertex_sized<N, M>(p, hint, settings, T, smallest_pivot, tolerance, row_order, factors);
+    });
+}
 
 // The LP optimum on the plane. hint (optional): the previous optimal vertex's pair of lines, tried
 // first (header comment, "Warm start of the vertex"); next (optional) receives the pair of this

@@ -236,10 +236,30 @@ inline Status reduce_plane(const Problem& p, ouyang_shang::Reduced& red, Result&
 // factors: the Solver's WarmFactors (ouyang_shang.hpp), or null.
 inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Settings& settings,
                            ouyang_shang::WarmFactors* factors = nullptr) noexcept {
-    ouyang_shang::Reduced red;
-    double pivot = NAN;
     const PlaneWarmStart& hint = p.plane_warm_start;
     PlaneWarmStart* next = optimum ? &out.plane_warm_start : nullptr;
+    const int n = p.n_dof(), m = p.n_cables();
+    if (optimum && hint.has_vertex() && ouyang_shang::detail::pivot_order_fits(hint, p.preferred_free_cables, n, m)) {
+        // The previous vertex as an LP basis (ouyang_shang::basis_vertex); the plane's free cables
+        // and the warm start stay those of the hint.
+        Answer answer;
+        out.tensions.resize(m);
+        int row_order[kMaxDof];
+        if (ouyang_shang::basis_vertex(p, hint, settings, out.tensions.data(), answer.smallest_pivot, answer.tolerance,
+                                       row_order, factors)) {
+            answer.status = Status::OPTIMAL;
+            bool basic[kMaxCables] = {};
+            for (int k = 0; k < n; ++k) basic[hint.pivot_order[k]] = true;  // in range (pivot_order_fits)
+            int f = 0;
+            for (int j = 0; j < m && f < 2; ++j)
+                if (!basic[j]) out.free_cables[f++] = j;
+            *next = hint;
+            for (int k = 0; k < n; ++k) next->row_order[k] = row_order[k];
+            return answer;
+        }
+    }
+    ouyang_shang::Reduced red;
+    double pivot = NAN;
     const Status reduced = optimum ? reduce_plane(p, red, out, settings, pivot, &hint, next, factors)
                                    : reduce_plane(p, red, out, settings, pivot);
     if (!succeeded(reduced)) {

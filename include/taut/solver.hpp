@@ -7,10 +7,11 @@
 //   * the preferred free cables of the r = 2 methods (Problem::preferred_free_cables): the previous
 //     success's, so the plane coordinates stay the same while that choice stays well conditioned;
 //   * Ouyang–Shang's warm start (Problem::plane_warm_start: the previous pivot order, its reference
-//     pivot and the optimal vertex's pair of lines; types.hpp, PlaneWarmStart): one
-//     elimination and no projection while the previous vertex stays optimal, and with the same A as
-//     the previous solve (a pose held while the wrench changes) not even that: B⁻¹w from the factors
-//     it kept (ouyang_shang::WarmFactors), the same bits;
+//     pivot, the optimal vertex's pair of lines and the row order of its basis; types.hpp,
+//     PlaneWarmStart): one n × n factorisation and no plane while the previous vertex stays
+//     optimal (ouyang_shang::basis_vertex), and with the same A as the previous solve (a pose held
+//     while the wrench changes) not even that: the factors it kept (ouyang_shang::WarmFactors), the
+//     same bits;
 //   * the simplex's basis (simplex.hpp) and the QP's active set (qp.hpp, min-norm with r ≠ 2);
 //   * the last valid tensions (those of the last OPTIMAL or FEASIBLE answer);
 //   * the Farkas vector of the last infeasible pose (Problem::certificate_hint, types.hpp): along an
@@ -376,7 +377,7 @@ private:
     void attempt_checked(Result& out, bool valid_input, bool matrix_unchanged) noexcept {
         out.wrench_error.resize(0);
         factors_.matrix_unchanged = matrix_unchanged;
-        if (!matrix_unchanged) factors_.has_factors = false;  // they factor an earlier A
+        if (!matrix_unchanged) factors_.matrix_changed();  // they factor an earlier A
         detail::solve_checked(problem_, valid_input, options_.method, out, &basis_, options_.settings, &active_set_,
                               &factors_);
     }

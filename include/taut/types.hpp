@@ -299,6 +299,9 @@ struct PlaneWarmStart {
     double reference_pivot = NAN;  // the smallest pivot of the last complete pivoting, relative to max|A|
     int strip[2] = {-1, -1};       // the two strips whose lines met at the optimal vertex (−1: none) ...
     bool upper[2] = {false, false};  // ... and which side of each (t_max or t_min)
+    // The rows of A in the order the last basis vertex (ouyang_shang::basis_vertex) pivoted them;
+    // row_order[0] = −1: their own order.
+    int row_order[kMaxDof] = {-1};
 
     bool has_pivot_order() const noexcept { return pivot_order[0] >= 0 && reference_pivot > 0.0; }
     bool has_vertex() const noexcept { return strip[0] >= 0 && strip[1] >= 0; }

@@ -163,8 +163,8 @@ class Result:
     _info: tuple = field(default=("none", 0, float("nan"), float("nan"), float("nan"), False, False), repr=False)
     #: RELAXED and HELD (``taut.Solver``): A·T − w, (n,); None otherwise
     wrench_error: np.ndarray | None = None
-    #: ouyang-shang only: (pivot order, reference pivot, (strip i, strip j), (upper i, upper j)), the
-    #: warm start for the next solve (C++ ``taut::PlaneWarmStart``)
+    #: ouyang-shang only: (pivot order, reference pivot, (strip i, strip j), (upper i, upper j), row
+    #: order), the warm start for the next solve (C++ ``taut::PlaneWarmStart``)
     plane_warm_start: tuple | None = field(default=None, repr=False)
     #: INFEASIBLE (and a Solver's RELAXED or HELD after it): the Farkas vector y, (n,), that certified
     #: it: every T with A·T = w has (Aᵀy)·T = y·w, a value no T within the limits reaches. None otherwise.
@@ -296,18 +296,20 @@ def _warm_basis(warm_start, n: int, m: int) -> tuple[np.ndarray, bool]:
 
 
 def _warm_plane(warm_start, n: int) -> tuple[np.ndarray, float]:
-    """The core's Ouyang–Shang warm start (n + 4 ints: pivot order, two strips, their upper-side
-    flags) and its reference pivot (0: none). Only its sizes are checked here: the core checks every
-    entry before it uses one and falls back to the cold path when it does not fit."""
-    plane = np.full(n + 4, -1, dtype=np.int32)
+    """The core's Ouyang–Shang warm start (2n + 4 ints: pivot order, two strips, their upper-side
+    flags, the basis vertex's row order) and its reference pivot (0: none). Only its sizes are
+    checked here: the core checks every entry before it uses one and falls back to the cold path
+    when it does not fit."""
+    plane = np.full(2 * n + 4, -1, dtype=np.int32)
     if warm_start is None or warm_start.plane_warm_start is None:
         return plane, 0.0
-    order, reference, strips, upper = warm_start.plane_warm_start
-    if len(order) != n or len(strips) != 2 or len(upper) != 2:
+    order, reference, strips, upper, rows = warm_start.plane_warm_start
+    if len(order) != n or len(strips) != 2 or len(upper) != 2 or len(rows) != n:
         raise ValueError(f"warm_start holds an Ouyang–Shang warm start for n = {len(order)}; this problem has n = {n}")
     plane[:n] = order
     plane[n:n + 2] = strips
-    plane[n + 2:] = [bool(u) for u in upper]
+    plane[n + 2:n + 4] = [bool(u) for u in upper]
+    plane[n + 4:] = rows
     return plane, float(reference)
 
 
@@ -392,7 +394,7 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
         raise ValueError(f"invalid input: {_core.status_message(Status(status))}")
     kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
     plane_kept = ((tuple(int(j) for j in plane[:n]), float(next_reference), (int(plane[n]), int(plane[n + 1])),
-                   (bool(plane[n + 2]), bool(plane[n + 3]))) if has_plane else None)
+                   (bool(plane[n + 2]), bool(plane[n + 3])), tuple(int(j) for j in plane[n + 4:])) if has_plane else None)
     return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
                   margin, info, None, plane_kept, certificate if has_certificate else None)
 

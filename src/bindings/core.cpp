@@ -509,9 +509,10 @@ NB_MODULE(_core, mod) {
     // basis holds n + m ints: the simplex's basic cables, then 1 for each nonbasic cable on t_max.
     // In: the warm start when warm is set. Out: the simplex's final basis; the tuple entry after the
     // free cables says whether one was written. weights and t_ref: (m,) or empty for the default;
-    // preferred: two cables or (-1, -1). plane holds n + 4 ints, Ouyang–Shang's warm start
+    // preferred: two cables or (-1, -1). plane holds 2n + 4 ints, Ouyang–Shang's warm start
     // (types.hpp, PlaneWarmStart) with plane_reference its reference pivot: the pivot order, the two
-    // strips, then 1 for each strip's upper side; in when plane_reference > 0, out always (the tuple's
+    // strips, 1 for each strip's upper side, then the basis vertex's row order (-1 first: none); in
+    // when plane_reference > 0, out always (the tuple's
     // last two entries: whether one was written, and its reference pivot).
     mod.def(
         "solve",
@@ -524,7 +525,7 @@ NB_MODULE(_core, mod) {
             const int n = p.n_dof(), m = p.n_cables();
             const std::size_t ms = static_cast<std::size_t>(m);
             if (tensions.shape(0) != ms || basis.shape(0) != static_cast<std::size_t>(n + m) ||
-                plane.shape(0) != static_cast<std::size_t>(n + 4) || certificate.shape(0) != static_cast<std::size_t>(n) ||
+                plane.shape(0) != static_cast<std::size_t>(2 * n + 4) || certificate.shape(0) != static_cast<std::size_t>(n) ||
                 (weights.shape(0) != 0 && weights.shape(0) != ms) || (t_ref.shape(0) != 0 && t_ref.shape(0) != ms))
                 throw nb::value_error("solve: inconsistent array shapes");
             if (plane_reference > 0.0) {
@@ -535,6 +536,7 @@ NB_MODULE(_core, mod) {
                 hint.strip[1] = plane(n + 1);
                 hint.upper[0] = plane(n + 2) != 0;
                 hint.upper[1] = plane(n + 3) != 0;
+                for (int k = 0; k < n; ++k) hint.row_order[k] = plane(n + 4 + k);
             }
             if (certificate_hint) p.certificate_hint = Eigen::Map<const Eigen::VectorXd>(certificate.data(), n);
             if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(weights.shape(0)));
@@ -564,6 +566,7 @@ NB_MODULE(_core, mod) {
                 plane(n + 1) = next.strip[1];
                 plane(n + 2) = next.upper[0] ? 1 : 0;
                 plane(n + 3) = next.upper[1] ? 1 : 0;
+                for (int k = 0; k < n; ++k) plane(n + 4 + k) = next.row_order[0] >= 0 ? next.row_order[k] : -1;
             }
             const bool has_certificate = r.certificate.size() == n;
             for (int i = 0; i < n; ++i) certificate(i) = has_certificate ? r.certificate[i] : NAN;

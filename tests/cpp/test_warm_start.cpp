@@ -386,19 +386,19 @@ TEST(WarmStart, AHeldMatrixReusesItsFactors) {
     int with_factors = 0;
     for (const Problem& p : sweep) {
         ASSERT_EQ(solver.solve(p.A, p.w, out), Status::OPTIMAL);
-        with_factors += solver.warm_factors().has_factors;
+        with_factors += solver.warm_factors().kept();
     }
     EXPECT_GE(with_factors, static_cast<int>(sweep.size()) - 2);
     const Problem moved = paper_robot(0.51, 0.5, 0.5, sweep[0].w);
     ASSERT_EQ(solver.solve(moved.A, moved.w, out), Status::OPTIMAL);
-    EXPECT_FALSE(solver.warm_factors().has_factors);
+    EXPECT_FALSE(solver.warm_factors().kept());
     // Also when the new A is solved without the warm elimination (no pivot order to start from):
     // the factors are of an A that is gone.
     for (int i = 0; i < 3; ++i) ASSERT_EQ(solver.solve(sweep[0].A, sweep[0].w, out), Status::OPTIMAL);
-    ASSERT_TRUE(solver.warm_factors().has_factors);
+    ASSERT_TRUE(solver.warm_factors().kept());
     solver.problem().plane_warm_start = PlaneWarmStart();
     ASSERT_EQ(solver.solve(moved.A, moved.w, out), Status::OPTIMAL);
-    EXPECT_FALSE(solver.warm_factors().has_factors);
+    EXPECT_FALSE(solver.warm_factors().kept());
     solver.reset();
-    EXPECT_FALSE(solver.warm_factors().has_factors);
+    EXPECT_FALSE(solver.warm_factors().kept());
 }
