@@ -197,6 +197,86 @@ TEST(WarmStart, TrajectoriesOfRandomRobotsGiveTheColdAnswers) {
     EXPECT_GT(tally.by_certificate_hint, tally.infeasible / 2);
 }
 
+// ouyang_shang::basis_vertex says yes only to the optimum: on poses of random robots (in and out of
+// the workspace) it is handed every pair of strips with every choice of sides, and every one it
+// takes must be the cold solve's optimal vertex, its tensions those of the cold answer to rounding;
+// the cold answer's own vertex is taken wherever it is not degenerate. A row order that is not a
+// permutation is ignored, and a pivot too small against the reference refuses.
+TEST(WarmStart, TheBasisVertexIsTheOptimumOrNothing) {
+    std::mt19937 rng(7);
+    int poses = 0, optimal = 0, own_tried = 0, own_taken = 0, others_tried = 0;
+    for (int robot = 0; robot < 6; ++robot) {
+        const Geometry g = box_in_box(rng);
+        for (double reach : {0.3, 1.2}) {
+            for (const Problem& p : smooth_path(rng, g, 60, reach, 1.0, 100.0)) {
+                ++poses;
+                Result cold;
+                solve(p, Method::OUYANG_SHANG, cold);
+                const PlaneWarmStart& found = cold.plane_warm_start;
+                const bool vertex = cold.status == Status::OPTIMAL && found.has_vertex() && found.has_pivot_order();
+                optimal += vertex;
+                for (int i = 0; i < 8; ++i)
+                    for (int j = 0; j < 8; ++j)
+                        for (int sides = 0; sides < 4; ++sides) {
+                            if (i == j) continue;
+                            PlaneWarmStart hint;
+                            hint.pivot_order[0] = 0;
+                            hint.reference_pivot = 1e-300;  // no conditioning demand here
+                            hint.strip[0] = i;
+                            hint.strip[1] = j;
+                            hint.upper[0] = sides & 1;
+                            hint.upper[1] = (sides & 2) != 0;
+                            double T[8], pivot;
+                            Tolerance tol;
+                            int rows[kMaxDof];
+                            const bool taken = ouyang_shang::basis_vertex(p, hint, Settings(), T, pivot, tol, rows);
+                            const bool own = vertex && ((found.strip[0] == i && found.strip[1] == j &&
+                                                         found.upper[0] == hint.upper[0] && found.upper[1] == hint.upper[1]) ||
+                                                        (found.strip[0] == j && found.strip[1] == i &&
+                                                         found.upper[0] == hint.upper[1] && found.upper[1] == hint.upper[0]));
+                            others_tried += !own;
+                            own_tried += own;
+                            if (!taken) continue;
+                            own_taken += own;
+                            ASSERT_EQ(cold.status, Status::OPTIMAL) << "pose " << poses << " pair " << i << ", " << j;
+                            ASSERT_TRUE(own) << "pose " << poses << ": pair " << i << ", " << j << " sides " << sides
+                                             << " taken, the optimum is at " << found.strip[0] << ", " << found.strip[1];
+                            for (int c = 0; c < 8; ++c)
+                                ASSERT_NEAR(T[c], cold.tensions[c], 1e-9 * (1.0 + std::fabs(cold.tensions[c])));
+                        }
+            }
+        }
+    }
+    std::printf("basis vertex: %d poses, %d with an optimal vertex; its own pair (either way round) taken %d times "
+                "of %d, %d other pairs and sides refused\n",
+                poses, optimal, own_taken, own_tried, others_tried);
+    EXPECT_GT(optimal, poses / 4);
+    EXPECT_EQ(own_tried, 2 * optimal);
+    EXPECT_GT(own_taken, own_tried * 9 / 10);
+
+    // The paper robot at a pose of Fig. 9: its own vertex, through a row order that is no
+    // permutation (ignored) and then a reference pivot it cannot meet (refused).
+    const Problem p = paper_robot(0.45, 0.45, 0.45, table1_wrench());
+    Result cold;
+    solve(p, Method::OUYANG_SHANG, cold);
+    ASSERT_EQ(cold.status, Status::OPTIMAL);
+    PlaneWarmStart hint = cold.plane_warm_start;
+    ASSERT_TRUE(hint.has_vertex());
+    double T[8], pivot;
+    Tolerance tol;
+    int rows[kMaxDof];
+    for (int r = 0; r < 6; ++r) hint.row_order[r] = r % 3;
+    ASSERT_TRUE(ouyang_shang::basis_vertex(p, hint, Settings(), T, pivot, tol, rows));
+    for (int c = 0; c < 8; ++c) EXPECT_NEAR(T[c], cold.tensions[c], 1e-9 * (1.0 + std::fabs(cold.tensions[c])));
+    bool seen[kMaxDof] = {};
+    for (int r = 0; r < 6; ++r) {
+        ASSERT_TRUE(rows[r] >= 0 && rows[r] < 6 && !seen[rows[r]]);
+        seen[rows[r]] = true;
+    }
+    hint.reference_pivot = 8.1 * pivot;
+    EXPECT_FALSE(ouyang_shang::basis_vertex(p, hint, Settings(), T, pivot, tol, rows));
+}
+
 // Problem::certificate_hint (types.hpp, solve.hpp): taken only where it proves infeasibility by far
 // more than the tolerance; otherwise, or when it is no proof at all, the method's own answer, bit
 // for bit; ignored by max-margin, whose s* it cannot give.
