@@ -157,8 +157,9 @@ struct WarmFactors {
     double upper[kMaxDof][kMaxDof];            // the triangular factor: upper[i][l], l > i
     double inv_pivot[kMaxDof];
 
-    // The basis vertex's (basis_vertex()): P·A_B = L·U for the vertex's two strips, L's multipliers
-    // below the diagonal of lu, U on and above it; order[r] is the row of A that is row r of P·A_B.
+    // The basis vertex's (basis_vertex()): P·A_B = L·U for the vertex's two strips, column by column
+    // (lu[c][r] is entry (r, c)): L's multipliers below the diagonal, U on and above it; order[r]
+    // is the row of A that is row r of P·A_B.
     struct Vertex {
         bool valid = false;
         int strip[2] = {-1, -1};
@@ -812,41 +813,50 @@ inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
 
 namespace detail {
 
+// The columns of basis_vertex()'s factorisation, each padded to an even number of rows: column c of
+// [A_B | r] is C[c], so that the update of a column runs over pairs of rows (two-lane vector code).
+constexpr int kBasisRows = (kMaxDof + 1) & ~1;
+using BasisColumns = double[kMaxDof + 1][kBasisRows];
+
 // basis_vertex()'s factorisation: [A_B | w − a_i T_i − a_j T_j] with A's rows taken in `order`,
-// P·A_B = L·U by partial pivoting into L (the multipliers below the diagonal, U on and above it,
-// the eliminated right-hand side in column n), order permuted as the rows are. Along a trajectory
-// the order handed in is the previous pose's, so a swap is rare; it is made with constant indices
-// only (each candidate row tested), so that no index into L depends on the data. False when a
-// pivot is below rank_tolerance·max|A| (max over A_B, a_i and a_j); smallest_pivot receives the
-// smallest, relative to that.
+// P·A_B = L·U by partial pivoting into C, column by column (the multipliers below the diagonal,
+// U on and above it, the eliminated right-hand side in column n), order permuted as the rows are.
+// Along a trajectory the order handed in is the previous pose's, so a swap is rare; it is made with
+// constant indices only (each candidate row tested), so that no index into C depends on the data.
+// A column's update runs from an even row on: a row at or above the pivot has multiplier zero and
+// keeps its entry exactly (A is finite). False when a pivot is below rank_tolerance·max|A| (max over
+// A_B, a_i and a_j); smallest_pivot receives the smallest, relative to that.
 template <int N>
 inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, const double* a_j, double T_i,
-                         double T_j, double rank_tolerance, int* order, double (&L)[kMaxDof][kMaxDof + 1],
+                         double T_j, double rank_tolerance, int* order, BasisColumns& C,
                          double& smallest_pivot) noexcept {
-    const int n = N > 0 ? N : p.n_dof();
+    const int n = N > 0 ? N : p.n_dof(), rows = (n + 1) & ~1;
     constexpr bool kFixed = N > 0;  // every loop below unrolled in full (for_each_index)
     const double* a = p.A.data();   // column-major, leading dimension n
     double a_max = 0.0;
     for_each_index<kFixed>(0, n, [&](int c) {
         const double* column = a + basic[c] * n;
         for_each_index<kFixed>(0, n, [&](int r) {
-            L[r][c] = column[order[r]];
-            a_max = max_of(a_max, std::fabs(L[r][c]));
+            C[c][r] = column[order[r]];
+            a_max = max_of(a_max, std::fabs(C[c][r]));
         });
     });
     for_each_index<kFixed>(0, n, [&](int r) {
         const int i = order[r];
-        L[r][n] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
+        C[n][r] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
         a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i])));
+    });
+    for_each_index<kFixed>(n, rows, [&](int r) {
+        for_each_index<kFixed>(0, n + 1, [&](int c) { C[c][r] = 0.0; });
     });
     if (!(a_max > 0.0)) return false;
     const double threshold = rank_tolerance * a_max;
     double smallest = INFINITY;
     const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
         int best_row = k;
-        double best = std::fabs(L[k][k]);
+        double best = std::fabs(C[k][k]);
         for_each_index<kFixed>(k + 1, n, [&](int r) {
-            const double v = std::fabs(L[r][k]);
+            const double v = std::fabs(C[k][r]);
             if (v > best) { best = v; best_row = r; }
         });
         if (!(best > threshold)) return false;
@@ -854,15 +864,18 @@ inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, 
         if (best_row != k) {
             for_each_index<kFixed>(k + 1, n, [&](int r) {
                 if (r != best_row) return;
-                for_each_index<kFixed>(0, n + 1, [&](int c) { std::swap(L[k][c], L[r][c]); });
+                for_each_index<kFixed>(0, n + 1, [&](int c) { std::swap(C[c][k], C[c][r]); });
                 std::swap(order[k], order[r]);
             });
         }
-        const double inv_pivot = 1.0 / L[k][k];
-        for_each_index<kFixed>(k + 1, n, [&](int r) {
-            const double f = L[r][k] * inv_pivot;
-            L[r][k] = f;
-            for_each_index<kFixed>(k + 1, n + 1, [&](int c) { L[r][c] -= f * L[k][c]; });
+        const double inv_pivot = 1.0 / C[k][k];
+        const int first = (k + 1) & ~1;  // the updates start at an even row
+        double f[kBasisRows];
+        for_each_index<kFixed>(first, rows, [&](int r) { f[r] = r > k && r < n ? C[k][r] * inv_pivot : 0.0; });
+        for_each_index<kFixed>(k + 1, n, [&](int r) { C[k][r] = f[r]; });
+        for_each_index<kFixed>(k + 1, n + 1, [&](int c) {
+            const double pivot_entry = C[c][k];
+            for_each_index<kFixed>(first, rows, [&](int r) { C[c][r] -= f[r] * pivot_entry; });
         });
         return true;
     });
@@ -899,7 +912,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
         if (permutation) seen[from] = true;
     });
     for_each_index<kFixed>(0, n, [&](int r) { order[r] = permutation ? hint.row_order[r] : r; });
-    double L[kMaxDof][kMaxDof + 1];
+    alignas(16) BasisColumns C;
     WarmFactors::Vertex* kept = factors ? &factors->vertex : nullptr;
     bool held = kept && factors->matrix_unchanged && kept->valid && kept->strip[0] == fi && kept->strip[1] == fj &&
                 kept->rank_tolerance == settings.rank_tolerance;
@@ -907,18 +920,20 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
     if (held) {
         // The same A, basis and row order: the kept factors, and the right-hand side eliminated with
         // the arithmetic of factor_basis() (the same bits).
+        for_each_index<kFixed>(0, n, [&](int c) {
+            for_each_index<kFixed>(0, n, [&](int r) { C[c][r] = kept->lu[c][r]; });
+        });
         for_each_index<kFixed>(0, n, [&](int r) {
-            for_each_index<kFixed>(0, n, [&](int c) { L[r][c] = kept->lu[r][c]; });
             const int i = order[r];
-            L[r][n] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
+            C[n][r] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
         });
         for_each_index<kFixed>(0, n, [&](int k) {
-            for_each_index<kFixed>(k + 1, n, [&](int r) { L[r][n] -= L[r][k] * L[k][n]; });
+            for_each_index<kFixed>(k + 1, n, [&](int r) { C[n][r] -= C[k][r] * C[n][k]; });
         });
         smallest_pivot = kept->smallest_pivot;
     } else {
         if (kept) kept->valid = false;
-        if (!factor_basis<N>(p, basic, a_i, a_j, T_i, T_j, settings.rank_tolerance, order, L, smallest_pivot))
+        if (!factor_basis<N>(p, basic, a_i, a_j, T_i, T_j, settings.rank_tolerance, order, C, smallest_pivot))
             return false;
         if (kept && factors->matrix_unchanged) {  // met twice: its factors are worth keeping
             kept->valid = true;
@@ -926,30 +941,30 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
             kept->strip[1] = fj;
             kept->rank_tolerance = settings.rank_tolerance;
             kept->smallest_pivot = smallest_pivot;
-            for_each_index<kFixed>(0, n, [&](int r) {
-                kept->order[r] = order[r];
-                for_each_index<kFixed>(0, n, [&](int c) { kept->lu[r][c] = L[r][c]; });
+            for_each_index<kFixed>(0, n, [&](int c) {
+                kept->order[c] = order[c];
+                for_each_index<kFixed>(0, n, [&](int r) { kept->lu[c][r] = C[c][r]; });
             });
         }
     }
     if (!(smallest_pivot >= kPreferredPivotRatio * hint.reference_pivot)) return false;
-    // T_B = U⁻¹ (L⁻¹ P r), and y = A_B⁻ᵀ c_B: Uᵀ z = c_B, Lᵀ u = z, y = Pᵀ u.
+    // T_B = U⁻¹ (L⁻¹ P r), and y = A_B⁻ᵀ c_B: Uᵀ z = c_B, Lᵀ u = z, y = Pᵀ u (U(r, l) = C[l][r]).
     double t_basic[kMaxDof], u[kMaxDof], y[kMaxDof];
     for_each_index<kFixed>(0, n, [&](int from_bottom) {
         const int r = n - 1 - from_bottom;
-        double v = L[r][n];
-        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= L[r][l] * t_basic[l]; });
-        t_basic[r] = v / L[r][r];
+        double v = C[n][r];
+        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= C[l][r] * t_basic[l]; });
+        t_basic[r] = v / C[r][r];
     });
     for_each_index<kFixed>(0, n, [&](int k) {
         double v = p.cost[basic[k]];
-        for_each_index<kFixed>(0, k, [&](int l) { v -= L[l][k] * u[l]; });
-        u[k] = v / L[k][k];
+        for_each_index<kFixed>(0, k, [&](int l) { v -= C[k][l] * u[l]; });
+        u[k] = v / C[k][k];
     });
     for_each_index<kFixed>(0, n, [&](int from_bottom) {
         const int r = n - 1 - from_bottom;
         double v = u[r];
-        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= L[l][r] * u[l]; });
+        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= C[r][l] * u[l]; });
         u[r] = v;
     });
     for_each_index<kFixed>(0, n, [&](int r) { y[order[r]] = u[r]; });  // row order[r] of A is row r of P·A_B
