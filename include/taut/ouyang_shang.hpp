@@ -893,7 +893,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
     constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
     const int fi = hint.strip[0], fj = hint.strip[1];
     if (m != n + 2 || fi < 0 || fj < 0 || fi >= m || fj >= m || fi == fj) return false;
-    int basic[kMaxDof];
+    int basic[kMaxCables];  // the n basic cables in increasing order (each j written, kept if basic)
     int count = 0;
     for_each_index<kFixed>(0, m, [&](int j) {
         basic[count] = j;
