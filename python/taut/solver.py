@@ -303,9 +303,17 @@ def _warm_plane(warm_start, n: int) -> tuple[np.ndarray, float]:
     plane = np.full(2 * n + 4, -1, dtype=np.int32)
     if warm_start is None or warm_start.plane_warm_start is None:
         return plane, 0.0
-    order, reference, strips, upper, rows = warm_start.plane_warm_start
-    if len(order) != n or len(strips) != 2 or len(upper) != 2 or len(rows) != n:
+    held = tuple(warm_start.plane_warm_start)
+    if len(held) == 4:  # without a row order (none: the core takes A's own)
+        held += ((-1,) * n,)
+    if len(held) != 5:
+        raise ValueError(f"warm_start.plane_warm_start must hold 5 entries, got {len(held)}")
+    order, reference, strips, upper, rows = held
+    if len(order) != n:
         raise ValueError(f"warm_start holds an Ouyang–Shang warm start for n = {len(order)}; this problem has n = {n}")
+    if len(strips) != 2 or len(upper) != 2 or len(rows) != n:
+        raise ValueError(f"warm_start.plane_warm_start: strips, upper sides and row order must hold 2, 2 and n = {n} "
+                         f"entries, got {len(strips)}, {len(upper)} and {len(rows)}")
     plane[:n] = order
     plane[n:n + 2] = strips
     plane[n + 2:n + 4] = [bool(u) for u in upper]

@@ -90,3 +90,27 @@ def test_warm_steps_of_shipped_models_give_the_cold_answers(name, rng, count_sca
                                    f"({counts['by_certificate']} proved by the previous step's certificate)"])
     assert not mismatches, f"{len(mismatches)} mismatches:\n" + "\n".join(mismatches[:10])
     assert 0 < counts["optimal"] < counts["steps"], "the path should leave the workspace and come back"
+
+
+def test_warm_start_entries_of_the_wrong_size_are_clear_errors():
+    """A warm start for another problem size is a ValueError naming what does not fit; one without
+    the basis vertex's row order (four entries, as results before it had) still warm-starts, with
+    the status and objective of the full one."""
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    R = taut.rotation_zyx(*np.radians([2.0, 3.0, 1.0]))
+    w = np.array([5.5, 5.0, 5.5, 0.4, 0.5, 0.4])
+    A0 = robot.structure_matrix(np.array([0.45, 0.45, 0.45]), R)
+    A1 = robot.structure_matrix(np.array([0.452, 0.452, 0.452]), R)
+    first = taut.solve(A0, w, robot.t_min, robot.t_max)
+    assert first.status == taut.Status.OPTIMAL and len(first.plane_warm_start) == 5
+    full = taut.solve(A1, w, robot.t_min, robot.t_max, warm_start=first)
+    older = dataclasses.replace(first, plane_warm_start=first.plane_warm_start[:4])
+    without_rows = taut.solve(A1, w, robot.t_min, robot.t_max, warm_start=older)
+    assert without_rows.status == full.status == taut.Status.OPTIMAL
+    assert abs(without_rows.objective - full.objective) <= 1e-9 * abs(full.objective)
+    order, reference, strips, upper, rows = first.plane_warm_start
+    for bad, what in ((dataclasses.replace(first, plane_warm_start=(order, reference, strips, upper, rows[:3])), "row order must hold"),
+                      (dataclasses.replace(first, plane_warm_start=(order, reference)), "5 entries"),
+                      (dataclasses.replace(first, certificate=np.ones(4)), "certificate for n = 4")):
+        with pytest.raises(ValueError, match=what):
+            taut.solve(A1, w, robot.t_min, robot.t_max, warm_start=bad)
