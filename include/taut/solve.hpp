@@ -248,11 +248,18 @@ inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Se
         if (ouyang_shang::basis_vertex(p, hint, settings, out.tensions.data(), answer.smallest_pivot, answer.tolerance,
                                        row_order, factors)) {
             answer.status = Status::OPTIMAL;
-            bool basic[kMaxCables] = {};
-            for (int k = 0; k < n; ++k) basic[hint.pivot_order[k]] = true;  // in range (pivot_order_fits)
-            int f = 0;
-            for (int j = 0; j < m && f < 2; ++j)
-                if (!basic[j]) out.free_cables[f++] = j;
+            const int f0 = p.preferred_free_cables[0], f1 = p.preferred_free_cables[1];
+            if (f0 >= 0 && f1 >= 0 && f0 != f1) {
+                // Neither is in the pivot order (pivot_order_fits), so they are the two outside it.
+                out.free_cables[0] = f0 < f1 ? f0 : f1;
+                out.free_cables[1] = f0 + f1 - out.free_cables[0];
+            } else {
+                bool basic[kMaxCables] = {};
+                for (int k = 0; k < n; ++k) basic[hint.pivot_order[k]] = true;  // in range (pivot_order_fits)
+                int f = 0;
+                for (int j = 0; j < m && f < 2; ++j)
+                    if (!basic[j]) out.free_cables[f++] = j;
+            }
             *next = hint;
             for (int k = 0; k < n; ++k) next->row_order[k] = row_order[k];
             return answer;
