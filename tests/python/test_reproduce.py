@@ -227,3 +227,33 @@ def test_verdicts_split_the_random_family_as_the_solver_does():
         assert rows[(method, "all")] == 400, out
         assert rows[(method, "infeasible")] == infeasible, (out, counted)
         assert rows[(method, "feasible")] == 400 - infeasible, out
+
+
+@pytest.mark.skipif(reproduce.find_bench() is None, reason="taut_bench is not in this installation")
+def test_count_only_records_every_status_and_tension(tmp_path):
+    import re
+    import subprocess
+
+    import taut
+
+    # --record: per solve the status and the m tensions, raw; the same bytes from run to run, the
+    # sum of the optima the printed checksum (cost all ones), NaN tensions where the status failed.
+    bench = str(reproduce.find_bench())
+    cmd = [bench, "--count-only", "ouyang-shang", "--family", "random", "--random", "300"]
+    outs, records = [], []
+    for k in range(2):
+        path = tmp_path / f"random{k}.bin"
+        outs.append(subprocess.run(cmd + ["--record", str(path)], check=True, capture_output=True, text=True).stdout)
+        records.append(path.read_bytes())
+    assert records[0] == records[1] and outs[0] == outs[1]
+    rows = np.frombuffer(records[0], dtype=np.float64).reshape(300, 9)
+    status, tensions = rows[:, 0].astype(int), rows[:, 1:]
+    checksum = float(re.search(r"checksum (\S+)", outs[0]).group(1))
+    infeasible = int(re.search(r"\n\s+(\d+) infeasible", outs[0]).group(1))
+    succeeded = status >= 0
+    assert (status == int(taut.Status.INFEASIBLE)).sum() == infeasible
+    assert np.isnan(tensions[~succeeded]).all() and np.isfinite(tensions[succeeded]).all()
+    assert abs(tensions[succeeded].sum() - checksum) <= 1e-9 * abs(checksum)
+    refused = subprocess.run([bench, "--count-only", "empty", "--record", str(tmp_path / "x.bin")],
+                             capture_output=True, text=True)
+    assert refused.returncode != 0 and "--record needs" in refused.stderr
