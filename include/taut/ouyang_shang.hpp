@@ -93,7 +93,6 @@ namespace ouyang_shang {
 constexpr double kParallelTolerance = 1e-13;  // |n_i × n_j| relative to |n_i|·|n_j|
 constexpr double kTieTolerance = 1e-12;       // a dual weight this small (relative) is a tie
 constexpr double kPreferredPivotRatio = 0.125;  // see "Choice of free cables"
-constexpr double kReducedCostTolerance = 1e-9;  // a reduced cost this small (relative to its terms) is zero
 
 // The problem on the plane of the two free cables.
 struct Reduced {
@@ -378,15 +377,19 @@ inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2],
     return true;
 }
 
-// pivot_order_fits(), and the pivot order is n distinct cables of the m.
-inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2], int n, int m) noexcept {
-    if (!pivot_order_fits(hint, preferred, n) || m > kMaxCables) return false;
+// The two cables outside the warm start's pivot order, in increasing order, into outside: false
+// when there is no pivot order, or it is not n distinct cables of m = n + 2.
+inline bool cables_outside(const PlaneWarmStart& hint, int n, int m, int outside[2]) noexcept {
+    if (!hint.has_pivot_order() || m != n + 2 || m > kMaxCables) return false;
     bool basic[kMaxCables] = {};
     for (int k = 0; k < n; ++k) {
         const int j = hint.pivot_order[k];
         if (j < 0 || j >= m || basic[j]) return false;
         basic[j] = true;
     }
+    int f = 0;
+    for (int j = 0; j < m; ++j)
+        if (!basic[j]) outside[f++] = j;
     return true;
 }
 
@@ -818,8 +821,8 @@ namespace detail {
 constexpr int kBasisRows = (kMaxDof + 1) & ~1;
 using BasisColumns = double[kMaxDof + 1][kBasisRows];
 
-// basis_vertex()'s factorisation: [A_B | w − a_i T_i − a_j T_j] with A's rows taken in `order`,
-// P·A_B = L·U by partial pivoting into C, column by column (the multipliers below the diagonal,
+// basis_vertex()'s factorisation: [A_B | r] (r, in C[n], the caller's) with A's rows taken in
+// `order`, P·A_B = L·U by partial pivoting into C, column by column (the multipliers below the diagonal,
 // U on and above it, the eliminated right-hand side in column n), order permuted as the rows are.
 // Along a trajectory the order handed in is the previous pose's, so a swap is rare; it is made with
 // constant indices only (each candidate row tested), so that no index into C depends on the data.
@@ -827,9 +830,8 @@ using BasisColumns = double[kMaxDof + 1][kBasisRows];
 // keeps its entry exactly (A is finite). False when a pivot is below rank_tolerance·max|A| (max over
 // A_B, a_i and a_j); smallest_pivot receives the smallest, relative to that.
 template <int N>
-inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, const double* a_j, double T_i,
-                         double T_j, double rank_tolerance, int* order, BasisColumns& C,
-                         double& smallest_pivot) noexcept {
+inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, const double* a_j,
+                         double rank_tolerance, int* order, BasisColumns& C, double& smallest_pivot) noexcept {
     const int n = N > 0 ? N : p.n_dof(), rows = (n + 1) & ~1;
     constexpr bool kFixed = N > 0;  // every loop below unrolled in full (for_each_index)
     const double* a = p.A.data();   // column-major, leading dimension n
@@ -841,11 +843,7 @@ inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, 
             a_max = max_of(a_max, std::fabs(C[c][r]));
         });
     });
-    for_each_index<kFixed>(0, n, [&](int r) {
-        const int i = order[r];
-        C[n][r] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
-        a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i])));
-    });
+    for_each_index<kFixed>(0, n, [&](int i) { a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i]))); });
     for_each_index<kFixed>(n, rows, [&](int r) {
         for_each_index<kFixed>(0, n + 1, [&](int c) { C[c][r] = 0.0; });
     });
@@ -917,15 +915,15 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
     bool held = kept && factors->matrix_unchanged && kept->valid && kept->strip[0] == fi && kept->strip[1] == fj &&
                 kept->rank_tolerance == settings.rank_tolerance;
     for_each_index<kFixed>(0, n, [&](int r) { held = held && kept->order[r] == order[r]; });
+    for_each_index<kFixed>(0, n, [&](int r) {  // r = w − a_i T_i − a_j T_j, in the rows' order
+        const int i = order[r];
+        C[n][r] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
+    });
     if (held) {
         // The same A, basis and row order: the kept factors, and the right-hand side eliminated with
         // the arithmetic of factor_basis() (the same bits).
         for_each_index<kFixed>(0, n, [&](int c) {
             for_each_index<kFixed>(0, n, [&](int r) { C[c][r] = kept->lu[c][r]; });
-        });
-        for_each_index<kFixed>(0, n, [&](int r) {
-            const int i = order[r];
-            C[n][r] = p.w[i] - a_i[i] * T_i - a_j[i] * T_j;
         });
         for_each_index<kFixed>(0, n, [&](int k) {
             for_each_index<kFixed>(k + 1, n, [&](int r) { C[n][r] -= C[k][r] * C[n][k]; });
@@ -933,7 +931,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
         smallest_pivot = kept->smallest_pivot;
     } else {
         if (kept) kept->valid = false;
-        if (!factor_basis<N>(p, basic, a_i, a_j, T_i, T_j, settings.rank_tolerance, order, C, smallest_pivot))
+        if (!factor_basis<N>(p, basic, a_i, a_j, settings.rank_tolerance, order, C, smallest_pivot))
             return false;
         if (kept && factors->matrix_unchanged) {  // met twice: its factors are worth keeping
             kept->valid = true;
@@ -979,7 +977,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
     });
     const bool sides = (hint.upper[0] ? d_i < 0.0 : d_i > 0.0) && (hint.upper[1] ? d_j < 0.0 : d_j > 0.0);
     const double least = min_of(std::fabs(d_i), std::fabs(d_j)), most = max_of(std::fabs(d_i), std::fabs(d_j));
-    if (!(sides && std::fabs(d_i) > kReducedCostTolerance * size_i && std::fabs(d_j) > kReducedCostTolerance * size_j &&
+    if (!(sides && std::fabs(d_i) > kZeroReducedCost * size_i && std::fabs(d_j) > kZeroReducedCost * size_j &&
           least > kTieTolerance * most))
         return false;
     // Every basic cable more than its τ inside its limits: the vertex is not degenerate.

@@ -239,27 +239,21 @@ inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Se
     const PlaneWarmStart& hint = p.plane_warm_start;
     PlaneWarmStart* next = optimum ? &out.plane_warm_start : nullptr;
     const int n = p.n_dof(), m = p.n_cables();
-    if (optimum && hint.has_vertex() && ouyang_shang::detail::pivot_order_fits(hint, p.preferred_free_cables, n, m)) {
-        // The previous vertex as an LP basis (ouyang_shang::basis_vertex); the plane's free cables
-        // and the warm start stay those of the hint.
+    // The previous vertex as an LP basis (ouyang_shang::basis_vertex), when the preferred free
+    // cables (if any) are the two outside the warm start's pivot order; the plane's free cables and
+    // the warm start stay those of the hint.
+    int outside[2];
+    const int f0 = p.preferred_free_cables[0], f1 = p.preferred_free_cables[1];
+    if (optimum && hint.has_vertex() && ouyang_shang::detail::cables_outside(hint, n, m, outside) &&
+        (f0 < 0 || (f0 == outside[0] && f1 == outside[1]) || (f0 == outside[1] && f1 == outside[0]))) {
         Answer answer;
         out.tensions.resize(m);
         int row_order[kMaxDof];
         if (ouyang_shang::basis_vertex(p, hint, settings, out.tensions.data(), answer.smallest_pivot, answer.tolerance,
                                        row_order, factors)) {
             answer.status = Status::OPTIMAL;
-            const int f0 = p.preferred_free_cables[0], f1 = p.preferred_free_cables[1];
-            if (f0 >= 0 && f1 >= 0 && f0 != f1) {
-                // Neither is in the pivot order (pivot_order_fits), so they are the two outside it.
-                out.free_cables[0] = f0 < f1 ? f0 : f1;
-                out.free_cables[1] = f0 + f1 - out.free_cables[0];
-            } else {
-                bool basic[kMaxCables] = {};
-                for (int k = 0; k < n; ++k) basic[hint.pivot_order[k]] = true;  // in range (pivot_order_fits)
-                int f = 0;
-                for (int j = 0; j < m && f < 2; ++j)
-                    if (!basic[j]) out.free_cables[f++] = j;
-            }
+            out.free_cables[0] = outside[0];
+            out.free_cables[1] = outside[1];
             *next = hint;
             for (int k = 0; k < n; ++k) next->row_order[k] = row_order[k];
             return answer;

@@ -34,7 +34,7 @@
 //          the multipliers π = B⁻ᵀ c_B of stage 1's optimal basis, complementary slackness says the
 //          optimal set is exactly the feasible x with every x_j whose reduced cost c_j − πᵀE_j is
 //          not zero held on its bound, so stage 2 fixes those (a reduced cost is zero within
-//          kFaceTolerance of its terms) and starts from stage 1's basis, already feasible. (The row
+//          kZeroReducedCost of its terms) and starts from stage 1's basis, already feasible. (The row
 //          held at e* was infeasible by rounding at poses just outside the workspace of ACROBOT,
 //          COGIRO and the Cable Robot Simulator: false INFEASIBLE answers.)
 //          big = 2·(‖w‖∞ + Σ_j ‖a_j‖∞ max(|t_min_j|, |t_max_j|)) + 1 bounds |A·T − w| over the box,
@@ -94,7 +94,6 @@ namespace relax {
 
 constexpr int kRows = kMaxDof + 1;                  // the n rows of A·T − e⁺ + e⁻ = w (one to spare)
 constexpr int kColumns = kMaxCables + 2 * kMaxDof;  // T, e⁺, e⁻
-constexpr double kFaceTolerance = 1e-9;             // a reduced cost this small (relative) is zero
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kRows, kColumns>;
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
 using Basis = simplex::BasisOf<kRows, kColumns>;
@@ -153,7 +152,7 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
             d -= pi[i] * z.E(i, k);
             size += std::fabs(pi[i] * z.E(i, k));
         }
-        const bool on_face_boundary = !z.tableau.is_basic(k) && std::fabs(d) > kFaceTolerance * size;
+        const bool on_face_boundary = !z.tableau.is_basic(k) && std::fabs(d) > kZeroReducedCost * size;
         z.lo2[k] = on_face_boundary ? z.x[k] : z.lo[k];
         z.hi2[k] = on_face_boundary ? z.x[k] : z.hi[k];
     }

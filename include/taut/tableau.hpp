@@ -32,6 +32,7 @@ namespace taut {
 
 constexpr double kRankTolerance = 1e-11;          // relative pivot size below which rank(A) < n
 constexpr double kFlatObjectiveTolerance = 1e-13; // a cost slope this small (relative) is zero
+constexpr double kZeroReducedCost = 1e-9;         // a reduced cost this small (relative to its terms) is zero
 
 // What a method hands to the shared final check in solve.hpp, with the tensions.
 struct Answer {
