@@ -157,18 +157,32 @@ inline bool infeasible_by_hint(const Problem& p, Result& out, const Settings& se
     return true;
 }
 
+// INFEASIBLE when the answer's certificate checks out, as it is or sharpened
+// (sharpen_certificate); false otherwise.
+inline bool certified_by(const Problem& p, const Answer& answer, Result& out) noexcept {
+    if (!answer.has_certificate) return false;
+    const double gap = certify_infeasible(p, answer.certificate);
+    if (gap > 0.0) {
+        certified_infeasible(p, answer.certificate, gap, out);
+        return true;
+    }
+    double sharp[kMaxDof];
+    const double sharp_gap = sharpen_certificate(p, answer.certificate, sharp);
+    if (!(sharp_gap > 0.0)) return false;
+    certified_infeasible(p, sharp, sharp_gap, out);
+    return true;
+}
+
 // A method said INFEASIBLE: the certificate it gave, else the simplex's, must check out.
 inline void confirm_infeasible(const Problem& p, const Answer& answer, Method method, Result& out,
                                const Settings& settings) noexcept {
     const int m = p.n_cables();
-    const double gap = answer.has_certificate ? certify_infeasible(p, answer.certificate) : NAN;
-    if (gap > 0.0) return certified_infeasible(p, answer.certificate, gap, out);
+    if (certified_by(p, answer, out)) return;
     out.info.fallback = true;
     const Answer lp = simplex::solve(p, out.tensions, nullptr, settings);
     out.info.iterations += lp.iterations;
     if (lp.status == Status::INFEASIBLE) {
-        const double lp_gap = lp.has_certificate ? certify_infeasible(p, lp.certificate) : NAN;
-        if (lp_gap > 0.0) return certified_infeasible(p, lp.certificate, lp_gap, out);
+        if (certified_by(p, lp, out)) return;
         return fail(Status::ILL_CONDITIONED, m, out, Evidence::FAILED_CHECK);
     }
     if (lp.status == Status::OPTIMAL && check_tensions(p, lp.tolerance, out, settings)) {

@@ -399,6 +399,10 @@ inline bool least_norm_solution(const StructureMatrix& E, const Wrench& rho, dou
 
 namespace detail {
 
+// The bound on the relative rounding of the certificate's sums (certify_infeasible), and on the
+// rounding of one g_j = (Aᵀy)_j relative to Σ_i |A_ij y_i|.
+inline double certificate_rounding(int n, int m) noexcept { return 4.0 * (n + m) * 2.220446049250313e-16; }
+
 // certify_infeasible() with the sizes known at compile time where kN, kM > 0 (0: p's).
 template <int kN, int kM>
 inline double certify_infeasible_sized(const Problem& p, const double* y) noexcept {
@@ -410,7 +414,11 @@ inline double certify_infeasible_sized(const Problem& p, const double* y) noexce
         yw += y[i] * w[i];
         magnitude += std::fabs(y[i] * w[i]);
     }
-    double top = 0.0, bottom = 0.0, g_max = 0.0;
+    // Each side's rounding charges a cable's g at the limit that side takes (t_max for g > 0 on
+    // the top, t_min on the bottom), or at the larger limit where the rounding of g hides its sign:
+    // a cable given 1e12 N for "no limit" costs nothing when g keeps it on its other limit.
+    const double factor = certificate_rounding(n, m);
+    double top = 0.0, bottom = 0.0, g_max = 0.0, top_size = magnitude, bottom_size = magnitude;
     for (int j = 0; j < m; ++j) {
         double g = 0.0, g_size = 0.0;
         for (int i = 0; i < n; ++i) {
@@ -420,11 +428,14 @@ inline double certify_infeasible_sized(const Problem& p, const double* y) noexce
         const double lo = g * t_min[j], hi = g * t_max[j];
         top += max_of(lo, hi);
         bottom += min_of(lo, hi);
-        magnitude += (g_size + std::fabs(g)) * max_of(std::fabs(t_min[j]), std::fabs(t_max[j]));
+        const double low_size = std::fabs(t_min[j]), high_size = std::fabs(t_max[j]);
+        const double wide = max_of(low_size, high_size), weight = g_size + std::fabs(g);
+        const bool sure = std::fabs(g) > factor * g_size;
+        top_size += weight * (sure ? (g > 0.0 ? high_size : low_size) : wide);
+        bottom_size += weight * (sure ? (g > 0.0 ? low_size : high_size) : wide);
         g_max = max_of(g_max, std::fabs(g));
     }
-    const double rounding = 4.0 * (n + m) * 2.220446049250313e-16 * magnitude;
-    const double gap = max_of(yw - top, bottom - yw) - rounding;
+    const double gap = max_of(yw - top - factor * top_size, bottom - yw - factor * bottom_size);
     return g_max > 0.0 ? gap / g_max : NAN;
 }
 
@@ -439,6 +450,70 @@ inline double certify_infeasible_sized(const Problem& p, const double* y) noexce
 inline double certify_infeasible(const Problem& p, const double* y) noexcept {
     return with_common_sizes(p.n_dof(), p.n_cables(),
                              [&](auto N, auto M) { return detail::certify_infeasible_sized<N, M>(p, y); });
+}
+
+// A Farkas vector found on a basis (the simplex's phase 1, the plane's pairs) has g_j = 0 up to
+// rounding on its basic cables, and where such a cable has a huge limit (1e12 N for "no limit")
+// that rounding times the limit can swamp the proof. sharpen_certificate() moves y by the least δ
+// that gives those cables (at most n − 1, the largest rounding first) a g_j of a clear sign, the
+// sign that puts them on the limit nearer zero on the side that y proves: A_Jᵀ(y + δ) = target,
+// a few hundred roundings of g_j. Writes y + δ into out (n values) and returns its
+// certify_infeasible() margin; NaN when there is nothing to sharpen or A_J is singular.
+inline double sharpen_certificate(const Problem& p, const double* y, double* out) noexcept {
+    const int n = p.n_dof(), m = p.n_cables();
+    const double factor = detail::certificate_rounding(n, m);
+    double g[kMaxCables], g_size[kMaxCables];
+    double yw = 0.0, top = 0.0, bottom = 0.0;
+    for (int i = 0; i < n; ++i) yw += y[i] * p.w[i];
+    for (int j = 0; j < m; ++j) {
+        g[j] = g_size[j] = 0.0;
+        for (int i = 0; i < n; ++i) {
+            g[j] += p.A(i, j) * y[i];
+            g_size[j] += std::fabs(p.A(i, j) * y[i]);
+        }
+        top += max_of(g[j] * p.t_min[j], g[j] * p.t_max[j]);
+        bottom += min_of(g[j] * p.t_min[j], g[j] * p.t_max[j]);
+    }
+    const bool upper = yw - top >= bottom - yw;  // y proves yᵀw > max gᵀT (else < min gᵀT)
+    // The cables whose g_j has no sure sign, by the rounding they cost (g_size × the wider limit).
+    int J[kMaxDof];
+    double cost[kMaxDof];
+    int k = 0;
+    for (int j = 0; j < m; ++j) {
+        if (std::fabs(g[j]) > factor * g_size[j] || p.t_min[j] == p.t_max[j] || !(g_size[j] > 0.0)) continue;
+        const double c = g_size[j] * max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j]));
+        int a;
+        if (k < n - 1) a = k++;
+        else if (k > 0 && c > cost[k - 1]) a = k - 1;  // full: the n − 1 costliest stay
+        else continue;
+        for (; a > 0 && cost[a - 1] < c; --a) {
+            J[a] = J[a - 1];
+            cost[a] = cost[a - 1];
+        }
+        J[a] = j;
+        cost[a] = c;
+    }
+    if (k == 0) return NAN;
+    // δ = A_J z with (A_Jᵀ A_J) z = target − g_J: the least move that sets those g_j.
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
+    Small G(k, k);
+    Wrench r(k);
+    for (int a = 0; a < k; ++a) {
+        const int j = J[a];
+        const bool lower_is_nearer = p.t_min[j] + p.t_max[j] >= 0.0;
+        const double sign = lower_is_nearer == upper ? -1.0 : 1.0;  // top: g < 0 takes t_min; bottom: g > 0
+        r[a] = sign * 256.0 * factor * g_size[j] - g[j];
+        for (int b = 0; b <= a; ++b) G(a, b) = G(b, a) = p.A.col(j).dot(p.A.col(J[b]));
+    }
+    const Eigen::LLT<Small> llt(G);
+    if (llt.info() != Eigen::Success) return NAN;
+    const Wrench z = llt.solve(r);
+    for (int i = 0; i < n; ++i) {
+        double v = y[i];
+        for (int a = 0; a < k; ++a) v += p.A(i, J[a]) * z[a];
+        out[i] = v;
+    }
+    return certify_infeasible(p, out);
 }
 
 }  // namespace taut

@@ -6,6 +6,7 @@
 #include "taut/taut.hpp"
 
 #include <cmath>
+#include <random>
 
 using namespace taut;
 using namespace taut_test;
@@ -59,6 +60,80 @@ TEST(Farkas, AHugeLimitDoesNotHideTheGap) {
         EXPECT_EQ(r.info.evidence, Evidence::FARKAS_CERTIFICATE) << method_name(method);
         EXPECT_GT(r.info.certificate_gap, 1.0) << method_name(method);
     }
+}
+
+// Found by walking the trust families with warm starts (tests/python/test_trust_warm.py): a pose
+// infeasible by 6.8e-4 N (s* from HiGHS) whose phase-1 certificate has g = Aᵀy = 0 up to rounding
+// on the cable given 1e12 N. That rounding times 1e12 hid the proof, and every method said
+// ILL_CONDITIONED; the sharpened certificate (sharpen_certificate) proves it.
+TEST(Farkas, AHugeLimitOnABasicCableIsSharpened) {
+    Problem p;
+    p.A.resize(6, 7);
+    p.A << -0.593454415311417, -0.8862727773416317, 0.3259955537535293, 0.38439035043025793, -0.6240574506888988,
+        0.8237137866057174, 0.9181142982921413, 0.19603849629034156, -0.3255245666807225, 0.8023932245980437,
+        0.3342053838847347, -0.5925651363326482, 0.5547738063157022, -0.22896238678350728, -0.7806312266984874,
+        -0.32947250790577837, 0.49988705289246876, -0.860553741617918, 0.5093334444630869, -0.117125056000103,
+        0.3234843051208799, 0.023779981103279165, 0.029677846902673964, -0.023907599589442472,
+        -0.01646474143272439, -0.019277854705695367, -0.02658087131992771, -0.00978884329101783,
+        0.07376665237111964, -0.01531869530770809, -0.010863894762512613, -0.02820270302754813,
+        0.10054048228475457, 0.05125242184150428, 0.017948718470622214, 0.00044688490615550375,
+        -0.06469750401882639, 0.03302919629026223, -0.01830729207801642, 0.09335005997828466, 0.055825588885324996,
+        0.04048673816925466;
+    p.w.resize(6);
+    p.w << 466.04568187013115, 150.22222083708277, 305.2805463161038, -21.05758470995449, 69.31545037615388,
+        78.34431713807439;
+    p.t_min.setConstant(7, 1.0);
+    p.t_max.setConstant(7, 540.0);
+    p.t_max[2] = 1e12;
+    p.cost.resize(7);
+    p.cost << 1.501411376441202, 0.7204642843770718, 0.7503280914163892, 1.9590314762401633, 1.976757346132863,
+        1.9807604856081114, 1.6836926374700547;
+    for (Method method : {Method::AUTO, Method::SIMPLEX, Method::INTERVAL, Method::MIN_NORM, Method::MAX_MARGIN}) {
+        const Result r = solve(p, method);
+        EXPECT_EQ(r.status, Status::INFEASIBLE) << method_name(method);
+        EXPECT_GT(r.info.certificate_gap, 1e-4) << method_name(method);
+        ASSERT_EQ(r.certificate.size(), 6);
+        EXPECT_GT(certify_infeasible(p, r.certificate.data()), 0.0) << method_name(method);
+    }
+    // The simplex's own vector does not prove it; sharpened, it does.
+    Tensions T(7);
+    const Answer lp = simplex::solve(p, T);
+    ASSERT_EQ(lp.status, Status::INFEASIBLE);
+    ASSERT_TRUE(lp.has_certificate);
+    EXPECT_LE(certify_infeasible(p, lp.certificate), 0.0);
+    double y[kMaxDof];
+    EXPECT_GT(sharpen_certificate(p, lp.certificate, y), 1e-4);
+}
+
+// The per-side rounding bound and the sharpening never prove a feasible problem infeasible: random
+// problems with T0 partly on its limits and one limit raised to 1e12, against the Farkas vectors of
+// their twins pushed slightly out of reach (the nearest a wrong proof can come) and random vectors.
+TEST(Farkas, NoCertificateSharpenedOrNotProvesAFeasibleProblem) {
+    std::mt19937 rng(2016);
+    std::uniform_real_distribution<double> uniform;
+    std::normal_distribution<double> normal;
+    int twins_infeasible = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const int n = k % 3 == 0 ? 2 : k % 3 == 1 ? 3 : 6, m = n + 1 + k % 3;
+        Problem p = random_problem(rng, n, m, 0.0, true);
+        p.t_max[k % m] = 1e12;
+        Problem twin = p;
+        Wrench d(n);
+        for (int i = 0; i < n; ++i) d[i] = normal(rng);
+        twin.w += d.normalized() * std::pow(10.0, -14.0 + 12.0 * uniform(rng)) * p.w.cwiseAbs().maxCoeff();
+        const Result r = solve(twin, Method::SIMPLEX);
+        double y[kMaxDof], sharp[kMaxDof];
+        if (r.status == Status::INFEASIBLE) {
+            ++twins_infeasible;
+            for (int i = 0; i < n; ++i) y[i] = r.certificate[i];
+            EXPECT_GT(certify_infeasible(twin, y), 0.0);  // the certificate INFEASIBLE carries
+        } else {
+            for (int i = 0; i < n; ++i) y[i] = normal(rng);
+        }
+        EXPECT_FALSE(certify_infeasible(p, y) > 0.0) << "problem " << k;
+        EXPECT_FALSE(sharpen_certificate(p, y, sharp) > 0.0) << "problem " << k;
+    }
+    EXPECT_GT(twins_infeasible, 100);  // the twins test something (186 of 3000)
 }
 
 TEST(WideLimits, FatPolygonsSolveExactly) {

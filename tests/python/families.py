@@ -18,7 +18,7 @@ tiny-set family: r = 1, 2), each built so that what the answer must be is known 
   limits and costs of every sort), the baseline.
 * ``<family>-infeasible`` for each: the same problem with w pushed out of reach along a y (the best
   of a few random directions): yᵀw' = h(Aᵀy) + γ with h(d) = Σ_j max(d_j t_min_j, d_j t_max_j) the
-  most yᵀA·T reaches within the limits, γ = ρ·‖Aᵀy‖₁·max(1, ‖T0‖∞), ρ log-uniform in 1e-3…1. So
+  most yᵀA·T reaches within the limits, γ = ρ·‖Aᵀy‖₁·max(1, ‖T0‖∞), ρ log-uniform in 1e-5…1. So
   y is a Farkas certificate, and s* ≤ −ρ·max(1, ‖T0‖∞).
 
 Problems are ``problems.Problem``; numbers come from numpy's default_rng only, so ``--seed``
@@ -214,7 +214,7 @@ def pushed_out(rng, p: P.Problem, tries: int = 8) -> P.Problem:
         if best is None or key < best[0]:
             best = (key, distance, y)
     _, distance, y = best
-    rho = 10.0 ** rng.uniform(-3.0, 0.0)
+    rho = 10.0 ** rng.uniform(-5.0, 0.0)
     T0 = p.T0 if p.T0 is not None else np.linalg.lstsq(p.A, p.w, rcond=None)[0]
     size = max(1.0, float(np.max(np.abs(T0))))
     gamma = rho * float(np.sum(np.abs(p.A.T @ y))) * size

@@ -50,6 +50,7 @@ left singular vectors of A as y.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 from dataclasses import dataclass
 
 import numpy as np
@@ -315,8 +316,8 @@ RULES = {
                          "numerical rank < n: or RANK_DEFICIENT)",
     "objective": "exact methods within 1e-9·max(1, |reference|) of the oracle (min-norm: the tensions too; max-margin: of max(1, |s*|, 1e-6·‖T‖∞), the margin being a difference of tensions)",
     "contradicts": "no INFEASIBLE where another method's success verifies (in the band too: one verdict per problem)",
-    "certificate": "INFEASIBLE comes with result.certificate, a Farkas vector y that proves it here (long double "
-                   "sums): y·w lies outside the range of (Aᵀy)·T over the box by more than their rounding; any "
+    "certificate": "INFEASIBLE comes with result.certificate, a Farkas vector y that proves it here (exact "
+                   "rational sums on the float64 data): y·w lies outside the range of (Aᵀy)·T over the box; any "
                    "other status has none",
 }
 FEASIBLE_LEVEL = 1e-6  # s* above this (× scale): clearly feasible
@@ -428,16 +429,26 @@ def check(A, w, t_min, t_max, cost, o: Oracle, method: str, result, ill_conditio
 
 
 def farkas_gap(A, w, t_min, t_max, y) -> float:
-    """How far y·w lies outside the range of (Aᵀy)·T over t_min ≤ T ≤ t_max, less a bound on the
-    rounding of the sums (long double): > 0 proves that no T within the limits has A·T = w."""
-    A, y, w = (np.asarray(x, dtype=np.longdouble) for x in (A, y, w))
-    lo, hi = np.asarray(t_min, dtype=np.longdouble), np.asarray(t_max, dtype=np.longdouble)
-    g = A.T @ y
-    top, bottom = np.maximum(g * lo, g * hi).sum(), np.minimum(g * lo, g * hi).sum()
-    yw = y @ w
-    size = (np.abs(A.T) @ np.abs(y) + np.abs(g)) @ np.maximum(np.abs(lo), np.abs(hi)) + np.abs(y) @ np.abs(w)
-    rounding = 16 * (A.shape[0] + A.shape[1]) * np.finfo(np.longdouble).eps * size
-    return float(max(yw - top, bottom - yw) - rounding)
+    """How far y·w lies outside the range of (Aᵀy)·T over t_min ≤ T ≤ t_max, in exact rational
+    arithmetic on the float64 data (no rounding, so no bound on it either): > 0 proves that no T
+    within the limits has A·T = w."""
+    A = np.asarray(A, dtype=float)
+    n, m = A.shape
+    w = np.asarray(w, dtype=float)
+    lo = np.broadcast_to(np.asarray(t_min, dtype=float), (m,))
+    hi = np.broadcast_to(np.asarray(t_max, dtype=float), (m,))
+    y = np.asarray(y, dtype=float)
+    if y.shape != (n,) or not (np.all(np.isfinite(y)) and np.all(np.isfinite(A)) and np.all(np.isfinite(w))):
+        return float("nan")
+    y = [Fraction(float(v)) for v in y]
+    yw = sum(Fraction(float(w[i])) * y[i] for i in range(n))
+    top = bottom = Fraction(0)
+    for j in range(m):
+        g = sum(Fraction(float(A[i, j])) * y[i] for i in range(n))
+        low, high = g * Fraction(float(lo[j])), g * Fraction(float(hi[j]))
+        top += max(low, high)
+        bottom += min(low, high)
+    return float(max(yw - top, bottom - yw))
 
 
 def verified_by(A, w, t_min, t_max, results: dict) -> str | None:
