@@ -28,7 +28,8 @@ from problems import HIGHS_OPTIONS
 
 LP_TOL = 1e-8  # relative to the size of the terms (below)
 RESIDUAL_TOL = 1e-9
-STAGE2_SLACK = 1e-11  # × size_of(...): stage 1's optimum kept up to rounding in stage 2
+STAGE2_SLACK = 1e-11  # × the size of the terms: stage 1's optimum kept up to rounding in stage 2
+HIGHS_SECONDS = 10.0  # a time limit for each HiGHS try
 
 
 def size_of(A, w, t_min, t_max) -> float:
@@ -38,12 +39,14 @@ def size_of(A, w, t_min, t_max) -> float:
 
 def highs(*args, **kwargs):
     """linprog with HiGHS at the tight options of problems.py, retried with HiGHS's defaults, then its
-    interior point, when it ends without a verdict (status 4: HiGHS's own numerical trouble)."""
-    result = linprog(*args, method="highs", options=HIGHS_OPTIONS, **kwargs)
+    interior point, when it ends without a verdict (status 4: HiGHS's own numerical trouble). Each
+    try has a time limit: on one near-singular problem (cond(A) ≈ 1e8) HiGHS's defaults ran for
+    half an hour."""
+    result = linprog(*args, method="highs", options={**HIGHS_OPTIONS, "time_limit": HIGHS_SECONDS}, **kwargs)
     for method in ("highs", "highs-ipm"):
         if result.status != 4:
             break
-        result = linprog(*args, method=method, **kwargs)
+        result = linprog(*args, method=method, options={"time_limit": HIGHS_SECONDS}, **kwargs)
     assert result.status == 0, result.message
     return result
 
@@ -57,8 +60,11 @@ def highs_lexicographic(A, w, t_min, t_max, cost, s):
     first = highs(c1, A_eq=E, b_eq=w, bounds=bounds)
     # Stage 2 keeps stage 1's optimum up to its rounding: an equality row at exactly f₁ can be
     # infeasible for HiGHS by 1e-16 relative, so the row is Σ s(e⁺ + e⁻) ≤ f₁ + SLACK·size.
+    # The size is that of the terms at stage 1's tensions: a limit of 1e12 N, which the answer
+    # does not come near, would make the slack large enough to trade error for cost.
     c2 = np.concatenate([cost, np.zeros(2 * n)])
-    slack = STAGE2_SLACK * size_of(A, w, t_min, t_max)
+    T1 = first.x[:m]
+    slack = STAGE2_SLACK * (1.0 + np.max(np.abs(w)) + np.max(np.abs(A) @ np.abs(T1)))
     second = highs(c2, A_ub=c1[np.newaxis], b_ub=[first.fun + slack], A_eq=E, b_eq=w, bounds=bounds)
     # f₂ at f₁ itself: along the slack, f₂ is linear with slope the row's multiplier (≤ 0) while the
     # slack stays below the first breakpoint, which so small a slack does.
@@ -280,3 +286,72 @@ def test_bad_poses_name_themselves():
             call([0.5, 0.5], None, w)
     # After the errors the solver still answers as before.
     assert solver.step(good, None, w) == taut.Status.OPTIMAL
+
+
+def test_relaxed_equals_highs_on_the_trust_families(base_seed, count_scale, report):
+    """The pushed-out problems of the trust families (families.py: wide and huge limits, degenerate
+    and near-singular matrices, tiny feasible sets), every method that takes the size in turn. Here
+    the errors are measured against the size of the terms at the answers (1 + ‖w‖∞ + ‖|A|·|T|‖∞),
+    not at the largest limit: a limit of 1e12 N would otherwise excuse any error."""
+    import families as F
+
+    failures, unsure, relaxed, other, beyond_highs = [], [], 0, 0, 0
+    for family in F.FAMILIES:
+        if not family.endswith("-infeasible"):
+            continue
+        for i, p in enumerate(F.generate(family, base_seed, max(1, int(round(48 * count_scale))))):
+            A, w, lo, hi, c = p.args()
+            n, m = A.shape
+            methods = [x for x in F.methods_for(n, m) if x not in ("closed-form", "improved-closed-form")]
+            method = methods[i % len(methods)]
+            s = np.ones(n) if i % 2 else np.random.default_rng([base_seed, i]).uniform(0.1, 5.0, n)
+            normal = taut.solve(A, w, lo, hi, c, method)
+            result = taut.Solver((n, m), lo, hi, c, method, on_infeasible="relax", wrench_weights=s).solve(A, w)
+            label = f"{family}[{i}] {p.label} {method}"
+            if normal.status != taut.Status.INFEASIBLE:
+                other += 1
+                if result.status != normal.status:
+                    failures.append(f"{label}: Solver {result.status.name}, solve {normal.status.name}")
+                continue
+            relaxed += 1
+            if result.status != taut.Status.RELAXED:
+                failures.append(f"{label}: status {result.status.name}, expected RELAXED")
+                continue
+            T = result.tensions
+            if not (np.all(T >= lo) and np.all(T <= hi)):
+                failures.append(f"{label}: tensions outside their limits: {T}")
+            try:
+                f1, f2 = highs_lexicographic(A, w, lo, hi, c, s)
+            except AssertionError as e:  # HiGHS ended without an optimum, every way it was asked
+                unsure.append(f"{label}: {str(e).splitlines()[0]}")
+                continue
+            size = 1.0 + np.max(np.abs(w)) + np.max(np.abs(A) @ np.abs(T))
+            # At cond(A) ≈ 1e8 (near-singular) neither LP is determined better than cond·ε, relative.
+            ill = family in F.ILL_CONDITIONED_FAMILIES
+            tol = max(LP_TOL, 100.0 * np.linalg.cond(A) * np.finfo(float).eps) if ill else LP_TOL
+            got1 = float(np.sum(s * np.abs(A @ T - w)))
+            if not abs(got1 - f1) <= tol * size:
+                failures.append(f"{label}: weighted l1 error {got1!r}, HiGHS {f1!r} (difference {got1 - f1:.3g}, size {size:.3g})")
+            got2 = float(c @ T)
+            # The cost's own size, and what rounding of the equations (terms of the size above)
+            # can move T by, ‖A⁺‖·ε·size: pushed-out wrenches of 1e11 N leave T uncertain by 1e-4 N.
+            cond = np.linalg.cond(A)
+            cost_size = 1.0 + float(np.abs(c) @ np.abs(T)) + 1e3 * cond * np.finfo(float).eps * \
+                float(np.abs(c).sum()) * size / np.linalg.norm(A, 2) / tol
+            if ill and got1 < f1 - 1e-12 * size:
+                # T errs less than HiGHS's stage-1 optimum: HiGHS's stage 2, on a face that
+                # is not the optimal one, says nothing of T's cost (seen at cond(A) ≈ 7e7, where
+                # 3e-8 of relative error traded 600 N·cost).
+                beyond_highs += 1
+            elif ill and got2 < f2 - tol * cost_size and got1 <= f1:
+                # T reaches HiGHS's own stage-1 value, so it is feasible in HiGHS's stage 2, at a
+                # lower cost: HiGHS's stage 2 missed its optimum.
+                beyond_highs += 1
+            elif not abs(got2 - f2) <= tol * cost_size:
+                failures.append(f"{label}: cost {got2!r}, HiGHS {f2!r} (difference {got2 - f2:.3g}, size {cost_size:.3g})")
+    report("Solver RELAXED vs HiGHS: the trust families",
+           [f"{relaxed} relaxed (checked against HiGHS; {beyond_highs} near-singular ones better than HiGHS's "
+            f"stage 1 or 2; {len(unsure)} HiGHS could not solve), {other} others"] + unsure)
+    assert not failures, f"{len(failures)} of {relaxed} relaxed / {other} other:\n" + "\n".join(failures[:10])
+    assert all(u.startswith("near-singular") for u in unsure), unsure  # HiGHS solves the others
+    assert relaxed - len(unsure) >= 0.8 * 6 * 48 * count_scale
