@@ -49,8 +49,10 @@
 //     checked on A, w and the limits themselves (certify_infeasible): every T with A·T = w has
 //     (Aᵀy)ᵀT = yᵀw, and yᵀw lies outside the range of (Aᵀy)ᵀT over the box by more than a bound on
 //     the rounding of those sums. The methods find y from their own work (the plane's
-//     Fourier–Motzkin pair, the simplex's phase 1, the margin LP's multipliers); when a method's
-//     verdict has no certificate that checks, the simplex's phase 1 is run to find one.
+//     Fourier–Motzkin pair, the simplex's phase 1, the margin LP's multipliers), sharpened where
+//     rounding of Aᵀy on a cable with a huge limit hides the proof (sharpen_certificate,
+//     tableau.hpp); when a method's verdict has no certificate that checks, the simplex's phase 1
+//     is run to find one.
 //     A neighbouring problem's certificate (Problem::certificate_hint: along a trajectory or a
 //     workspace grid, the previous pose's) is tried before any method runs: one pass over A. It is
 //     taken only when it proves infeasibility by far more than the tolerance, so that every method
