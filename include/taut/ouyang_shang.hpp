@@ -78,7 +78,8 @@
 // Theorem 1 point when λ = 0 (every feasible point is optimal).
 //
 // Theorem 1 (paper §4.1): the centre of the polygon's bounding box is feasible whenever the polygon
-// is non-empty (it may lie on the boundary).
+// is non-empty (it may lie on the boundary; where rounding puts it outside, enumerate_vertices takes
+// the mean of the vertices instead).
 #pragma once
 
 #include "taut/tableau.hpp"
@@ -667,6 +668,18 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
         }
         out.x = 0.5 * (x0 + x1);
         out.y = 0.5 * (y0 + y1);
+        if (!inside(out.x, out.y)) {
+            // The centre lies on the boundary when the polygon meets its box only at corners (a
+            // right triangle with its legs on two sides), and rounding can put it outside: the mean
+            // of the vertices, a convex combination of them, is inside.
+            double sx = 0.0, sy = 0.0;
+            for (int k = 0; k < count; ++k) {
+                sx += vx[k];
+                sy += vy[k];
+            }
+            out.x = sx / count;
+            out.y = sy / count;
+        }
     } else {
         // The optimal set is a vertex or an edge; along the edge (direction ⟂ λ) take its midpoint.
         const double tie = lambda_size * red.tolerance.base();

@@ -157,6 +157,27 @@ TEST(WideLimits, FatPolygonsSolveExactly) {
     }
 }
 
+// Found by test_trust at --count-scale 10 --seed 11: a polygon 1e11 N across that meets its bounding
+// box only at corners, so that the Theorem 1 point lies on an edge near the lower limits and
+// rounding (1e-5 N at that size) put it outside: NUMERICAL_ERROR at a clearly feasible pose. The
+// mean of the vertices is taken instead.
+TEST(WideLimits, TheTheorem1PointOfAHugePolygonIsFeasible) {
+    Problem p;
+    p.A.resize(2, 4);
+    p.A << 0.3451217027592506, -0.8002425825163705, 1.1065275266223715, 0.7442199787003255, -1.542944991280313,
+        -0.1749402892558893, 0.23581480946394032, 0.7165439989220419;
+    p.w.resize(2);
+    p.w << 16.578854923276467, -7.058118998513093;
+    p.t_min.resize(4);
+    p.t_min << 5.778498719354156, 1.829814406743916, 9.748090542240595, 8.719231858994522;
+    p.t_max.setConstant(4, 363097788161.2159);
+    p.cost.setOnes(4);
+    const Result r = solve(p, Method::FEASIBLE_CENTER);
+    ASSERT_EQ(r.status, Status::FEASIBLE);
+    EXPECT_TRUE(balances_within_limits(p, r.tensions));
+    EXPECT_GT(r.margin, 1e9);  // well inside, as a centre should be
+}
+
 TEST(WideLimits, MaxMarginIsNotFooledByTheHugeLimit) {
     // Issue 9, item 1: a wrong OPTIMAL (35.76 instead of 39.75) with t_max[0] = 1e12.
     Problem p;

@@ -60,11 +60,12 @@ def highs_lexicographic(A, w, t_min, t_max, cost, s):
     first = highs(c1, A_eq=E, b_eq=w, bounds=bounds)
     # Stage 2 keeps stage 1's optimum up to its rounding: an equality row at exactly f₁ can be
     # infeasible for HiGHS by 1e-16 relative, so the row is Σ s(e⁺ + e⁻) ≤ f₁ + SLACK·size.
-    # The size is that of the terms at stage 1's tensions: a limit of 1e12 N, which the answer
-    # does not come near, would make the slack large enough to trade error for cost.
+    # The size of the terms over the box, with the limits capped at ten times stage 1's largest
+    # tension: a limit of 1e12 N, which the answer does not come near, would make the slack large
+    # enough to trade error for cost.
     c2 = np.concatenate([cost, np.zeros(2 * n)])
-    T1 = first.x[:m]
-    slack = STAGE2_SLACK * (1.0 + np.max(np.abs(w)) + np.max(np.abs(A) @ np.abs(T1)))
+    cap = 10.0 * max(1.0, float(np.max(np.abs(first.x[:m]))))
+    slack = STAGE2_SLACK * size_of(A, w, np.minimum(t_min, cap), np.minimum(t_max, cap))
     second = highs(c2, A_ub=c1[np.newaxis], b_ub=[first.fun + slack], A_eq=E, b_eq=w, bounds=bounds)
     # f₂ at f₁ itself: along the slack, f₂ is linear with slope the row's multiplier (≤ 0) while the
     # slack stays below the first breakpoint, which so small a slack does.
