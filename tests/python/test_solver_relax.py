@@ -293,10 +293,11 @@ def test_relaxed_equals_highs_on_the_trust_families(base_seed, count_scale, repo
     """The pushed-out problems of the trust families (families.py: wide and huge limits, degenerate
     and near-singular matrices, tiny feasible sets), every method that takes the size in turn. Here
     the errors are measured against the size of the terms at the answers (1 + ‖w‖∞ + ‖|A|·|T|‖∞),
-    not at the largest limit: a limit of 1e12 N would otherwise excuse any error."""
+    not at the largest limit: a limit of 1e12 N would otherwise excuse any error. On the near-singular
+    family stage 1 is compared to cond(A)·ε and stage 2 not at all (see below)."""
     import families as F
 
-    failures, unsure, relaxed, other, beyond_highs = [], [], 0, 0, 0
+    failures, unsure, relaxed, other, stage_one_only = [], [], 0, 0, 0
     for family in F.FAMILIES:
         if not family.endswith("-infeasible"):
             continue
@@ -339,20 +340,17 @@ def test_relaxed_equals_highs_on_the_trust_families(base_seed, count_scale, repo
             cond = np.linalg.cond(A)
             cost_size = 1.0 + float(np.abs(c) @ np.abs(T)) + 1e3 * cond * np.finfo(float).eps * \
                 float(np.abs(c).sum()) * size / np.linalg.norm(A, 2) / tol
-            if ill and got1 < f1 - 1e-12 * size:
-                # T errs less than HiGHS's stage-1 optimum: HiGHS's stage 2, on a face that
-                # is not the optimal one, says nothing of T's cost (seen at cond(A) ≈ 7e7, where
-                # 3e-8 of relative error traded 600 N·cost).
-                beyond_highs += 1
-            elif ill and got2 < f2 - tol * cost_size and got1 <= f1:
-                # T reaches HiGHS's own stage-1 value, so it is feasible in HiGHS's stage 2, at a
-                # lower cost: HiGHS's stage 2 missed its optimum.
-                beyond_highs += 1
+            if ill:
+                # At cond(A) ≈ 1e8 a relative 1e-9 of wrench error above f₁ buys ~50 of cost
+                # (HiGHS, near-singular-infeasible[29] at --seed 9: a slope of cond(A)): stage 2's
+                # optimum is not determined by double-precision data, and HiGHS's f₂ (taken at a
+                # slack) says nothing of it. These answers are held to stage 1 only.
+                stage_one_only += 1
             elif not abs(got2 - f2) <= tol * cost_size:
                 failures.append(f"{label}: cost {got2!r}, HiGHS {f2!r} (difference {got2 - f2:.3g}, size {cost_size:.3g})")
     report("Solver RELAXED vs HiGHS: the trust families",
-           [f"{relaxed} relaxed (checked against HiGHS; {beyond_highs} near-singular ones better than HiGHS's "
-            f"stage 1 or 2; {len(unsure)} HiGHS could not solve), {other} others"] + unsure)
+           [f"{relaxed} relaxed (checked against HiGHS; {stage_one_only} near-singular ones in stage 1 only; "
+            f"{len(unsure)} HiGHS could not solve), {other} others"] + unsure)
     assert not failures, f"{len(failures)} of {relaxed} relaxed / {other} other:\n" + "\n".join(failures[:10])
     assert all(u.startswith("near-singular") for u in unsure), unsure  # HiGHS solves the others
     assert relaxed - len(unsure) >= 0.8 * 6 * 48 * count_scale
