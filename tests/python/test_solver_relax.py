@@ -37,6 +37,16 @@ def size_of(A, w, t_min, t_max) -> float:
     return 1.0 + np.max(np.abs(w)) + np.max(np.abs(A).sum(axis=1)) * max(np.max(np.abs(t_min)), np.max(np.abs(t_max)))
 
 
+def answer_sizes(A, w, cost, T, tol=LP_TOL):
+    """The sizes the errors of an answer T are measured against: that of the terms of A·T − w at T
+    (1 + ‖w‖∞ + ‖|A|·|T|‖∞), not at the largest limit (1e12 N would excuse any error), and that of
+    the cost, cᵀ|T| plus what rounding of those equations can move T by, ‖A⁺‖·ε·size (a pushed-out
+    wrench of 1e11 N leaves T uncertain by 1e-4 N), over tol so that tol·cost_size holds both."""
+    size = 1.0 + np.max(np.abs(w)) + np.max(np.abs(A) @ np.abs(T))
+    rounding = 1e3 * np.linalg.cond(A) * np.finfo(float).eps * float(np.abs(cost).sum()) * size / np.linalg.norm(A, 2)
+    return size, 1.0 + float(np.abs(cost) @ np.abs(T)) + rounding / tol
+
+
 def highs(*args, **kwargs):
     """linprog with HiGHS at the tight options of problems.py, retried with HiGHS's defaults, then its
     interior point, when it ends without a verdict (status 4: HiGHS's own numerical trouble). Each
@@ -85,14 +95,13 @@ def check_relaxed(label, A, w, t_min, t_max, cost, s, result, failures):
     if not np.max(np.abs(error - result.wrench_error)) <= bound:
         failures.append(f"{label}: wrench_error {result.wrench_error} differs from A·T − w {error}")
     f1, f2 = highs_lexicographic(A, w, t_min, t_max, cost, s)
-    size = size_of(A, w, t_min, t_max)
+    size, cost_size = answer_sizes(A, w, cost, T)
     got1 = float(np.sum(s * np.abs(result.wrench_error)))
     if not abs(got1 - f1) <= LP_TOL * size:
         failures.append(f"{label}: weighted l1 error {got1!r}, HiGHS {f1!r} (difference {got1 - f1:.3g}, size {size:.3g})")
     got2 = float(cost @ T)
-    cost_size = 1.0 + np.sum(np.abs(cost) * np.maximum(np.abs(t_min), np.abs(t_max)))
     if not abs(got2 - f2) <= LP_TOL * cost_size:
-        failures.append(f"{label}: cost {got2!r}, HiGHS {f2!r} (difference {got2 - f2:.3g})")
+        failures.append(f"{label}: cost {got2!r}, HiGHS {f2!r} (difference {got2 - f2:.3g}, size {cost_size:.3g})")
 
 
 def decoupled(rng, A, t_min, t_max):
@@ -327,19 +336,14 @@ def test_relaxed_equals_highs_on_the_trust_families(base_seed, count_scale, repo
             except AssertionError as e:  # HiGHS ended without an optimum, every way it was asked
                 unsure.append(f"{label}: {str(e).splitlines()[0]}")
                 continue
-            size = 1.0 + np.max(np.abs(w)) + np.max(np.abs(A) @ np.abs(T))
             # At cond(A) ≈ 1e8 (near-singular) neither LP is determined better than cond·ε, relative.
             ill = family in F.ILL_CONDITIONED_FAMILIES
             tol = max(LP_TOL, 100.0 * np.linalg.cond(A) * np.finfo(float).eps) if ill else LP_TOL
+            size, cost_size = answer_sizes(A, w, c, T, tol)
             got1 = float(np.sum(s * np.abs(A @ T - w)))
             if not abs(got1 - f1) <= tol * size:
                 failures.append(f"{label}: weighted l1 error {got1!r}, HiGHS {f1!r} (difference {got1 - f1:.3g}, size {size:.3g})")
             got2 = float(c @ T)
-            # The cost's own size, and what rounding of the equations (terms of the size above)
-            # can move T by, ‖A⁺‖·ε·size: pushed-out wrenches of 1e11 N leave T uncertain by 1e-4 N.
-            cond = np.linalg.cond(A)
-            cost_size = 1.0 + float(np.abs(c) @ np.abs(T)) + 1e3 * cond * np.finfo(float).eps * \
-                float(np.abs(c).sum()) * size / np.linalg.norm(A, 2) / tol
             if ill:
                 # At cond(A) ≈ 1e8 a relative 1e-9 of wrench error above f₁ buys ~50 of cost
                 # (HiGHS, near-singular-infeasible[29] at --seed 9: a slope of cond(A)): stage 2's
