@@ -477,21 +477,21 @@ inline double sharpen_certificate(const Problem& p, const double* y, double* out
     const bool upper = yw - top >= bottom - yw;  // y proves yᵀw > max gᵀT (else < min gᵀT)
     // The cables whose g_j has no sure sign, by the rounding they cost (g_size × the wider limit).
     int J[kMaxDof];
-    double cost[kMaxDof];
+    double rounding[kMaxDof];
     int k = 0;
     for (int j = 0; j < m; ++j) {
         if (std::fabs(g[j]) > factor * g_size[j] || p.t_min[j] == p.t_max[j] || !(g_size[j] > 0.0)) continue;
         const double c = g_size[j] * max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j]));
         int a;
         if (k < n - 1) a = k++;
-        else if (k > 0 && c > cost[k - 1]) a = k - 1;  // full: the n − 1 costliest stay
+        else if (k > 0 && c > rounding[k - 1]) a = k - 1;  // full: the n − 1 costliest stay
         else continue;
-        for (; a > 0 && cost[a - 1] < c; --a) {
+        for (; a > 0 && rounding[a - 1] < c; --a) {
             J[a] = J[a - 1];
-            cost[a] = cost[a - 1];
+            rounding[a] = rounding[a - 1];
         }
         J[a] = j;
-        cost[a] = c;
+        rounding[a] = c;
     }
     if (k == 0) return NAN;
     // δ = A_J z with (A_Jᵀ A_J) z = target − g_J: the least move that sets those g_j.

@@ -74,7 +74,7 @@ def test_warm_walks_keep_every_status_true(family, base_seed, count_scale):
     problems = F.generate(family, base_seed, P.scaled(COUNT, count_scale))
     rng = np.random.default_rng([base_seed, len(family)])
     failures, rules, checked = [], Counter(), 0
-    for i, p in enumerate(problems):
+    for p in problems:
         out = F.pushed_out(rng, p)
         for moving in (False, True):
             checked += walk(family, p, out, rng, moving, failures, rules)
