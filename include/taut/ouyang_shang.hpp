@@ -114,6 +114,39 @@ struct Reduced {
 
     double tension(int j, double x, double y) const noexcept { return g[j] + a[j] * x + b[j] * y; }
 
+    // A point is within a side when it misses it by no more than the side's τ plus the rounding of
+    // the terms a_j x + b_j y it is measured by (bounded by kTermRounding of |a_j x| + |b_j y|). On
+    // a polygon reaching 1e9 N (limits of 6e9 N) those terms round by ~1e-7 N, where τ of a lower
+    // limit of a few newtons is 1e-9 N: without it a vertex would miss its own lines.
+    static constexpr double kTermRounding = 4.0 * 2.220446049250313e-16;
+    double term_rounding(int j, double x, double y) const noexcept {
+        return kTermRounding * (std::fabs(a[j] * x) + std::fabs(b[j] * y));
+    }
+
+    // The tensions at (x, y) into T (m values), each set onto a limit it misses by no more than a
+    // point within that side can (its τ, the test's rounding and that of g_j + a_j x + b_j y): so
+    // the Theorem 1 point of a polygon reaching 1e9 N, which may lie on a side (paper §4.1), gets
+    // the limit of that side, not a tension 1e-8 N beyond it. The final check's balance still holds
+    // the tensions to A·T = w.
+    void tensions(const Problem& p, double x, double y, double* T) const noexcept {
+        double terms = 0.0;
+        for (int j = 0; j < m; ++j) {
+            const double ax = a[j] * x, by = b[j] * y;
+            T[j] = g[j] + ax + by;
+            terms = max_of(terms, std::fabs(ax) + std::fabs(by));
+        }
+        // Near the limits' scale the rounding is below 1e-3·τ, which the final check allows.
+        if (!(3.0 * kTermRounding * terms > 1e-3 * tol_low)) return;
+        for (int j = 0; j < m; ++j) {
+            const double t = T[j], lo_j = p.t_min[j], hi_j = p.t_max[j];
+            // That of g_j (≤ ε·|g_j| ≤ ε·S) is within τ; the test's and the sum's, 3 × kTermRounding.
+            const double rounding = 3.0 * term_rounding(j, x, y);
+            T[j] = t < lo_j && t >= lo_j - (tol_low + rounding)     ? lo_j
+                   : t > hi_j && t <= hi_j + (tol_hi[j] + rounding) ? hi_j
+                                                                    : t;
+        }
+    }
+
     // Largest violation of any strip at (x, y), in newtons (≤ 0 inside).
     double violation(double x, double y) const noexcept {
         double worst = -INFINITY;
@@ -123,12 +156,13 @@ struct Reduced {
         }
         return worst;
     }
-    // Largest excess over the strips widened by widen·τ, in newtons (≤ 0 inside them).
+    // Largest excess over the strips widened by widen·τ and the rounding of their terms, in newtons
+    // (≤ 0 inside them).
     double excess(double x, double y, double widen = 1.0) const noexcept {
         double worst = -INFINITY;
         for (int j = 0; j < m; ++j) {
-            const double v = a[j] * x + b[j] * y;
-            worst = max_of(worst, max_of(lo[j] - widen * tol_low - v, v - hi[j] - widen * tol_hi[j]));
+            const double v = a[j] * x + b[j] * y, r = term_rounding(j, x, y);
+            worst = max_of(worst, max_of(lo[j] - widen * tol_low - r - v, v - hi[j] - widen * tol_hi[j] - r));
         }
         return worst;
     }
@@ -615,6 +649,10 @@ struct PlanePoint {
     // combines, so that it need not project again (has_range false: not known).
     bool has_range = false;
     Extreme bottom, top;
+    // optimum(): the vertex has a strip other than its two within τ (and rounding) of it, so that
+    // which cables the answer holds on their limits, and which it computes, is a choice between
+    // bases; the rounding of a computed one can cost the objective more than the LP's (solve.hpp).
+    bool degenerate = false;
 
     PlanePoint() = default;
     // A verdict and its point, the projections not known (a constructor rather than an aggregate's
@@ -793,30 +831,43 @@ inline Extreme pair_extreme(const Reduced& red, const int strip[2], const bool u
     return pair;
 }
 
-// Reduced::contains(e.x, e.y), and no strip other than e's two has a side within its τ of that
-// vertex (it is not degenerate), in one pass over the strips.
+// Reduced::contains(e.x, e.y), and whether a strip other than e's two has a side within its τ (and
+// the rounding of its terms) of that vertex (it is degenerate), in one pass over the strips.
 template <int kM>
-inline bool simple_vertex_inside_sized(const Reduced& red, const Extreme& e) noexcept {
+inline bool vertex_inside_sized(const Reduced& red, const Extreme& e, bool& degenerate) noexcept {
     const int m = kM > 0 ? kM : red.m;
     const double x = e.x, y = e.y;
-    double worst = -INFINITY;  // Reduced::excess(x, y)
-    bool near = false;
+    double worst = -INFINITY;    // Reduced::excess(x, y)
+    double nearest = -INFINITY;  // ≥ 0: a strip not e's is within its τ and rounding of a side
     for (int k = 0; k < m; ++k) {
-        const double v = red.a[k] * x + red.b[k] * y;
-        worst = max_of(worst, max_of(red.lo[k] - red.tol_low - v, v - red.hi[k] - red.tol_hi[k]));
+        const double ax = red.a[k] * x, by = red.b[k] * y, v = ax + by;
+        const double r = Reduced::kTermRounding * (std::fabs(ax) + std::fabs(by));
+        const double below = red.lo[k] - v, above = v - red.hi[k];  // > 0: beyond that side
+        worst = max_of(worst, max_of(below - red.tol_low, above - red.tol_hi[k]) - r);
+        // Inside, it is within τ + r of a side when below or above is at least −(τ + r).
+        const double near = max_of(below + red.tol_low, above + red.tol_hi[k]) + r;
         const bool other = (k != e.strip[0]) & (k != e.strip[1]);
-        near |= other & ((std::fabs(v - red.lo[k]) <= red.tol_low) | (std::fabs(v - red.hi[k]) <= red.tol_hi[k]));
+        nearest = max_of(nearest, other ? near : -INFINITY);
     }
-    return std::isfinite(x) && std::isfinite(y) && worst <= 0.0 && !near;
+    degenerate = nearest >= 0.0;
+    return std::isfinite(x) && std::isfinite(y) && worst <= 0.0;
 }
 
-inline bool simple_vertex_inside(const Reduced& red, const Extreme& e) noexcept {
+// Reduced::contains(e.x, e.y); degenerate: some strip other than e's two has a side within its τ
+// (and the rounding of its terms) of that vertex.
+inline bool vertex_inside(const Reduced& red, const Extreme& e, bool& degenerate) noexcept {
     switch (red.m) {
-        case 8: return simple_vertex_inside_sized<8>(red, e);
-        case 5: return simple_vertex_inside_sized<5>(red, e);
-        case 4: return simple_vertex_inside_sized<4>(red, e);
-        default: return simple_vertex_inside_sized<0>(red, e);
+        case 8: return vertex_inside_sized<8>(red, e, degenerate);
+        case 5: return vertex_inside_sized<5>(red, e, degenerate);
+        case 4: return vertex_inside_sized<4>(red, e, degenerate);
+        default: return vertex_inside_sized<0>(red, e, degenerate);
     }
+}
+
+// Inside, and not degenerate.
+inline bool simple_vertex_inside(const Reduced& red, const Extreme& e) noexcept {
+    bool degenerate = false;
+    return vertex_inside(red, e, degenerate) && !degenerate;
 }
 
 inline void record_vertex(const Extreme& e, PlaneWarmStart* next) noexcept {
@@ -1049,9 +1100,12 @@ inline PlanePoint optimum(const Reduced& red, const Problem& p, const PlaneWarmS
         }
     }
     const Extreme e = project(red, red.lambda[0], red.lambda[1]);
-    if (e.strip[0] >= 0 && !e.tie() && red.contains(e.x, e.y)) {
+    bool degenerate = false;
+    if (e.strip[0] >= 0 && !e.tie() && detail::vertex_inside(red, e, degenerate)) {
         detail::record_vertex(e, next);
-        return {Status::OPTIMAL, e.x, e.y};
+        PlanePoint v(Status::OPTIMAL, e.x, e.y);
+        v.degenerate = degenerate;
+        return v;
     }
     return decide(red, false);
 }

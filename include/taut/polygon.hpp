@@ -359,7 +359,7 @@ inline bool point_tensions(const Problem& p, const ouyang_shang::Reduced& red, d
                            bool exact = false) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
     T.resize(m);
-    for (int j = 0; j < m; ++j) T[j] = red.tension(j, x, y);
+    red.tensions(p, x, y, T.data());
     Tensions plain = T;
     if (!exact && snap_to_limits(p, red.tolerance, T)) return true;
     T = plain;

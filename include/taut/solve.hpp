@@ -227,7 +227,7 @@ inline Answer plane_answer(const Problem& p, const ouyang_shang::Reduced& red, c
     if (pt.status == Status::INFEASIBLE) answer.has_certificate = ouyang_shang::certificate(red, p, pt, answer.certificate);
     if (!succeeded(pt.status)) return answer;
     out.tensions.resize(p.n_cables());
-    for (int j = 0; j < p.n_cables(); ++j) out.tensions[j] = red.tension(j, pt.x, pt.y);
+    red.tensions(p, pt.x, pt.y, out.tensions.data());
     return answer;
 }
 
@@ -284,6 +284,17 @@ inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Se
     }
     const ouyang_shang::PlanePoint pt =
         optimum ? ouyang_shang::optimum(red, p, &hint, next) : ouyang_shang::theorem1_point(red);
+    if (pt.degenerate) {
+        // More lines through the vertex than its two: the plane holds those two on their limits and
+        // computes the rest, with the reduction's rounding (cond(A)·ε of the tensions), which on a
+        // cable that carries the cost and whose line also passes there costs the objective more than
+        // the LP's rounding. The simplex's basis holds its nonbasic cables on their limits exactly.
+        Answer exact = simplex::solve(p, out.tensions, nullptr, settings);
+        if (exact.status == Status::OPTIMAL) {
+            exact.smallest_pivot = pivot;
+            return exact;
+        }
+    }
     Answer answer = plane_answer(p, red, pt, out);
     answer.smallest_pivot = pivot;
     return answer;
@@ -340,7 +351,7 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
                 if (c.point.status == Status::INFEASIBLE)
                     answer.has_certificate = closest_point::certificate(red, p, c.weights, answer.certificate);
                 else
-                    for (int j = 0; j < m; ++j) out.tensions[j] = red.tension(j, c.point.x, c.point.y);
+                    red.tensions(p, c.point.x, c.point.y, out.tensions.data());
                 return answer;
             }
             // A set that exists only within rounding: on the clipped polygon, below.

@@ -158,9 +158,10 @@ TEST(WideLimits, FatPolygonsSolveExactly) {
 }
 
 // Found by test_trust at --count-scale 10 --seed 11: a polygon 1e11 N across that meets its bounding
-// box only at corners, so that the Theorem 1 point lies on an edge near the lower limits and
-// rounding (1e-5 N at that size) put it outside: NUMERICAL_ERROR at a clearly feasible pose. The
-// mean of the vertices is taken instead.
+// box only at corners, so that the Theorem 1 point lies on an edge near the lower limits (as the
+// paper's Theorem 1 allows) and rounding (1e-5 N at that size) put it outside: NUMERICAL_ERROR at a
+// clearly feasible pose. The plane's tests count the rounding of their terms (Reduced::excess), and
+// the tensions of a point on a side are set onto that side's limit (Reduced::tensions).
 TEST(WideLimits, TheTheorem1PointOfAHugePolygonIsFeasible) {
     Problem p;
     p.A.resize(2, 4);
@@ -175,7 +176,31 @@ TEST(WideLimits, TheTheorem1PointOfAHugePolygonIsFeasible) {
     const Result r = solve(p, Method::FEASIBLE_CENTER);
     ASSERT_EQ(r.status, Status::FEASIBLE);
     EXPECT_TRUE(balances_within_limits(p, r.tensions));
-    EXPECT_GT(r.margin, 1e9);  // well inside, as a centre should be
+    EXPECT_EQ(r.tensions[2], p.t_min[2]);  // the edge the centre lies on
+    for (int j : {0, 1, 3}) EXPECT_GT(r.tensions[j], 1e10);
+}
+
+// Found by test_trust at --count-scale 5 --seed 12 (wide-limits[112]): limits of 6.2e9 N, the
+// Theorem 1 point on cable 2's lower-limit line with the free cables at ~3e9 N, where their terms
+// round by ~1e-7 N and τ of that limit is 1e-9 N: the point missed the widened strips, the exact
+// fallback found no better, and the answer was NUMERICAL_ERROR at a pose with s* = 7.5e8 N.
+TEST(WideLimits, TheTheorem1PointOnASmallLimitFarOutIsFeasible) {
+    Problem p;
+    p.A.resize(3, 5);
+    p.A << 0.4228970597570916, 0.9951102670812028, 2.789462902792779, -2.1557149069467307, -0.17325232229852633,
+        -1.3489652437219861, 0.6459104034402426, 1.9609962207303928, 0.7330352037310969, 1.292554549665993,
+        0.18454158249879044, 0.02685148260839291, -0.7122967164449251, 0.028031660030113068, -0.8852517795683941;
+    p.w.resize(3);
+    p.w << -1.510754214042649, 16.701550982773014, -9.452790426622082;
+    p.t_min.resize(5);
+    p.t_min << 9.780251393412469, 2.531093493262232, 4.998780877227066, 7.900910418877563, 9.130966455446629;
+    p.t_max.setConstant(5, 6197312228.591229);
+    p.cost.setOnes(5);
+    const Result r = solve(p, Method::FEASIBLE_CENTER);
+    ASSERT_EQ(r.status, Status::FEASIBLE);
+    EXPECT_TRUE(balances_within_limits(p, r.tensions));
+    EXPECT_EQ(r.tensions[2], p.t_min[2]);
+    for (int j : {0, 1, 3, 4}) EXPECT_GT(r.tensions[j], 1e8);
 }
 
 TEST(WideLimits, MaxMarginIsNotFooledByTheHugeLimit) {
