@@ -203,6 +203,30 @@ TEST(WideLimits, TheTheorem1PointOnASmallLimitFarOutIsFeasible) {
     for (int j : {0, 1, 3, 4}) EXPECT_GT(r.tensions[j], 1e8);
 }
 
+// Found by test_trust at --count-scale 10 --seed 11 (degenerate[27]): four lines through the optimal
+// vertex, the cost on one cable only. The plane held two other cables on their limits and computed
+// the cost-carrying one with the reduction's rounding at cond(A) = 5.4e3: T_0 = 1 + 1.17e-9, the
+// objective 1.2e-9 (relative) above the LP's. A degenerate vertex is now the simplex's answer.
+TEST(DegenerateVertex, CostsNothingOverTheLP) {
+    Problem p;
+    p.A.resize(2, 4);
+    p.A << 0.25749450946558955, 1.0374509538060905, 0.4652471903807696, -0.5291750624324826, -0.245972313096094,
+        -0.9919420308406267, -0.4445293224652995, 0.506210891105655;
+    p.w.resize(2);
+    p.w << -283.9943410598881, 271.67143753065164;
+    p.t_min.setConstant(4, 1.0);
+    p.t_max.setConstant(4, 540.0);
+    p.cost.setZero(4);
+    p.cost[0] = 1.3024842569645991;
+    for (Method method : {Method::OUYANG_SHANG, Method::AUTO, Method::SIMPLEX}) {
+        const Result r = solve(p, method);
+        ASSERT_EQ(r.status, Status::OPTIMAL) << method_name(method);
+        EXPECT_TRUE(balances_within_limits(p, r.tensions)) << method_name(method);
+        // The optimum holds cable 0 on its lower limit (HiGHS: c^T T = 1.3024842569645991).
+        EXPECT_LE(std::fabs(r.objective - p.cost[0]), 1e-12 * p.cost[0]) << method_name(method);
+    }
+}
+
 TEST(WideLimits, MaxMarginIsNotFooledByTheHugeLimit) {
     // Issue 9, item 1: a wrong OPTIMAL (35.76 instead of 39.75) with t_max[0] = 1e12.
     Problem p;
