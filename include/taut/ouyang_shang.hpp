@@ -899,15 +899,20 @@ inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, 
     const int n = N > 0 ? N : p.n_dof(), rows = (n + 1) & ~1;
     constexpr bool kFixed = N > 0;  // every loop below unrolled in full (for_each_index)
     const double* a = p.A.data();   // column-major, leading dimension n
-    double a_max = 0.0;
     for_each_index<kFixed>(0, n, [&](int c) {
         const double* column = a + basic[c] * n;
-        for_each_index<kFixed>(0, n, [&](int r) {
-            C[c][r] = column[order[r]];
-            a_max = max_of(a_max, std::fabs(C[c][r]));
-        });
+        for_each_index<kFixed>(0, n, [&](int r) { C[c][r] = column[order[r]]; });
     });
-    for_each_index<kFixed>(0, n, [&](int i) { a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i]))); });
+    // max|A| over the basic columns and the two held on their limits, i.e. all n + 2 (for a fixed
+    // size in Eigen's two-lane packets, over A's storage; A is finite, so the order is no matter).
+    double a_max = 0.0;
+    if constexpr (kFixed) {
+        a_max = Eigen::Map<const Eigen::Matrix<double, N, N + 2>>(a).cwiseAbs().maxCoeff();
+    } else {
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r < n; ++r) a_max = max_of(a_max, std::fabs(C[c][r]));
+        for (int i = 0; i < n; ++i) a_max = max_of(a_max, max_of(std::fabs(a_i[i]), std::fabs(a_j[i])));
+    }
     for_each_index<kFixed>(n, rows, [&](int r) {
         for_each_index<kFixed>(0, n + 1, [&](int c) { C[c][r] = 0.0; });
     });

@@ -321,6 +321,22 @@ namespace detail {
 // order j = 0, 1, …, so the sums are the same bits whichever way the loops are nested.
 template <int kN, int kM>
 inline Balance balance_sized(const Problem& p, const double* T) noexcept {
+    if constexpr (kN > 0 && kM > 0) {
+        // The same sums as below, the n rows in Eigen's fixed-size vectors (two lanes a packet),
+        // which GCC does not find in the loops by itself.
+        using Column = Eigen::Matrix<double, kN, 1>;
+        const Column w = Eigen::Map<const Column>(p.w.data());
+        Column sum = -w, magnitude = Column::Zero();
+        for (int j = 0; j < kM; ++j) {
+            const Column term = Eigen::Map<const Column>(p.A.data() + j * kN) * T[j];
+            sum += term;
+            magnitude += term.cwiseAbs();
+        }
+        Balance b;
+        b.residual = sum.cwiseAbs().maxCoeff();
+        b.size = max_of(1.0 + w.cwiseAbs().maxCoeff(), magnitude.maxCoeff());
+        return b;
+    }
     const int n = kN > 0 ? kN : p.n_dof(), m = kM > 0 ? kM : p.n_cables();
     const double* A = p.A.data();  // column-major, leading dimension n
     const double* w = p.w.data();

@@ -39,7 +39,10 @@
 //     S the tension scale of the computation (≥ 1 N: the size of the basic solution B⁻¹w and of
 //     the lower limits, see Tolerance). The tolerance is relative to the limit it is compared with
 //     and to the numbers the tension is computed from, never to another cable's limit: a cable
-//     given 1e12 N for "no limit" does not loosen the others.
+//     given 1e12 N for "no limit" does not loosen the others. On the plane of the r = 2 methods
+//     (ouyang_shang.hpp) a tension g_j + a_j x + b_j y also counts the rounding of its terms,
+//     4ε·(|a_j x| + |b_j y|): far out on a polygon of 6e9 N limits that is ~1e-7 N, where τ of a
+//     lower limit of a few newtons is 1e-9 N.
 //   * Exact tensions. The final check (solve.hpp) sets entries within τ onto their limit; if the
 //     residual then exceeds the residual check, the exactness step re-solves A·T = w on the cables
 //     strictly inside their limits (a correction of the order of the rounding), so snapping never
