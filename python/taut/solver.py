@@ -400,9 +400,18 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
         limits(lo_in, hi_in, m)
         _cost(cost_in, m)
         raise ValueError(f"invalid input: {_core.status_message(Status(status))}")
-    kept = (tuple(int(j) for j in basis[:n]), tuple(bool(b) for b in basis[n:])) if has_basis else None
-    plane_kept = ((tuple(int(j) for j in plane[:n]), float(next_reference), (int(plane[n]), int(plane[n + 1])),
-                   (bool(plane[n + 2]), bool(plane[n + 3])), tuple(int(j) for j in plane[n + 4:])) if has_plane else None)
+    # tolist(): Python ints in one call (a generator of int(numpy scalar) costs a microsecond each).
+    if has_basis:
+        held = basis.tolist()
+        kept = (tuple(held[:n]), tuple(bool(b) for b in held[n:]))
+    else:
+        kept = None
+    if has_plane:
+        held = plane.tolist()
+        plane_kept = (tuple(held[:n]), float(next_reference), (held[n], held[n + 1]),
+                      (bool(held[n + 2]), bool(held[n + 3])), tuple(held[n + 4:]))
+    else:
+        plane_kept = None
     return Result(Status(status), tensions, objective, residual, _core.method_name(ran), seconds, tuple(free), kept,
                   margin, info, None, plane_kept, certificate if has_certificate else None)
 
