@@ -101,14 +101,15 @@ inline bool make_exact(const Problem& p, const Tolerance& tol, Tensions& T, cons
 }
 
 // The final check on the tensions a method left in out.tensions; false (nothing changed but the
-// tensions) when they do not check out.
-inline bool check_tensions(const Problem& p, const Tolerance& tol, Result& out, const Settings& settings) noexcept {
+// tensions) when they do not check out. on_limits_exactly: Answer's (nothing to snap, margin 0).
+inline bool check_tensions(const Problem& p, const Tolerance& tol, Result& out, const Settings& settings,
+                           bool on_limits_exactly = false) noexcept {
     const int m = p.n_cables();
     // Snap what is off by τ (and the rounding of a point found on limits widened by it, see
     // ouyang_shang::decide) onto the limit.
     Tolerance snap = tol;
     snap.relative *= 1.001;
-    if (!snap_to_limits(p, snap, out.tensions)) return false;
+    if (!on_limits_exactly && !snap_to_limits(p, snap, out.tensions)) return false;
     Balance b = balance(p, out.tensions.data());
     if (!b.within(settings.residual_tolerance)) {
         if (!make_exact(p, snap, out.tensions, settings)) return false;
@@ -117,7 +118,7 @@ inline bool check_tensions(const Problem& p, const Tolerance& tol, Result& out, 
     }
     out.residual = b.residual;
     out.objective = p.cost.head(m).dot(out.tensions);
-    out.margin = tension_margin(p, out.tensions);
+    out.margin = on_limits_exactly && !out.info.refined ? 0.0 : tension_margin(p, out.tensions);
     out.info.evidence = Evidence::CHECKED_TENSIONS;
     return true;
 }
@@ -209,7 +210,7 @@ inline void finish(const Problem& p, const Answer& answer, Method method, Result
                     answer.status == Status::RANK_DEFICIENT ? Evidence::RANK_TEST
                     : answer.status == Status::INVALID_INPUT ? Evidence::INPUT_CHECK
                                                              : Evidence::METHOD);
-    if (!check_tensions(p, answer.tolerance, out, settings)) {
+    if (!check_tensions(p, answer.tolerance, out, settings, answer.on_limits_exactly)) {
         // A heuristic's answer that does not check out is a miss like any other.
         const bool heuristic = method == Method::CLOSED_FORM || method == Method::IMPROVED_CLOSED_FORM;
         return fail(heuristic ? Status::METHOD_FAILED : Status::NUMERICAL_ERROR, m, out, Evidence::FAILED_CHECK);
@@ -266,6 +267,7 @@ inline Answer plane_method(const Problem& p, bool optimum, Result& out, const Se
         if (ouyang_shang::basis_vertex(p, hint, settings, out.tensions.data(), answer.smallest_pivot, answer.tolerance,
                                        row_order, factors)) {
             answer.status = Status::OPTIMAL;
+            answer.on_limits_exactly = true;  // T_B more than τ inside its limits, T_i and T_j on theirs
             out.free_cables[0] = outside[0];
             out.free_cables[1] = outside[1];
             *next = hint;

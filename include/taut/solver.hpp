@@ -383,8 +383,10 @@ private:
 
     template <typename Dense>
     static bool same_bits(const Dense& a, const Dense& b) noexcept {
+        // (Empty ones, as weights and t_ref mostly are, without a call.)
         return a.rows() == b.rows() && a.cols() == b.cols() &&
-               std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+               (a.size() == 0 ||
+                std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
     }
 
     Status invalid(Result& out) noexcept {

@@ -41,6 +41,9 @@ struct Answer {
     int iterations = 0;           // simplex pivots and bound flips; QP steps; closed-form passes
     double smallest_pivot = NAN;  // of the method's elimination, relative to max|A|
     bool has_certificate = false; // INFEASIBLE: certificate holds a Farkas vector y (n values)
+    // The method left every tension within its limits exactly and two of them on one (the basis
+    // vertex of ouyang_shang.hpp): the final check has nothing to snap and the margin is 0.
+    bool on_limits_exactly = false;
     double certificate[kMaxDof];
 };
 

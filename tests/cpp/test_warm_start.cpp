@@ -153,6 +153,10 @@ void compare_along(const std::vector<Problem>& steps, Tally& tally, const char* 
             EXPECT_TRUE(same_objective(warm.objective, cold.objective))
                 << label << " step " << s << ": " << warm.objective << " vs " << cold.objective;
             EXPECT_TRUE(balances_within_limits(p, warm.tensions)) << label << " step " << s;
+            // The result's figures are those of its tensions (the basis vertex's margin is set, not
+            // measured: two cables on their limits make it 0).
+            EXPECT_EQ(warm.margin, tension_margin(p, warm.tensions)) << label << " step " << s;
+            EXPECT_EQ(warm.residual, balance(p, warm.tensions.data()).residual) << label << " step " << s;
             for (int j = 0; j < p.n_cables(); ++j) ASSERT_EQ(chained.tensions[j], warm.tensions[j]) << label << " step " << s;
             if (hint.has_pivot_order()) {
                 const PlaneWarmStart& next = warm.plane_warm_start;
