@@ -737,15 +737,20 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
 }
 
 // The slow path every method on the plane shares, so that all of them decide feasibility alike:
-// a problem is feasible when some point violates no strip side by more than its τ, i.e. when the
-// polygon with its strips widened by τ is non-empty.
+// a problem is feasible when some point violates no strip side by more than its τ (and the
+// rounding of its terms, Reduced::excess), i.e. when the polygon with its strips so widened is
+// non-empty.
 inline PlanePoint decide(const Reduced& red, bool theorem1) noexcept {
     // The y-range of §4.1 of the widened polygon: y_min > y_max is a Fourier–Motzkin certificate.
+    // Empty by no more than the rounding of its ends (far out, where that exceeds τ), the vertices
+    // decide, with the rounding that Reduced::contains allows.
     PlanePoint empty(Status::INFEASIBLE, NAN, NAN);
     empty.has_range = true;
     project_y_range(red, 1.0, empty.bottom, empty.top);
     const double y_min = empty.bottom.value, y_max = -empty.top.value;
-    if (y_min > y_max + 1e-3 * red.tolerance.base()) return empty;
+    const double ends = std::fabs(y_min) + std::fabs(y_max);
+    const double rounding = std::isfinite(ends) ? Reduced::kTermRounding * ends : 0.0;
+    if (y_min > y_max + 1e-3 * red.tolerance.base() + rounding) return empty;
     const PlanePoint exact = enumerate_vertices(red, theorem1);
     if (exact.status != Status::INFEASIBLE) return exact;
     // Empty, or non-empty only within the tolerance: a point of the widened polygon, if any.
@@ -837,7 +842,7 @@ template <int kM>
 inline bool vertex_inside_sized(const Reduced& red, const Extreme& e, bool& degenerate) noexcept {
     const int m = kM > 0 ? kM : red.m;
     const double x = e.x, y = e.y;
-    double worst = -INFINITY;    // Reduced::excess(x, y)
+    double worst = -INFINITY;    // Reduced::excess(x, y), to rounding (its terms in another order)
     double nearest = -INFINITY;  // ≥ 0: a strip not e's is within its τ and rounding of a side
     for (int k = 0; k < m; ++k) {
         const double ax = red.a[k] * x, by = red.b[k] * y, v = ax + by;
