@@ -69,6 +69,9 @@ def limit_shortfall(A, w, t_min, t_max, *, settings=None) -> float:
     return float(value)
 
 
+_INVALID_INPUT = Status.INVALID_INPUT
+
+
 class Solver:
     """A solver configured once and called many times (a controller's loop, a trajectory).
 
@@ -117,15 +120,30 @@ class Solver:
         geometry = (True, _CORE_KIND[robot.kind], robot._anchors3, robot._attachments3, robot._pulleys7) if robot is not None else \
             (False, _core.PlatformKind.SPATIAL, _NO_POINTS, _NO_POINTS, np.empty((0, 7)))
         self._core = _core.Solver(n, lo, hi, c, chosen, mode, s, d, ref, *preferred,
-                                  *config._core_args, *geometry)
+                                  *config._core_args, *geometry, ROTATION_TOLERANCE)
         self._robot = robot
         self._n, self._m = n, m
         self._method = _core.method_name(chosen)
         self._spatial = robot is not None and robot.kind == "spatial"
         self._identity = np.eye(3)
         self.on_infeasible = on_infeasible
-        self.tensions = np.full(m, np.nan)       # step()'s output, overwritten by every call
-        self.wrench_error = np.full(n, np.nan)   # A·T − w for RELAXED and HELD, else NaN
+        # Every call's outputs, views of the core's own storage that each call overwrites.
+        self._tensions, self._wrench_error = self._core.outputs()
+        self._solve_core, self._step_core = ((self._core.solve, self._core.step) if robot is None else
+                                             (self._core.solve_pose, self._core.step_pose))
+        # Arguments go straight to the core (_core_call) for sizes and spatial robots; a planar
+        # robot's position (2 values) and angle are always converted.
+        self._direct = robot is None or self._spatial
+
+    @property
+    def tensions(self) -> np.ndarray:
+        """The last call's tensions (m), an array that every call overwrites in place."""
+        return self._tensions
+
+    @property
+    def wrench_error(self) -> np.ndarray:
+        """The last call's A·T − w (n) for RELAXED and HELD, else NaN; overwritten in place."""
+        return self._wrench_error
 
     def __repr__(self) -> str:
         what = self._robot.name if self._robot is not None else f"n = {self._n}, m = {self._m}"
@@ -136,42 +154,34 @@ class Solver:
         self._core.reset()
 
     def _arrays(self, args):
-        """The core's arguments for one call: (A, w) or (position3, R, w), converted and checked
-        where they are not already what the core takes (the checks that need a scan — finiteness,
-        a rotation's orthonormality, a zero-length cable — are the core's, and _explain names them)."""
+        """The core's arguments for one call, (A, w) or (position3, R, w), as C-contiguous float64
+        arrays of the core's shapes, for a call that did not pass them so (_core_call); the checks
+        that need a scan (finiteness, a rotation's orthonormality, a zero-length cable) are the
+        core's, and _explain names them."""
         robot = self._robot
         n = self._n
         if robot is None:
             if len(args) != 2:
                 raise TypeError(f"this Solver was made from sizes: call solve(A, w), got {len(args)} arguments")
             A, w = args
-            if not (type(A) is np.ndarray and A.dtype == np.float64 and A.shape == (n, self._m)):
-                A = real_array("A", A, shape=(n, self._m), finite=False)
-            if not (type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (n,)):
-                w = real_array("w", w, shape=(n,), finite=False)
-            return A, w
+            return (real_array("A", A, shape=(n, self._m), finite=False),
+                    real_array("w", w, shape=(n,), finite=False))
         if len(args) != 3:
             raise TypeError("this Solver was made from a robot: call solve(position, orientation, wrench), "
                             f"got {len(args)} arguments")
         position, orientation, w = args
+        p = real_array("position", position, finite=False)
+        if p.shape != (robot.dim,):
+            raise ValueError(f"position must have shape ({robot.dim},) for a {robot.kind!r} robot, got shape {p.shape}")
+        p3 = p if robot.dim == 3 else np.concatenate([p, np.zeros(3 - robot.dim)])
         spatial = self._spatial
-        if spatial and type(position) is np.ndarray and position.dtype == np.float64 and position.shape == (3,):
-            p3 = position
-        else:
-            p = real_array("position", position, finite=False)
-            if p.shape != (robot.dim,):
-                raise ValueError(f"position must have shape ({robot.dim},) for a {robot.kind!r} robot, got shape {p.shape}")
-            p3 = np.zeros(3)
-            p3[: robot.dim] = p
-        if spatial and type(orientation) is np.ndarray and orientation.dtype == np.float64 and orientation.shape == (3, 3):
-            R = orientation  # its orthonormality is checked in the core
-        elif spatial and orientation is None:
+        if spatial and orientation is None:
             R = self._identity
+        elif spatial and type(orientation) is np.ndarray and orientation.dtype == np.float64 and orientation.shape == (3, 3):
+            R = np.ascontiguousarray(orientation)  # its orthonormality is checked in the core
         else:
             R = robot._rotation(orientation)
-        if not (type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (n,)):
-            w = real_array("wrench", w, shape=(n,), finite=False)
-        return p3, R, w
+        return p3, R, real_array("wrench", w, shape=(n,), finite=False)
 
     def _explain(self, args):
         """Name what made the core answer INVALID_INPUT."""
@@ -184,32 +194,42 @@ class Solver:
             self._robot.structure_matrix(args[0], args[1])  # a rotation that is not one; a zero-length cable
         raise ValueError("invalid input: " + _core.status_message(_core.Status.INVALID_INPUT))
 
+    def _core_call(self, args, call):
+        """call(*args) straight away when args are already what the core takes (C-contiguous
+        float64 arrays of the right shapes: nanobind's test of that, which converts nothing, costs
+        less than one in Python); else with args converted and checked (_arrays)."""
+        if self._direct:
+            try:
+                return call(*args)
+            except (TypeError, ValueError):  # not such arrays, or not of these sizes: converted below
+                pass
+        return call(*self._arrays(args))
+
     def solve(self, *args) -> Result:
         """One pose: ``solve(A, w)`` (made from sizes) or ``solve(position, orientation, wrench)``
         (made from a robot; orientation as in ``Robot.structure_matrix``). Returns a ``Result``."""
-        arrays = self._arrays(args)
-        if self._robot is None:
-            out = self._core.solve(*arrays, self.tensions, self.wrench_error)
-        else:
-            out = self._core.solve_pose(*arrays, self.tensions, self.wrench_error, ROTATION_TOLERANCE)
+        out = self._core_call(args, self._solve_core)
         status, ran, objective, residual, f0, f1, margin, seconds = out
-        if status == Status.INVALID_INPUT:
+        if status is _INVALID_INPUT:
             self._explain(args)
-        error = self.wrench_error.copy() if status in (Status.RELAXED, Status.HELD) else None
+        error = self._wrench_error.copy() if status in (Status.RELAXED, Status.HELD) else None
         certificate = None
         if status < 0 or error is not None:  # the Farkas vector of an infeasible pose
-            y = np.empty(len(self.wrench_error))
+            y = np.empty(len(self._wrench_error))
             certificate = y if self._core.certificate(y) else None
-        return Result(status, self.tensions.copy(), objective, residual, _core.method_name(ran), seconds, (f0, f1),
+        return Result(status, self._tensions.copy(), objective, residual, _core.method_name(ran), seconds, (f0, f1),
                       None, margin, self._core.info(), error, None, certificate)
 
     def step(self, *args) -> Status:
         """``solve`` for a loop: the same arguments; returns the status, the tensions are in
         ``self.tensions`` (and A·T − w in ``self.wrench_error`` for RELAXED and HELD)."""
-        if self._robot is None:
-            status = self._core.step(*self._arrays(args), self.tensions, self.wrench_error)
+        if self._direct:  # _core_call, written out: a loop's call is worth the lines
+            try:
+                status = self._step_core(*args)
+            except (TypeError, ValueError):
+                status = self._step_core(*self._arrays(args))
         else:
-            status = self._core.step_pose(*self._arrays(args), self.tensions, self.wrench_error, ROTATION_TOLERANCE)
-        if status == Status.INVALID_INPUT:
+            status = self._step_core(*self._arrays(args))
+        if status is _INVALID_INPUT:
             self._explain(args)
         return status

@@ -76,14 +76,24 @@ static Result& solver_result() {
     return r;
 }
 
-static void solver_outcome_arrays(const Result& r, Out<nb::ndim<1>>& tensions, Out<nb::ndim<1>>& wrench_error) {
-    for (Eigen::Index j = 0; j < r.tensions.size(); ++j) tensions(j) = r.tensions[j];
-    const bool has_error = r.wrench_error.size() == static_cast<Eigen::Index>(wrench_error.shape(0));
-    for (std::size_t i = 0; i < wrench_error.shape(0); ++i) wrench_error(i) = has_error ? r.wrench_error[i] : NAN;
+// The Python Solver's core: taut::Solver and the outputs of its calls, which Python sees as two
+// arrays over this storage (outputs()), so that a call passes its inputs alone and allocates nothing.
+struct BoundSolver : Solver {
+    using Solver::Solver;
+    double tensions[kMaxCables];   // the last call's tensions (m)
+    double wrench_error[kMaxDof];  // its A·T − w (n) for RELAXED and HELD, else NaN
+    double rotation_tolerance = 0.0;  // the pose calls' test of a rotation (is_rotation)
+};
+
+static void solver_outcome_arrays(BoundSolver& s, const Result& r) {
+    const Eigen::Index n = s.problem().n_dof();
+    for (Eigen::Index j = 0; j < r.tensions.size(); ++j) s.tensions[j] = r.tensions[j];
+    const bool has_error = r.wrench_error.size() == n;
+    for (Eigen::Index i = 0; i < n; ++i) s.wrench_error[i] = has_error ? r.wrench_error[i] : NAN;
 }
 
-static nb::tuple solver_outcome(const Result& r, Out<nb::ndim<1>>& tensions, Out<nb::ndim<1>>& wrench_error) {
-    solver_outcome_arrays(r, tensions, wrench_error);
+static nb::tuple solver_outcome(BoundSolver& s, const Result& r) {
+    solver_outcome_arrays(s, r);
     return nb::make_tuple(r.status, r.method, r.objective, r.residual, r.free_cables[0], r.free_cables[1], r.margin,
                           r.solve_time);
 }
@@ -104,11 +114,10 @@ static bool is_rotation(const double* r, double tolerance) {
 
 // A and w into the Solver's problem, after checking every array against its sizes (a wrong one
 // would write past the buffers); `what` names the call in the error.
-static void load_solver_problem(Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w, Out<nb::ndim<1>> tensions,
-                                Out<nb::ndim<1>> wrench_error, const char* what) {
+static void load_solver_problem(BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w, const char* what) {
     Problem& p = self.problem();
     const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-    if (A.shape(0) != n || A.shape(1) != m || w.shape(0) != n || tensions.shape(0) != m || wrench_error.shape(0) != n)
+    if (A.shape(0) != n || A.shape(1) != m || w.shape(0) != n)
         throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     p.A = Eigen::Map<const RowMajor>(A.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
@@ -117,14 +126,12 @@ static void load_solver_problem(Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>>
 
 // One pose through the Solver into r, after the same size checks; a rotation that is not one is
 // INVALID_INPUT, as the C++ Solver cannot tell. `what` names the call in the error.
-static void solve_solver_pose(Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation,
-                              In<nb::ndim<1>> w, Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error,
-                              double rotation_tolerance, const char* what, Result& r) {
+static void solve_solver_pose(BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation,
+                              In<nb::ndim<1>> w, const char* what, Result& r) {
     const Problem& p = self.problem();
     const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-    if (w.shape(0) != n || tensions.shape(0) != m || wrench_error.shape(0) != n)
-        throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
-    if (is_rotation(rotation.data(), rotation_tolerance)) {
+    if (w.shape(0) != n) throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
+    if (is_rotation(rotation.data(), self.rotation_tolerance)) {
         const Wrench wrench = Vec(w.data(), static_cast<Eigen::Index>(n));
         using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
         self.solve(Eigen::Vector3d(position(0), position(1), position(2)), Eigen::Map<const RowMajor3>(rotation.data()),
@@ -586,17 +593,19 @@ NB_MODULE(_core, mod) {
                 return nb::make_tuple(value, r.status);
             });
 
-    // The real-time solver object (solver.hpp). Outputs go to two arrays owned by the Python object
-    // (tensions (m,), wrench_error (n,)), so a call allocates nothing; each solve returns
-    // (status, method, objective, residual, free cable 0, free cable 1, margin).
+    // The real-time solver object (solver.hpp). Outputs go to the two arrays of outputs() (tensions
+    // (m,), wrench_error (n,)), so a call allocates nothing; each solve returns (status, method,
+    // objective, residual, free cable 0, free cable 1, margin, seconds), each step the status. The
+    // inputs are not converted (noconvert): the Python Solver hands its caller's arrays straight in
+    // and converts them itself only when nanobind refuses them.
     using Row3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-    nb::class_<Solver>(mod, "Solver")
+    nb::class_<BoundSolver>(mod, "Solver")
         .def("__init__",
-             [](Solver* self, int n, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost, Method method,
+             [](BoundSolver* self, int n, In<nb::ndim<1>> t_min, In<nb::ndim<1>> t_max, In<nb::ndim<1>> cost, Method method,
                 int on_infeasible, In<nb::ndim<1>> wrench_weights, In<nb::ndim<1>> weights, In<nb::ndim<1>> t_ref,
                 int preferred0, int preferred1, double feasibility, double residual, double rank, int iterations,
                 bool has_geometry, PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments,
-                In<nb::ndim<2>> pulleys) {
+                In<nb::ndim<2>> pulleys, double rotation_tolerance) {
                  const std::size_t m = t_min.shape(0);
                  if (n < 1 || n > kMaxDof || m < 1 || m > static_cast<std::size_t>(kMaxCables) || t_max.shape(0) != m ||
                      cost.shape(0) != m || wrench_weights.shape(0) != static_cast<std::size_t>(n) ||
@@ -609,7 +618,7 @@ NB_MODULE(_core, mod) {
                  o.settings = make_settings(feasibility, residual, rank, iterations);
                  o.wrench_weights = Vec(wrench_weights.data(), n);
                  if (!has_geometry) {
-                     new (self) Solver(n, static_cast<int>(m), t_min.data(), t_max.data(), cost.data(), o);
+                     new (self) BoundSolver(n, static_cast<int>(m), t_min.data(), t_max.data(), cost.data(), o);
                  } else {
                      if (anchors.shape(0) != m || anchors.shape(1) != 3 || attachments.shape(0) != m ||
                          attachments.shape(1) != 3)
@@ -617,63 +626,72 @@ NB_MODULE(_core, mod) {
                      const Geometry geo = make_geometry(kind, anchors, attachments, pulleys);
                      if (geo.n_dof() != n)
                          throw nb::value_error("Solver: the geometry's sizes differ from n and the limits'");
-                     new (self) Solver(geo, t_min.data(), t_max.data(), cost.data(), o);
+                     new (self) BoundSolver(geo, t_min.data(), t_max.data(), cost.data(), o);
                  }
                  Problem& p = self->problem();
                  if (weights.shape(0)) p.weights = Vec(weights.data(), static_cast<Eigen::Index>(m));
                  if (t_ref.shape(0)) p.t_ref = Vec(t_ref.data(), static_cast<Eigen::Index>(m));
                  p.preferred_free_cables[0] = preferred0;
                  p.preferred_free_cables[1] = preferred1;
+                 self->rotation_tolerance = rotation_tolerance;
+                 for (double& t : self->tensions) t = NAN;
+                 for (double& e : self->wrench_error) e = NAN;
              })
         .def("solve",
-             [](Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w, Out<nb::ndim<1>> tensions,
-                Out<nb::ndim<1>> wrench_error) {
-                 load_solver_problem(self, A, w, tensions, wrench_error, "Solver.solve");
+             [](BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w) {
+                 load_solver_problem(self, A, w, "Solver.solve");
                  Result& r = solver_result();
                  const auto start = std::chrono::steady_clock::now();
                  self.solve_loaded(r);
                  r.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                 return solver_outcome(r, tensions, wrench_error);
-             })
+                 return solver_outcome(self, r);
+             },
+             nb::arg("A").noconvert(), nb::arg("w").noconvert())
         .def("solve_pose",
-             [](Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w,
-                Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error, double rotation_tolerance) {
+             [](BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w) {
                  Result& r = solver_result();
                  const auto start = std::chrono::steady_clock::now();
-                 solve_solver_pose(self, position, rotation, w, tensions, wrench_error, rotation_tolerance,
-                                   "Solver.solve_pose", r);
+                 solve_solver_pose(self, position, rotation, w, "Solver.solve_pose", r);
                  r.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                 return solver_outcome(r, tensions, wrench_error);
-             })
+                 return solver_outcome(self, r);
+             },
+             nb::arg("position").noconvert(), nb::arg("rotation").noconvert(), nb::arg("w").noconvert())
         // step / step_pose: solve / solve_pose returning the status alone (the loop's fast path).
         .def("step",
-             [](Solver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w, Out<nb::ndim<1>> tensions,
-                Out<nb::ndim<1>> wrench_error) {
-                 load_solver_problem(self, A, w, tensions, wrench_error, "Solver.step");
+             [](BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w) {
+                 load_solver_problem(self, A, w, "Solver.step");
                  Result& r = solver_result();
                  self.solve_loaded(r);
-                 solver_outcome_arrays(r, tensions, wrench_error);
+                 solver_outcome_arrays(self, r);
                  return r.status;
-             })
+             },
+             nb::arg("A").noconvert(), nb::arg("w").noconvert())
         .def("step_pose",
-             [](Solver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w,
-                Out<nb::ndim<1>> tensions, Out<nb::ndim<1>> wrench_error, double rotation_tolerance) {
+             [](BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w) {
                  Result& r = solver_result();
-                 solve_solver_pose(self, position, rotation, w, tensions, wrench_error, rotation_tolerance,
-                                   "Solver.step_pose", r);
-                 solver_outcome_arrays(r, tensions, wrench_error);
+                 solve_solver_pose(self, position, rotation, w, "Solver.step_pose", r);
+                 solver_outcome_arrays(self, r);
                  return r.status;
-             })
-        .def("info", [](const Solver&) { return info_tuple(solver_result().info); })
+             },
+             nb::arg("position").noconvert(), nb::arg("rotation").noconvert(), nb::arg("w").noconvert())
+        .def("info", [](const BoundSolver&) { return info_tuple(solver_result().info); })
         // The last answer's Farkas vector into y (n values); false (y untouched) when it has none.
         .def("certificate",
-             [](const Solver&, Out<nb::ndim<1>> y) {
+             [](const BoundSolver&, Out<nb::ndim<1>> y) {
                  const Result& r = solver_result();
                  if (r.certificate.size() == 0 || y.shape(0) != static_cast<std::size_t>(r.certificate.size())) return false;
                  for (Eigen::Index i = 0; i < r.certificate.size(); ++i) y(i) = r.certificate[i];
                  return true;
              })
-        .def("reset", &Solver::reset);
+        // (tensions, wrench_error): numpy views of the outputs, which keep this object alive.
+        .def("outputs",
+             [](nb::handle self) {
+                 BoundSolver& s = nb::cast<BoundSolver&>(self);
+                 const std::size_t n = static_cast<std::size_t>(s.problem().n_dof()),
+                                   m = static_cast<std::size_t>(s.problem().n_cables());
+                 return nb::make_tuple(Out<nb::ndim<1>>(s.tensions, {m}, self), Out<nb::ndim<1>>(s.wrench_error, {n}, self));
+             })
+        .def("reset", [](BoundSolver& self) { self.reset(); });
 
     // Fills xy (capacity, 2), vertex tensions (capacity, m) and the centroid's tensions (m); returns
     // (status, kind, count, area, centroid x, centroid y, free cable 0, free cable 1).

@@ -247,6 +247,69 @@ def test_feasible_trajectory_through_solver_equals_solve_bit_for_bit():
             previous = expected if expected.ok else None
 
 
+
+def test_arrays_the_core_refuses_are_converted_to_the_same_answer():
+    """step and solve hand C-contiguous float64 arrays straight to the core; any other form of the
+    same numbers (Fortran order, a transposed view, float32, integers, lists) is converted first and
+    gives the same status and bits, and what cannot be numbers is refused by name."""
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    position, w = np.array([0.5, 0.5, 0.5]), np.array([5.0, 5.0, 5.0, 0.0, 0.0, 0.0])
+    R = taut.rotation_zyx(*np.radians([2.0, 3.0, 1.0]))
+    A = robot.structure_matrix(position, R)
+    sizes = taut.Solver((6, 8), robot.t_min, robot.t_max)
+    poses = taut.Solver(robot)
+    A = A.astype(np.float32).astype(np.float64)  # the same numbers as a float32 copy
+    expected = taut.solve(A, w, robot.t_min, robot.t_max)
+    assert expected.status == taut.Status.OPTIMAL
+    for A_form, w_form in ((A, w), (np.asfortranarray(A), w), (A, w.tolist()), (A.astype(np.float32), w),
+                           (A.tolist(), np.array([5, 5, 5, 0, 0, 0])), (np.repeat(A, 2, axis=0)[::2], w[::-1][::-1])):
+        sizes.reset()
+        assert sizes.step(A_form, w_form) == taut.Status.OPTIMAL
+        assert np.array_equal(sizes.tensions, expected.tensions)
+        sizes.reset()
+        assert np.array_equal(sizes.solve(A_form, w_form).tensions, expected.tensions)
+    expected = poses.solve(position, R, w)
+    for p_form, R_form in ((position.tolist(), R), (position, np.asfortranarray(R)), (position, R.T.copy().T),
+                           (np.array([0.5, 0.5, 0.5], dtype=np.float32), R)):
+        poses.reset()
+        assert poses.step(p_form, R_form, w) == expected.status
+        assert np.array_equal(poses.tensions, expected.tensions)
+    with pytest.raises(TypeError, match="A must hold real numbers"):
+        sizes.step(A > 0, w)
+    with pytest.raises(TypeError, match="w must be an array of real numbers"):
+        sizes.step(A, "w")
+    with pytest.raises(ValueError, match=r"w must have shape \(6,\)"):
+        sizes.step(A, w[:5])
+    with pytest.raises(TypeError, match="made from sizes"):
+        sizes.step(A)
+    with pytest.raises(TypeError, match="made from a robot"):
+        poses.step(position, w)
+    planar = taut.Solver(taut.Robot.load(taut.model_path("planar-5")))
+    with pytest.raises(ValueError, match="position must have shape \\(2,\\)"):
+        planar.step(position, None, np.zeros(3))  # a spatial position is refused, not solved
+
+
+def test_outputs_are_views_that_every_call_overwrites():
+    """solver.tensions and solver.wrench_error are the core's storage, overwritten in place by
+    each call, kept alive by the arrays themselves, and not to be replaced."""
+    A = np.sqrt(0.5) * np.array([[-1.0, 1, 1, -1], [-1, -1, 1, 1]])
+    solver = taut.Solver((2, 4), 1.0, 100.0, on_infeasible="hold")
+    tensions, error = solver.tensions, solver.wrench_error
+    assert np.isnan(tensions).all() and np.isnan(error).all()
+    assert solver.step(A, [1.0, 2.0]) == taut.Status.OPTIMAL
+    first = tensions.copy()
+    np.testing.assert_allclose(A @ first, [1.0, 2.0], atol=1e-12)
+    assert np.isnan(error).all()
+    assert solver.step(A, [0.0, 1000.0]) == taut.Status.HELD
+    assert np.array_equal(tensions, first)
+    np.testing.assert_allclose(error, A @ first - [0.0, 1000.0], atol=1e-9)
+    with pytest.raises(AttributeError):
+        solver.tensions = np.zeros(4)
+    del solver
+    import gc
+    gc.collect()
+    assert np.array_equal(tensions, first)  # the views keep the core alive
+
 def test_hold_and_fail():
     A = np.sqrt(0.5) * np.array([[-1.0, 1, 1, -1], [-1, -1, 1, 1]])
     good, bad = np.array([1.0, 2.0]), np.array([0.0, 1000.0])
