@@ -201,6 +201,7 @@ struct WarmFactors {
         double rank_tolerance = 0.0;
         double smallest_pivot = NAN;
         double lu[kMaxDof][kMaxDof];
+        double inv_pivot[kMaxDof];  // 1 / U(k, k)
     } vertex;
 
     void forget() noexcept { matrix_unchanged = has_factors = vertex.valid = false; }
@@ -416,15 +417,19 @@ inline bool pivot_order_fits(const PlaneWarmStart& hint, const int preferred[2],
 // when there is no pivot order, or it is not n distinct cables of m = n + 2.
 inline bool cables_outside(const PlaneWarmStart& hint, int n, int m, int outside[2]) noexcept {
     if (!hint.has_pivot_order() || m != n + 2 || m > kMaxCables) return false;
-    bool basic[kMaxCables] = {};
+    unsigned basic = 0;  // bit j: cable j is in the pivot order
     for (int k = 0; k < n; ++k) {
-        const int j = hint.pivot_order[k];
-        if (j < 0 || j >= m || basic[j]) return false;
-        basic[j] = true;
+        const unsigned j = static_cast<unsigned>(hint.pivot_order[k]);  // a negative one wraps beyond m
+        if (j >= static_cast<unsigned>(m) || (basic >> j & 1u)) return false;
+        basic |= 1u << j;
     }
-    int f = 0;
-    for (int j = 0; j < m; ++j)
-        if (!basic[j]) outside[f++] = j;
+    // n distinct of n + 2: exactly two bits are clear; each found as the index of a lowest set bit
+    // (a de Bruijn sequence: the top five bits of that power of two times it are distinct).
+    static constexpr int kIndexOfBit[32] = {0,  1,  28, 2,  29, 14, 24, 3, 30, 22, 20, 15, 25, 17, 4,  8,
+                                            31, 27, 13, 23, 21, 19, 16, 7, 26, 12, 18, 6,  11, 5,  10, 9};
+    const unsigned free = ~basic & ((1u << m) - 1u), rest = free & (free - 1u);
+    outside[0] = kIndexOfBit[((free & (0u - free)) * 0x077CB531u) >> 27];
+    outside[1] = kIndexOfBit[((rest & (0u - rest)) * 0x077CB531u) >> 27];
     return true;
 }
 
@@ -892,7 +897,9 @@ using BasisColumns = double[kMaxDof + 1][kBasisRows];
 
 // basis_vertex()'s factorisation: [A_B | r] (r, in C[n], the caller's) with A's rows taken in
 // `order`, P·A_B = L·U by partial pivoting into C, column by column (the multipliers below the diagonal,
-// U on and above it, the eliminated right-hand side in column n), order permuted as the rows are.
+// U on and above it, the eliminated right-hand side in column n), order permuted as the rows are,
+// and inv_pivot[k] = 1 / U(k, k), so that the triangular solves multiply (a division's latency on
+// each step of their chains costs more than the rounding of the reciprocal).
 // Along a trajectory the order handed in is the previous pose's, so a swap is rare; it is made with
 // constant indices only (each candidate row tested), so that no index into C depends on the data.
 // A column's update runs from an even row on: a row at or above the pivot has multiplier zero and
@@ -900,7 +907,8 @@ using BasisColumns = double[kMaxDof + 1][kBasisRows];
 // A_B, a_i and a_j); smallest_pivot receives the smallest, relative to that.
 template <int N>
 inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, const double* a_j,
-                         double rank_tolerance, int* order, BasisColumns& C, double& smallest_pivot) noexcept {
+                         double rank_tolerance, int* order, BasisColumns& C, double* inv_pivot,
+                         double& smallest_pivot) noexcept {
     const int n = N > 0 ? N : p.n_dof(), rows = (n + 1) & ~1;
     constexpr bool kFixed = N > 0;  // every loop below unrolled in full (for_each_index)
     const double* a = p.A.data();   // column-major, leading dimension n
@@ -927,10 +935,16 @@ inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, 
     const bool pivoted = for_each_index<kFixed>(0, n, [&](int k) {
         int best_row = k;
         double best = std::fabs(C[k][k]);
-        for_each_index<kFixed>(k + 1, n, [&](int r) {
-            const double v = std::fabs(C[k][r]);
-            if (v > best) { best = v; best_row = r; }
-        });
+        // The row to swap in, if any, is the first of the largest entries below that beats the
+        // diagonal; mostly none does (the order is the last pose's), which one max tells.
+        double below = 0.0;
+        for_each_index<kFixed>(k + 1, n, [&](int r) { below = max_of(std::fabs(C[k][r]), below); });  // NaN skipped
+        if (below > best) {
+            for_each_index<kFixed>(k + 1, n, [&](int r) {
+                const double v = std::fabs(C[k][r]);
+                if (v > best) { best = v; best_row = r; }
+            });
+        }
         if (!(best > threshold)) return false;
         smallest = min_of(smallest, best);
         if (best_row != k) {
@@ -940,10 +954,10 @@ inline bool factor_basis(const Problem& p, const int* basic, const double* a_i, 
                 std::swap(order[k], order[r]);
             });
         }
-        const double inv_pivot = 1.0 / C[k][k];
+        const double inv = inv_pivot[k] = 1.0 / C[k][k];
         const int first = (k + 1) & ~1;  // the updates start at an even row
         double f[kBasisRows];
-        for_each_index<kFixed>(first, rows, [&](int r) { f[r] = r > k && r < n ? C[k][r] * inv_pivot : 0.0; });
+        for_each_index<kFixed>(first, rows, [&](int r) { f[r] = r > k && r < n ? C[k][r] * inv : 0.0; });
         for_each_index<kFixed>(k + 1, n, [&](int r) { C[k][r] = f[r]; });
         for_each_index<kFixed>(k + 1, n + 1, [&](int c) {
             const double pivot_entry = C[c][k];
@@ -965,26 +979,23 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
     constexpr bool kFixed = N > 0 && M > 0;  // every loop below unrolled in full (for_each_index)
     const int fi = hint.strip[0], fj = hint.strip[1];
     if (m != n + 2 || fi < 0 || fj < 0 || fi >= m || fj >= m || fi == fj) return false;
-    int basic[kMaxCables];  // the n basic cables in increasing order (each j written, kept if basic)
-    int count = 0;
-    for_each_index<kFixed>(0, m, [&](int j) {
-        basic[count] = j;
-        count += (j != fi) & (j != fj);
-    });
+    int basic[kMaxCables];  // the n basic cables in increasing order: k, passed each held one
+    const int lo = fi < fj ? fi : fj, hi = fi < fj ? fj : fi;
+    for_each_index<kFixed>(0, n, [&](int k) { basic[k] = k + (k >= lo) + (k + 1 >= hi); });
     const double* a = p.A.data();  // column-major, leading dimension n
     const double *a_i = a + fi * n, *a_j = a + fj * n;
     const double T_i = hint.upper[0] ? p.t_max[fi] : p.t_min[fi], T_j = hint.upper[1] ? p.t_max[fj] : p.t_min[fj];
     // A's rows in the hint's order (when it is a permutation), else in their own.
     int order[kMaxDof];
-    bool seen[kMaxDof] = {};
-    bool permutation = hint.row_order[0] >= 0;
+    unsigned seen = 0;  // bit i: row i of A is in the hint's order
     for_each_index<kFixed>(0, n, [&](int r) {
-        const int from = hint.row_order[r];
-        permutation = permutation && from >= 0 && from < n && !seen[from];
-        if (permutation) seen[from] = true;
+        const unsigned from = static_cast<unsigned>(hint.row_order[r]);  // a negative one wraps beyond n
+        seen |= from < static_cast<unsigned>(n) ? 1u << from : 0u;
     });
+    const bool permutation = seen == (1u << n) - 1u;  // n rows, each once
     for_each_index<kFixed>(0, n, [&](int r) { order[r] = permutation ? hint.row_order[r] : r; });
     alignas(16) BasisColumns C;
+    double inv_pivot[kMaxDof];
     WarmFactors::Vertex* kept = factors ? &factors->vertex : nullptr;
     bool held = kept && factors->matrix_unchanged && kept->valid && kept->strip[0] == fi && kept->strip[1] == fj &&
                 kept->rank_tolerance == settings.rank_tolerance;
@@ -998,6 +1009,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
         // the arithmetic of factor_basis() (the same bits).
         for_each_index<kFixed>(0, n, [&](int c) {
             for_each_index<kFixed>(0, n, [&](int r) { C[c][r] = kept->lu[c][r]; });
+            inv_pivot[c] = kept->inv_pivot[c];
         });
         for_each_index<kFixed>(0, n, [&](int k) {
             for_each_index<kFixed>(k + 1, n, [&](int r) { C[n][r] -= C[k][r] * C[n][k]; });
@@ -1005,7 +1017,7 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
         smallest_pivot = kept->smallest_pivot;
     } else {
         if (kept) kept->valid = false;
-        if (!factor_basis<N>(p, basic, a_i, a_j, settings.rank_tolerance, order, C, smallest_pivot))
+        if (!factor_basis<N>(p, basic, a_i, a_j, settings.rank_tolerance, order, C, inv_pivot, smallest_pivot))
             return false;
         if (kept && factors->matrix_unchanged) {  // met twice: its factors are worth keeping
             kept->valid = true;
@@ -1015,40 +1027,53 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
             kept->smallest_pivot = smallest_pivot;
             for_each_index<kFixed>(0, n, [&](int c) {
                 kept->order[c] = order[c];
+                kept->inv_pivot[c] = inv_pivot[c];
                 for_each_index<kFixed>(0, n, [&](int r) { kept->lu[c][r] = C[c][r]; });
             });
         }
     }
     if (!(smallest_pivot >= kPreferredPivotRatio * hint.reference_pivot)) return false;
     // T_B = U⁻¹ (L⁻¹ P r), and y = A_B⁻ᵀ c_B: Uᵀ z = c_B, Lᵀ u = z, y = Pᵀ u (U(r, l) = C[l][r]).
+    // Each sum takes its terms oldest first, so that only the newest one waits on the previous step.
     double t_basic[kMaxDof], u[kMaxDof], y[kMaxDof];
     for_each_index<kFixed>(0, n, [&](int from_bottom) {
         const int r = n - 1 - from_bottom;
         double v = C[n][r];
-        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= C[l][r] * t_basic[l]; });
-        t_basic[r] = v / C[r][r];
+        for_each_index<kFixed>(0, from_bottom, [&](int q) { v -= C[n - 1 - q][r] * t_basic[n - 1 - q]; });
+        t_basic[r] = v * inv_pivot[r];
     });
     for_each_index<kFixed>(0, n, [&](int k) {
         double v = p.cost[basic[k]];
         for_each_index<kFixed>(0, k, [&](int l) { v -= C[k][l] * u[l]; });
-        u[k] = v / C[k][k];
+        u[k] = v * inv_pivot[k];
     });
     for_each_index<kFixed>(0, n, [&](int from_bottom) {
         const int r = n - 1 - from_bottom;
         double v = u[r];
-        for_each_index<kFixed>(r + 1, n, [&](int l) { v -= C[r][l] * u[l]; });
+        for_each_index<kFixed>(0, from_bottom, [&](int q) { v -= C[r][n - 1 - q] * u[n - 1 - q]; });
         u[r] = v;
     });
     for_each_index<kFixed>(0, n, [&](int r) { y[order[r]] = u[r]; });  // row order[r] of A is row r of P·A_B
     // The two reduced costs d = c − aᵀy: each must keep its cable on its side (t_max: d < 0, t_min:
     // d > 0) and be far from zero, relative to its terms and to the other (not a tie).
     double d_i = p.cost[fi], d_j = p.cost[fj], size_i = std::fabs(d_i), size_j = std::fabs(d_j);
-    for_each_index<kFixed>(0, n, [&](int r) {
-        d_i -= a_i[r] * y[r];
-        d_j -= a_j[r] * y[r];
-        size_i += std::fabs(a_i[r] * y[r]);
-        size_j += std::fabs(a_j[r] * y[r]);
-    });
+    if constexpr (kFixed) {  // the terms in Eigen's two-lane packets, summed pairwise
+        using Column = Eigen::Matrix<double, N, 1>;
+        const Column y_column = Eigen::Map<const Column>(y);
+        const Column terms_i = Eigen::Map<const Column>(a_i).cwiseProduct(y_column);
+        const Column terms_j = Eigen::Map<const Column>(a_j).cwiseProduct(y_column);
+        d_i -= terms_i.sum();
+        d_j -= terms_j.sum();
+        size_i += terms_i.cwiseAbs().sum();
+        size_j += terms_j.cwiseAbs().sum();
+    } else {
+        for (int r = 0; r < n; ++r) {
+            d_i -= a_i[r] * y[r];
+            d_j -= a_j[r] * y[r];
+            size_i += std::fabs(a_i[r] * y[r]);
+            size_j += std::fabs(a_j[r] * y[r]);
+        }
+    }
     const bool sides = (hint.upper[0] ? d_i < 0.0 : d_i > 0.0) && (hint.upper[1] ? d_j < 0.0 : d_j > 0.0);
     const double least = min_of(std::fabs(d_i), std::fabs(d_j)), most = max_of(std::fabs(d_i), std::fabs(d_j));
     if (!(sides && std::fabs(d_i) > kZeroReducedCost * size_i && std::fabs(d_j) > kZeroReducedCost * size_j &&
@@ -1056,8 +1081,13 @@ inline bool basis_vertex_sized(const Problem& p, const PlaneWarmStart& hint, con
         return false;
     // Every basic cable more than its τ inside its limits: the vertex is not degenerate.
     double scale = 1.0;
-    for_each_index<kFixed>(0, m, [&](int j) { scale = max_of(scale, std::fabs(p.t_min[j])); });
-    for_each_index<kFixed>(0, n, [&](int k) { scale = max_of(scale, std::fabs(t_basic[k])); });
+    if constexpr (kFixed) {  // in Eigen's two-lane packets (the same maximum)
+        scale = max_of(scale, max_of(Eigen::Map<const Eigen::Array<double, M, 1>>(p.t_min.data()).abs().maxCoeff(),
+                                     Eigen::Map<const Eigen::Array<double, N, 1>>(t_basic).abs().maxCoeff()));
+    } else {
+        for (int j = 0; j < m; ++j) scale = max_of(scale, std::fabs(p.t_min[j]));
+        for (int k = 0; k < n; ++k) scale = max_of(scale, std::fabs(t_basic[k]));
+    }
     tolerance = {settings.feasibility_tolerance, scale};
     const double tol_low = tolerance.base();
     const bool inside = for_each_index<kFixed>(0, n, [&](int k) {

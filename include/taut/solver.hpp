@@ -268,10 +268,7 @@ public:
     Status solve(const StructureMatrix& A, const Wrench& w, Result& out) noexcept {
         if (A.rows() != problem_.n_dof() || A.cols() != problem_.n_cables() || w.size() != problem_.n_dof())
             return invalid(out);
-        const bool unchanged = same_bits(problem_.A, A);
-        problem_.A = A;
-        problem_.w = w;
-        return solve_known(out, unchanged);
+        return solve_known(out, load(A, w));
     }
 
     // One pose of the configured geometry: position p, orientation R (kinematics.hpp). A cable of
@@ -281,10 +278,7 @@ public:
         if (!has_geometry_ || w.size() != problem_.n_dof()) return invalid(out);
         StructureMatrix A;
         if (structure_matrix(geometry_, position, orientation, A) >= 0) return invalid(out);
-        const bool unchanged = same_bits(problem_.A, A);
-        problem_.A = A;
-        problem_.w = w;
-        return solve_known(out, unchanged);
+        return solve_known(out, load(A, w));
     }
 
     // problem() as it stands (A and w included): the normal solve, the on_infeasible mode, commit().
@@ -336,6 +330,24 @@ public:
     }
 
 private:
+    // A and w (of the problem's sizes) into problem(); true when A is, bit for bit, the previous one.
+    // For the common sizes the copies run in fixed-size packets.
+    bool load(const StructureMatrix& A, const Wrench& w) noexcept {
+        const bool unchanged = same_bits(problem_.A, A);
+        const int n = problem_.n_dof(), m = problem_.n_cables();
+        problem_.w.resize(n);
+        with_common_sizes(n, m, [&](auto N, auto M) {
+            if constexpr (N > 0) {
+                Eigen::Map<Eigen::Matrix<double, N, M>>(problem_.A.data()) = Eigen::Map<const Eigen::Matrix<double, N, M>>(A.data());
+                Eigen::Map<Eigen::Matrix<double, N, 1>>(problem_.w.data()) = Eigen::Map<const Eigen::Matrix<double, N, 1>>(w.data());
+            } else {
+                problem_.A = A;
+                problem_.w = w;
+            }
+        });
+        return unchanged;
+    }
+
     // solve_loaded(), told whether problem().A is, bit for bit, the one of the previous solve (then
     // Ouyang–Shang reuses its factors: ouyang_shang::WarmFactors).
     Status solve_known(Result& out, bool matrix_unchanged) noexcept {

@@ -387,11 +387,26 @@ inline bool all_finite(const double* x, int count) noexcept {
     return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
+// Whether the sum of kCount entries (kCount known at compile time; Eigen's two-lane packets) is
+// finite: then every entry is. When it is not, an entry is not finite or the sum overflowed, so
+// false means "look at each".
+template <int kCount>
+inline bool sum_is_finite(const double* x) noexcept {
+    const double sum = Eigen::Map<const Eigen::Array<double, kCount, 1>>(x).sum();
+    return sum - sum == 0.0;
+}
+
 // The checks of check_problem() on A and w alone, sizes assumed right: what varies between the
 // items of a batch that shares everything else (check_shared()).
 inline InputCheck check_pose(const Problem& p) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    if (all_finite(p.A.data(), n * m) && all_finite(p.w.data(), n)) return {};
+    const bool finite = with_common_sizes(n, m, [&](auto N, auto M) {
+        if constexpr (N > 0)
+            return sum_is_finite<N * M>(p.A.data()) && sum_is_finite<N>(p.w.data());
+        else
+            return all_finite(p.A.data(), n * m) && all_finite(p.w.data(), n);
+    });
+    if (finite) return {};
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < m; ++j)
             if (!std::isfinite(p.A(i, j))) return {InputError::NOT_FINITE, "A", i * m + j};
