@@ -330,6 +330,7 @@ inline Balance balance_sized(const Problem& p, const double* T) noexcept {
         using Column = Eigen::Matrix<double, kN, 1>;
         const Column w = Eigen::Map<const Column>(p.w.data());
         Column sum = -w, magnitude = Column::Zero();
+        _Pragma("GCC unroll 1")  // unrolled, GCC computes every term first and keeps them on the stack
         for (int j = 0; j < kM; ++j) {
             const Column term = Eigen::Map<const Column>(p.A.data() + j * kN) * T[j];
             sum += term;
