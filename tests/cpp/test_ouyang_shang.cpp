@@ -74,6 +74,37 @@ TEST(OuyangShang, InvalidInputIsAStatusInCpp) {
     EXPECT_STREQ(check_problem(q).argument, "w");
 }
 
+TEST(OuyangShang, TheFinitenessTestIsExactAtEveryEntryAndWhereASumOverflows) {
+    // The common sizes test A and w by one sum (types.hpp, sum_is_finite): a non-finite entry
+    // anywhere is named, and huge finite entries whose sum overflows are still valid input.
+    const Wrench w6 = (Wrench(6) << 5.0, 5.5, 5.0, 0.5, 0.4, 0.5).finished();
+    for (Problem p : {taut_test::paper_robot(0.5, 0.5, 0.5, w6), square_point_mass(0.0, 0.0)}) {
+        const int n = p.n_dof(), m = p.n_cables();
+        ASSERT_EQ(check_problem(p).error, InputError::NONE);
+        for (double bad : {NAN, INFINITY, -INFINITY}) {
+            for (int i = 0; i < n; ++i) {
+                for (int j = 0; j < m; ++j) {
+                    Problem q = p;
+                    q.A(i, j) = bad;
+                    const InputCheck c = check_problem(q);
+                    EXPECT_EQ(c.error, InputError::NOT_FINITE);
+                    EXPECT_STREQ(c.argument, "A");
+                    EXPECT_EQ(c.index, i * m + j);
+                }
+                Problem q = p;
+                q.w[i] = bad;
+                EXPECT_EQ(check_problem(q).error, InputError::NOT_FINITE);
+                EXPECT_STREQ(check_problem(q).argument, "w");
+                EXPECT_EQ(check_problem(q).index, i);
+            }
+        }
+        Problem huge = p;
+        huge.A(0, 0) = huge.A(1, 1) = 1.5e308;  // finite, their sum is not
+        huge.w[0] = huge.w[1] = -1.7e308;
+        EXPECT_EQ(check_problem(huge).error, InputError::NONE);
+    }
+}
+
 TEST(OuyangShang, ANegativeLimitIsInvalidInput) {
     // A cable can only pull (Python's rule too): t_min's sign, then t_max's, then their order, as
     // Python checks them; every method and the Solver refuse the problem.
