@@ -22,7 +22,7 @@ def real_array(name: str, value, *, ndim: int | None = None, shape: tuple | None
         arr = _converted(name, value)
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
-    if shape is not None and (
+    if shape is not None and arr.shape != shape and (  # (the exact shape, without the scan below)
         arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
     ):
         want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"

@@ -195,15 +195,25 @@ class Solver:
         raise ValueError("invalid input: " + _core.status_message(_core.Status.INVALID_INPUT))
 
     def _core_call(self, args, call):
-        """call(*args) straight away when args are already what the core takes (C-contiguous
-        float64 arrays of the right shapes: nanobind's test of that, which converts nothing, costs
-        less than one in Python); else with args converted and checked (_arrays)."""
+        """call(*args) straight away (sizes and spatial robots): the core takes C-contiguous float64
+        arrays of its shapes as they are and answers None for anything else, without an exception;
+        then (and for planar robots and point masses) call(*args converted and checked, _arrays)."""
         if self._direct:
+            if len(args) == 3 and args[1] is None and self._robot is not None:
+                args = (args[0], self._identity, args[2])  # a spatial robot's orientation None
             try:
-                return call(*args)
-            except (TypeError, ValueError):  # not such arrays, or not of these sizes: converted below
-                pass
-        return call(*self._arrays(args))
+                out = call(*args)
+            except TypeError:  # not as many arguments as the core takes: _arrays names the mistake
+                out = None
+            if out is not None:
+                return out
+        return self._converted_call(args, call)
+
+    def _converted_call(self, args, call):
+        out = call(*self._arrays(args))
+        if out is None:  # _arrays gives the core's form: a refusal now is taut's bug, not the caller's
+            raise RuntimeError("taut.Solver: the core refused the converted arrays")
+        return out
 
     def solve(self, *args) -> Result:
         """One pose: ``solve(A, w)`` (made from sizes) or ``solve(position, orientation, wrench)``
@@ -223,13 +233,16 @@ class Solver:
     def step(self, *args) -> Status:
         """``solve`` for a loop: the same arguments; returns the status, the tensions are in
         ``self.tensions`` (and A·T − w in ``self.wrench_error`` for RELAXED and HELD)."""
+        status = None
         if self._direct:  # _core_call, written out: a loop's call is worth the lines
+            if len(args) == 3 and args[1] is None and self._robot is not None:
+                args = (args[0], self._identity, args[2])  # a spatial robot's orientation None
             try:
                 status = self._step_core(*args)
-            except (TypeError, ValueError):
-                status = self._step_core(*self._arrays(args))
-        else:
-            status = self._step_core(*self._arrays(args))
+            except TypeError:
+                pass
+        if status is None:
+            status = self._converted_call(args, self._step_core)
         if status is _INVALID_INPUT:
             self._explain(args)
         return status

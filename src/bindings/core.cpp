@@ -114,23 +114,37 @@ static bool is_rotation(const double* r, double tolerance) {
 
 // A and w into the Solver's problem, after checking every array against its sizes (a wrong one
 // would write past the buffers); `what` names the call in the error.
-static void load_solver_problem(BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w, const char* what) {
+// The Python Solver's calls take their arrays as handles, cast without conversion: a call answers
+// None (not an exception, which costs nanobind a few µs to build) when one is not a C-contiguous
+// float64 array of the core's shape, and the Python side converts them and calls again.
+
+// A and w into the Solver's problem; false when their shapes are not the problem's.
+static bool load_solver_problem(BoundSolver& self, nb::handle A_handle, nb::handle w_handle) {
+    In<nb::ndim<2>> A;
+    In<nb::ndim<1>> w;
+    if (!nb::try_cast(A_handle, A, false) || !nb::try_cast(w_handle, w, false)) return false;
     Problem& p = self.problem();
     const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-    if (A.shape(0) != n || A.shape(1) != m || w.shape(0) != n)
-        throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
+    if (A.shape(0) != n || A.shape(1) != m || w.shape(0) != n) return false;
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     p.A = Eigen::Map<const RowMajor>(A.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
     p.w = Vec(w.data(), static_cast<Eigen::Index>(n));
+    return true;
 }
 
-// One pose through the Solver into r, after the same size checks; a rotation that is not one is
-// INVALID_INPUT, as the C++ Solver cannot tell. `what` names the call in the error.
-static void solve_solver_pose(BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation,
-                              In<nb::ndim<1>> w, const char* what, Result& r) {
+// One pose through the Solver into r; false (nothing solved) when the arrays are not of the core's
+// form. A rotation that is not one is INVALID_INPUT, as the C++ Solver cannot tell.
+static bool solve_solver_pose(BoundSolver& self, nb::handle position_handle, nb::handle rotation_handle,
+                              nb::handle w_handle, Result& r) {
+    In<nb::shape<3>> position;
+    In<nb::shape<3, 3>> rotation;
+    In<nb::ndim<1>> w;
+    if (!nb::try_cast(position_handle, position, false) || !nb::try_cast(rotation_handle, rotation, false) ||
+        !nb::try_cast(w_handle, w, false))
+        return false;
     const Problem& p = self.problem();
     const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
-    if (w.shape(0) != n) throw nb::value_error((std::string(what) + ": inconsistent array shapes").c_str());
+    if (w.shape(0) != n) return false;
     if (is_rotation(rotation.data(), self.rotation_tolerance)) {
         const Wrench wrench = Vec(w.data(), static_cast<Eigen::Index>(n));
         using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
@@ -140,6 +154,7 @@ static void solve_solver_pose(BoundSolver& self, In<nb::shape<3>> position, In<n
         r.info = Info();
         detail::fail(Status::INVALID_INPUT, static_cast<int>(m), r, Evidence::INPUT_CHECK);
     }
+    return true;
 }
 
 // The platform body for interference.hpp: faces (f, 4) rows [n (3), c] with n·x ≤ c in the platform
@@ -595,9 +610,8 @@ NB_MODULE(_core, mod) {
 
     // The real-time solver object (solver.hpp). Outputs go to the two arrays of outputs() (tensions
     // (m,), wrench_error (n,)), so a call allocates nothing; each solve returns (status, method,
-    // objective, residual, free cable 0, free cable 1, margin, seconds), each step the status. The
-    // inputs are not converted (noconvert): the Python Solver hands its caller's arrays straight in
-    // and converts them itself only when nanobind refuses them.
+    // objective, residual, free cable 0, free cable 1, margin, seconds), each step the status; None
+    // when the arrays are not of the core's form (load_solver_problem), which Python then converts.
     using Row3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
     nb::class_<BoundSolver>(mod, "Solver")
         .def("__init__",
@@ -638,42 +652,38 @@ NB_MODULE(_core, mod) {
                  for (double& e : self->wrench_error) e = NAN;
              })
         .def("solve",
-             [](BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w) {
-                 load_solver_problem(self, A, w, "Solver.solve");
+             [](BoundSolver& self, nb::handle A, nb::handle w) -> nb::object {
+                 if (!load_solver_problem(self, A, w)) return nb::none();
                  Result& r = solver_result();
                  const auto start = std::chrono::steady_clock::now();
                  self.solve_loaded(r);
                  r.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                  return solver_outcome(self, r);
-             },
-             nb::arg("A").noconvert(), nb::arg("w").noconvert())
+             })
         .def("solve_pose",
-             [](BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w) {
+             [](BoundSolver& self, nb::handle position, nb::handle rotation, nb::handle w) -> nb::object {
                  Result& r = solver_result();
                  const auto start = std::chrono::steady_clock::now();
-                 solve_solver_pose(self, position, rotation, w, "Solver.solve_pose", r);
+                 if (!solve_solver_pose(self, position, rotation, w, r)) return nb::none();
                  r.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                  return solver_outcome(self, r);
-             },
-             nb::arg("position").noconvert(), nb::arg("rotation").noconvert(), nb::arg("w").noconvert())
+             })
         // step / step_pose: solve / solve_pose returning the status alone (the loop's fast path).
         .def("step",
-             [](BoundSolver& self, In<nb::ndim<2>> A, In<nb::ndim<1>> w) {
-                 load_solver_problem(self, A, w, "Solver.step");
+             [](BoundSolver& self, nb::handle A, nb::handle w) -> nb::object {
+                 if (!load_solver_problem(self, A, w)) return nb::none();
                  Result& r = solver_result();
                  self.solve_loaded(r);
                  solver_outcome_arrays(self, r);
-                 return r.status;
-             },
-             nb::arg("A").noconvert(), nb::arg("w").noconvert())
+                 return nb::cast(r.status);
+             })
         .def("step_pose",
-             [](BoundSolver& self, In<nb::shape<3>> position, In<nb::shape<3, 3>> rotation, In<nb::ndim<1>> w) {
+             [](BoundSolver& self, nb::handle position, nb::handle rotation, nb::handle w) -> nb::object {
                  Result& r = solver_result();
-                 solve_solver_pose(self, position, rotation, w, "Solver.step_pose", r);
+                 if (!solve_solver_pose(self, position, rotation, w, r)) return nb::none();
                  solver_outcome_arrays(self, r);
-                 return r.status;
-             },
-             nb::arg("position").noconvert(), nb::arg("rotation").noconvert(), nb::arg("w").noconvert())
+                 return nb::cast(r.status);
+             })
         .def("info", [](const BoundSolver&) { return info_tuple(solver_result().info); })
         // The last answer's Farkas vector into y (n values); false (y untouched) when it has none.
         .def("certificate",

@@ -274,6 +274,12 @@ def test_arrays_the_core_refuses_are_converted_to_the_same_answer():
         poses.reset()
         assert poses.step(p_form, R_form, w) == expected.status
         assert np.array_equal(poses.tensions, expected.tensions)
+    poses.reset()
+    identity = poses.solve(position, np.eye(3), w)
+    for orientation in (None, np.eye(3), np.asfortranarray(np.eye(3))):
+        poses.reset()
+        assert poses.step(position, orientation, w) == identity.status
+        assert np.array_equal(poses.tensions, identity.tensions)
     with pytest.raises(TypeError, match="A must hold real numbers"):
         sizes.step(A > 0, w)
     with pytest.raises(TypeError, match="w must be an array of real numbers"):
