@@ -330,13 +330,15 @@ public:
     }
 
 private:
-    // A and w (of the problem's sizes) into problem(); true when A is, bit for bit, the previous one.
-    // For the common sizes the copies run in fixed-size packets.
+    // A and w (w of A's rows) into problem(); true when A is, bit for bit, the previous one. For the
+    // common sizes, when problem() still has A's (its sizes are fixed), the copies run in fixed-size
+    // packets.
     bool load(const StructureMatrix& A, const Wrench& w) noexcept {
         const bool unchanged = same_bits(problem_.A, A);
-        const int n = problem_.n_dof(), m = problem_.n_cables();
+        const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
+        const bool same_sizes = problem_.n_dof() == n && problem_.n_cables() == m;  // then w has n too
         problem_.w.resize(n);
-        with_common_sizes(n, m, [&](auto N, auto M) {
+        with_common_sizes(same_sizes ? n : 0, m, [&](auto N, auto M) {
             if constexpr (N > 0) {
                 Eigen::Map<Eigen::Matrix<double, N, M>>(problem_.A.data()) = Eigen::Map<const Eigen::Matrix<double, N, M>>(A.data());
                 Eigen::Map<Eigen::Matrix<double, N, 1>>(problem_.w.data()) = Eigen::Map<const Eigen::Matrix<double, N, 1>>(w.data());
