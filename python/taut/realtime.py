@@ -233,16 +233,7 @@ class Solver:
     def step(self, *args) -> Status:
         """``solve`` for a loop: the same arguments; returns the status, the tensions are in
         ``self.tensions`` (and A·T − w in ``self.wrench_error`` for RELAXED and HELD)."""
-        status = None
-        if self._direct:  # _core_call, written out: a loop's call is worth the lines
-            if len(args) == 3 and args[1] is None and self._robot is not None:
-                args = (args[0], self._identity, args[2])  # a spatial robot's orientation None
-            try:
-                status = self._step_core(*args)
-            except TypeError:
-                pass
-        if status is None:
-            status = self._converted_call(args, self._step_core)
+        status = self._core_call(args, self._step_core)
         if status is _INVALID_INPUT:
             self._explain(args)
         return status

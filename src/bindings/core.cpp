@@ -112,8 +112,6 @@ static bool is_rotation(const double* r, double tolerance) {
     return off <= tolerance && std::fabs(det - 1.0) <= tolerance;
 }
 
-// A and w into the Solver's problem, after checking every array against its sizes (a wrong one
-// would write past the buffers); `what` names the call in the error.
 // The Python Solver's calls take their arrays as handles, cast without conversion: a call answers
 // None (not an exception, which costs nanobind a few µs to build) when one is not a C-contiguous
 // float64 array of the core's shape, and the Python side converts them and calls again.
