@@ -1,5 +1,6 @@
 // parallel_for(): the one threading pattern of taut's batch loops. [0, k) is cut into contiguous
-// ranges, one per worker, and body(begin, end) runs on each; the calling thread waits for all.
+// ranges, one per worker, and body(begin, end) runs on each, the last on the calling thread, which
+// then waits for the others.
 // Only the worker threads are created on the heap; the body itself decides what it allocates.
 #pragma once
 
@@ -21,10 +22,12 @@ void parallel_for(std::ptrdiff_t k, int threads, std::ptrdiff_t min_items, const
         body(std::ptrdiff_t{0}, k);
         return;
     }
+    // The calling thread takes the last range itself: one thread fewer to start.
     std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers));
-    for (std::ptrdiff_t t = 0; t < workers; ++t)
+    pool.reserve(static_cast<std::size_t>(workers - 1));
+    for (std::ptrdiff_t t = 0; t + 1 < workers; ++t)
         pool.emplace_back([&body, begin = k * t / workers, end = k * (t + 1) / workers] { body(begin, end); });
+    body(k * (workers - 1) / workers, k);
     for (auto& th : pool) th.join();
 }
 

@@ -417,16 +417,27 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None, *,
-                settings: Settings | None = None) -> BatchResult:
+                settings: Settings | None = None, warm_start: bool = True) -> BatchResult:
     """``solve`` for k problems at once, looped in C++ on several threads.
 
     A: (k, n, m). w: (k, n), or (n,) for the same wrench everywhere. t_min, t_max: scalars or (m,).
     cost: (m,) or None. threads: None for every core, or a positive count. settings: see ``solve``.
+
+    warm_start (default True): the items are taken in blocks of 256, and within a block each solve
+    starts from the previous item's warm start (one ``Solver`` per block, as ``solve_trajectory``
+    and ``workspace`` do), so a batch whose neighbouring items are neighbouring poses (a grid, a
+    trajectory) mostly costs one n × n factorisation an item. The statuses are those of ``solve``;
+    the tensions are the same optimum to rounding where it is unique (another optimal point on a
+    tie), and an item's answer depends on its block only, never on ``threads``. feasible-center is
+    always solved cold (its point depends on the plane's coordinates, which a warm start hands on).
+    warm_start=False: every item exactly as ``solve`` solves it, bit for bit.
     """
-    A = real_array("A", A, ndim=3)
+    # A's and w's finiteness: the core checks every item (INVALID_INPUT), and only then is the
+    # offending entry looked for, by name, below (a scan of a large A costs about 5 % of its solves).
+    A = real_array("A", A, ndim=3, finite=False)
     k = A.shape[0]
     n, m = _sizes(A)
-    w = real_array("w", w)
+    w = given_w = real_array("w", w, finite=False)
     if w.shape == (n,):
         w = w.reshape(1, n)
     elif w.shape != (k, n):
@@ -445,5 +456,8 @@ def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: in
     residual = np.empty(k)
     if k:
         _core.solve_batch(A, w, lo, hi, c, chosen, int(threads), status, tensions, objective, residual,
-                          *config._core_args)
+                          *config._core_args, bool(warm_start))
+        if (status == int(Status.INVALID_INPUT)).any():
+            real_array("A", A)  # raise the ValueError naming the first non-finite entry
+            real_array("w", given_w)
     return BatchResult(status, tensions, objective, residual, _core.method_name(chosen))

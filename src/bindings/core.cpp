@@ -846,7 +846,7 @@ NB_MODULE(_core, mod) {
            In<nb::ndim<1>> cost, Method method, int threads,
            nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status, Out<nb::ndim<2>> tensions,
            Out<nb::ndim<1>> objective, Out<nb::ndim<1>> residual, double feasibility, double residual_tolerance,
-           double rank, int iterations) {
+           double rank, int iterations, bool warm_start) {
             const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(A.shape(0));
             const int n = static_cast<int>(A.shape(1)), m = static_cast<int>(A.shape(2));
             if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables || w.shape(1) != static_cast<std::size_t>(n) ||
@@ -860,6 +860,6 @@ NB_MODULE(_core, mod) {
             const BatchOutput out{status.data(), tensions.data(), objective.data(), residual.data()};
             nb::gil_scoped_release release;
             solve_batch(k, n, m, A.data(), w.data(), w_stride, t_min.data(), t_max.data(), cost.data(), method,
-                        threads, out, make_settings(feasibility, residual_tolerance, rank, iterations));
+                        threads, out, make_settings(feasibility, residual_tolerance, rank, iterations), warm_start);
         });
 }

@@ -8,11 +8,15 @@
 
 #include <bitset>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace taut_test {
 
 using namespace taut;
+
+// The same double, bit for bit (any NaN matching any NaN).
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
 
 // A 2-DOF point mass with 4 cables to the corners of the unit square, at the centre; limits 1–100 N.
 inline Problem square_point_mass(double wx, double wy) {

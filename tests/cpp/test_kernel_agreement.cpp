@@ -112,8 +112,6 @@ ouyang_shang::Extreme reference_project(const ouyang_shang::Reduced& red, double
     return e;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
-
 // any_zero: a value of 0 may have either sign (project_y_range()'s opposite direction).
 void expect_same_extreme(const ouyang_shang::Extreme& got, const ouyang_shang::Extreme& want, int trial,
                          bool any_zero = false) {
@@ -304,8 +302,8 @@ TEST(KernelAgreement, PaperGridReducesAsThePlainScan) {
     EXPECT_EQ(poses, 11 * 11 * 11);
 }
 
-// solve_batch checks the shared limits once and each item's A and w: the same statuses and tensions
-// as solve() item by item, INVALID_INPUT exactly where check_problem() fails.
+// solve_batch checks the shared limits once and each item's A and w: the same statuses as solve() item
+// by item, INVALID_INPUT exactly where check_problem() fails; cold, its bits; warm, its optimum.
 TEST(KernelAgreement, BatchChecksAsSolveDoes) {
     Wrench w(6);
     w << 5.0, 5.5, 5.0, 0.5, 0.4, 0.5;
@@ -325,22 +323,28 @@ TEST(KernelAgreement, BatchChecksAsSolveDoes) {
     for (const bool bad_limits : {false, true}) {
         Tensions t_max = first.t_max;
         if (bad_limits) t_max[6] = 0.5;  // below t_min
-        std::vector<int> status(k);
-        solve_batch(k, 6, 8, A.data(), wrenches.data(), 6, first.t_min.data(), t_max.data(), first.cost.data(),
-                    Method::OUYANG_SHANG, 2, BatchOutput{status.data(), tensions.data(), objective.data(), residual.data()});
-        for (int item = 0; item < k; ++item) {
-            Problem p = items[item];
-            p.t_max = t_max;
-            const Result r = solve(p, Method::OUYANG_SHANG);
-            ASSERT_EQ(status[item], static_cast<int>(r.status)) << "item " << item;
-            EXPECT_EQ(r.status == Status::INVALID_INPUT, check_problem(p).error != InputError::NONE) << "item " << item;
-            if (succeeded(r.status))
-                for (int j = 0; j < 8; ++j) EXPECT_TRUE(same_bits(tensions[8 * item + j], r.tensions[j])) << "item " << item;
+        for (const bool warm : {false, true}) {  // cold: solve()'s bits; warm: its statuses, its optimum
+            std::vector<int> status(k);
+            solve_batch(k, 6, 8, A.data(), wrenches.data(), 6, first.t_min.data(), t_max.data(), first.cost.data(),
+                        Method::OUYANG_SHANG, 2, BatchOutput{status.data(), tensions.data(), objective.data(), residual.data()},
+                        Settings(), warm);
+            for (int item = 0; item < k; ++item) {
+                Problem p = items[item];
+                p.t_max = t_max;
+                const Result r = solve(p, Method::OUYANG_SHANG);
+                ASSERT_EQ(status[item], static_cast<int>(r.status)) << "item " << item;
+                EXPECT_EQ(r.status == Status::INVALID_INPUT, check_problem(p).error != InputError::NONE) << "item " << item;
+                if (succeeded(r.status))
+                    for (int j = 0; j < 8; ++j) {
+                        if (!warm) EXPECT_TRUE(same_bits(tensions[8 * item + j], r.tensions[j])) << "item " << item;
+                        EXPECT_NEAR(tensions[8 * item + j], r.tensions[j], 1e-9 * 540.0) << "item " << item;
+                    }
+            }
+            EXPECT_EQ(status[3], static_cast<int>(Status::INVALID_INPUT));
+            EXPECT_EQ(status[7], static_cast<int>(Status::INVALID_INPUT));
+            EXPECT_EQ(status[9], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::INFEASIBLE));
+            EXPECT_EQ(status[0], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::OPTIMAL));
         }
-        EXPECT_EQ(status[3], static_cast<int>(Status::INVALID_INPUT));
-        EXPECT_EQ(status[7], static_cast<int>(Status::INVALID_INPUT));
-        EXPECT_EQ(status[9], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::INFEASIBLE));
-        EXPECT_EQ(status[0], static_cast<int>(bad_limits ? Status::INVALID_INPUT : Status::OPTIMAL));
     }
 }
 

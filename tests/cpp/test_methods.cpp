@@ -264,16 +264,75 @@ TEST(Batch, EveryMethodMatchesOneByOne) {
     }
     for (int i = 0; i < n; ++i) w[i] = table1_wrench()[i];
     const Problem& p0 = problems[0];
-    for (Method method : kAllMethods) {
-        if (method == Method::INTERVAL) continue;  // r = 2 here
-        std::vector<int> status(k);
-        std::vector<double> T(k * m), objective(k), residual(k);
-        solve_batch(k, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), method, 2,
-                    {status.data(), T.data(), objective.data(), residual.data()});
+    for (Method method : kAllMethods)
+        for (const bool warm : {false, true}) {
+            if (method == Method::INTERVAL) continue;  // r = 2 here
+            std::vector<int> status(k);
+            std::vector<double> T(k * m), objective(k), residual(k);
+            solve_batch(k, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), method, 2,
+                        {status.data(), T.data(), objective.data(), residual.data()}, Settings(), warm);
+            for (int s = 0; s < k; ++s) {
+                const Result one = solve(problems[s], method);
+                ASSERT_EQ(status[s], static_cast<int>(one.status)) << method_name(method) << " " << s;
+                if (!succeeded(one.status)) continue;
+                // Cold, and feasible-center always (its point depends on the plane's coordinates): solve()'s bits.
+                if (!warm || method == Method::FEASIBLE_CENTER) EXPECT_EQ(objective[s], one.objective);
+                EXPECT_NEAR(objective[s], one.objective, 1e-9 * std::fabs(one.objective)) << method_name(method) << " " << s;
+            }
+        }
+}
+
+// A warm batch is a Solver loop that starts afresh at every kBatchBlock-th item, whatever the
+// number of threads: the same bits on 1, 2 and 3 threads as one Solver fed the items in order.
+TEST(Batch, WarmBlocksAreSolverLoopsWhateverTheThreads) {
+    const int k = static_cast<int>(2 * kBatchBlock + 77), n = 6, m = 8;
+    std::vector<double> A(k * n * m), w(k * n);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+    for (int s = 0; s < k; ++s) {  // a wandering path with wrenches that leave the workspace now and then
+        const double t = 2.0 * M_PI * s / k;
+        Wrench wrench = table1_wrench() * (1.0 + 60.0 * std::max(0.0, std::sin(3.0 * t)));
+        wrench[0] += jitter(rng);
+        const Problem p = paper_robot(0.5 + 0.08 * std::cos(t), 0.5 + 0.08 * std::sin(2.0 * t), 0.5, wrench);
+        for (int i = 0; i < n; ++i) {
+            w[s * n + i] = p.w[i];
+            for (int j = 0; j < m; ++j) A[(s * n + i) * m + j] = p.A(i, j);
+        }
+    }
+    const Problem p0 = paper_robot(0.5, 0.5, 0.5, table1_wrench());
+    for (Method method : {Method::OUYANG_SHANG, Method::SIMPLEX, Method::MIN_NORM, Method::MAX_MARGIN}) {
+        SolverOptions options;
+        options.method = method;
+        Solver solver(n, m, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), options);
+        std::vector<int> loop_status(k);
+        std::vector<double> loop_T(k * m);
+        Result r;
+        int infeasible = 0;
         for (int s = 0; s < k; ++s) {
-            const Result one = solve(problems[s], method);
-            ASSERT_EQ(status[s], static_cast<int>(one.status)) << method_name(method) << " " << s;
-            if (succeeded(one.status)) EXPECT_EQ(objective[s], one.objective);
+            if (s % kBatchBlock == 0) solver.reset();
+            Problem& q = solver.problem();
+            for (int i = 0; i < n; ++i) {
+                q.w[i] = w[s * n + i];
+                for (int j = 0; j < m; ++j) q.A(i, j) = A[(s * n + i) * m + j];
+            }
+            solver.solve_checked(check_problem(q).error == InputError::NONE, false, r);
+            loop_status[s] = static_cast<int>(r.status);
+            infeasible += r.status == Status::INFEASIBLE;
+            for (int j = 0; j < m; ++j) loop_T[s * m + j] = r.tensions[j];
+        }
+        EXPECT_GT(infeasible, 0) << method_name(method);  // the certificate hint is exercised too
+        EXPECT_LT(infeasible, k / 2) << method_name(method);
+        for (int threads : {1, 2, 3}) {
+            std::vector<int> status(k);
+            std::vector<double> T(k * m), objective(k), residual(k);
+            solve_batch(k, n, m, A.data(), w.data(), n, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), method,
+                        threads, {status.data(), T.data(), objective.data(), residual.data()});
+            for (int s = 0; s < k; ++s) {
+                ASSERT_EQ(status[s], loop_status[s]) << method_name(method) << " threads " << threads << " item " << s;
+                for (int j = 0; j < m; ++j)
+                    ASSERT_TRUE(same_bits(T[s * m + j], loop_T[s * m + j]))
+                        << method_name(method) << " threads " << threads << " item " << s;
+            }
         }
     }
 }

@@ -78,15 +78,17 @@ TEST(NoHeap, BatchLoopWithoutAllocating) {
     for (int i = 0; i < n; ++i) w[i] = table1_wrench()[i];
     const Problem p0 = paper_robot(0.5, 0.5, 0.5, table1_wrench());
     const BatchOutput out{status.data(), T.data(), objective.data(), residual.data()};
-    for (Method method : {Method::AUTO, Method::SIMPLEX, Method::CLOSED_FORM, Method::IMPROVED_CLOSED_FORM}) {
-        const long allocations = without_heap([&] {
-            solve_batch_range(0, count, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(),
-                              p0.cost.data(), method, out);
-        });
-        EXPECT_EQ(allocations, 0) << method_name(method);
-        const Status expected = method == Method::AUTO || method == Method::SIMPLEX ? Status::OPTIMAL : Status::FEASIBLE;
-        for (int s = 0; s < count; ++s) EXPECT_EQ(static_cast<Status>(status[s]), expected) << method_name(method) << " " << s;
-    }
+    for (const bool warm : {true, false})
+        for (Method method : {Method::AUTO, Method::SIMPLEX, Method::MIN_NORM, Method::CLOSED_FORM, Method::IMPROVED_CLOSED_FORM}) {
+            const long allocations = without_heap([&] {
+                solve_batch_range(0, count, n, m, A.data(), w.data(), 0, p0.t_min.data(), p0.t_max.data(),
+                                  p0.cost.data(), method, out, Settings(), warm);
+            });
+            EXPECT_EQ(allocations, 0) << method_name(method) << (warm ? " warm" : " cold");
+            const Status expected = method == Method::CLOSED_FORM || method == Method::IMPROVED_CLOSED_FORM
+                                        ? Status::FEASIBLE : Status::OPTIMAL;
+            for (int s = 0; s < count; ++s) EXPECT_EQ(static_cast<Status>(status[s]), expected) << method_name(method) << " " << s;
+        }
 }
 
 TEST(NoHeap, SolverWithoutAllocatingAfterConstruction) {

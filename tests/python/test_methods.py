@@ -207,13 +207,15 @@ def test_batch_accepts_every_method():
         T0 = rng.uniform(10.0, 90.0, (k, m))
         w = np.einsum("knm,km->kn", A, T0)
         w[::5] *= 50.0  # some infeasible
-        batch = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2)
+        cold = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2, warm_start=False)
+        warm = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2)  # each item warm-started from another
         for i in range(k):
             one = taut.solve(A[i], w[i], 1.0, 100.0, method=name)
-            assert batch.status[i] == int(one.status), (name, i)
+            assert cold.status[i] == warm.status[i] == int(one.status), (name, i)
             if one.ok:
-                np.testing.assert_array_equal(batch.tensions[i], one.tensions)
-        assert batch.method == taut.solve(A[0], w[0], 1.0, 100.0, method=name).method
+                np.testing.assert_array_equal(cold.tensions[i], one.tensions)  # cold: solve's bits
+                np.testing.assert_allclose(warm.tensions[i], one.tensions, rtol=0.0, atol=1e-9 * 100.0, err_msg=name)
+        assert cold.method == warm.method == taut.solve(A[0], w[0], 1.0, 100.0, method=name).method
 
 
 def test_methods_lists_every_method():

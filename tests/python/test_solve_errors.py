@@ -274,9 +274,14 @@ def test_integer_input_gives_the_float64_answer(dtype, method):
     # plain Python lists and ints
     got = taut.solve(A.tolist(), w.tolist(), int(lo), int(hi), c.tolist(), method=method)
     assert got.status == want.status and np.array_equal(got.tensions, want.tensions)
-    batch = taut.solve_batch(np.stack([A, A]).astype(np.int32), w.astype(np.int32), lo, hi, c.astype(np.int32), method=method)
+    batch = taut.solve_batch(np.stack([A, A]).astype(np.int32), w.astype(np.int32), lo, hi, c.astype(np.int32),
+                             method=method, warm_start=False)
     assert list(batch.status) == [int(want.status)] * 2
     assert np.array_equal(batch.tensions[1], want.tensions)
+    warm = taut.solve_batch(np.stack([A, A]).astype(np.int32), w.astype(np.int32), lo, hi, c.astype(np.int32), method=method)
+    warm64 = taut.solve_batch(np.stack([A, A]).astype(float), w.astype(float), float(lo), float(hi), c.astype(float),
+                              method=method)
+    assert np.array_equal(warm.tensions, warm64.tensions) and np.array_equal(warm.status, warm64.status)
 
 
 @pytest.mark.parametrize("method", ["ouyang-shang", "feasible-center"])
@@ -287,8 +292,13 @@ def test_float32_input_gives_the_float64_answer(problem, method):
     got = taut.solve(*args32, method=method)
     assert got.status == want.status
     assert np.array_equal(got.tensions, want.tensions)
-    batch = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method)
+    batch = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method,
+                             warm_start=False)
     assert np.array_equal(batch.tensions, np.stack([want.tensions] * 3))
+    warm = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method)
+    warm64 = taut.solve_batch(np.stack([args32[0]] * 3).astype(np.float64), np.stack([args32[1]] * 3).astype(np.float64),
+                              *[a.astype(np.float64) for a in args32[2:]], method=method)
+    assert np.array_equal(warm.tensions, warm64.tensions)
 
 
 def test_non_contiguous_input_gives_the_same_answer(problem):
@@ -300,8 +310,13 @@ def test_non_contiguous_input_gives_the_same_answer(problem):
     assert got.status == want.status and np.array_equal(got.tensions, want.tensions)
     A3 = np.stack([problem["A"]] * 4).transpose(0, 2, 1).copy().transpose(0, 2, 1)  # non-C-contiguous view
     assert not A3.flags.c_contiguous
-    batch = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang")
+    batch = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang",
+                             warm_start=False)
     assert np.array_equal(batch.tensions, np.stack([want.tensions] * 4))
+    warm = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang")
+    warm_c = taut.solve_batch(np.ascontiguousarray(A3), problem["w"], problem["t_min"], problem["t_max"], problem["cost"],
+                              method="ouyang-shang")
+    assert np.array_equal(warm.tensions, warm_c.tensions)
 
 
 def test_inputs_are_not_modified(problem):

@@ -12,7 +12,8 @@ by HiGHS once; the tests below then check, problem by problem:
   limits, balancing w, and at the centre of the polygon's bounding box in the coordinates of
   ``result.free_cables`` (the box from four HiGHS LPs).
 * ``solve_batch`` on the same problems (grouped by shared limits and cost), on 1 and 2 threads:
-  the same status and tensions as ``solve``.
+  cold (``warm_start=False``), the same status and tensions as ``solve``; warm (the default), the
+  same status, and for ouyang-shang HiGHS's optimum with the limits held and the wrench balanced.
 """
 
 from __future__ import annotations
@@ -281,7 +282,8 @@ def test_batch_matches_single(family_cases, method, threads):
             assert np.array_equal(q.cost, first.cost) and q.A.shape == first.A.shape
         A = np.stack([c.problem.A for c in group])
         w = np.stack([c.problem.w for c in group])
-        out = taut.solve_batch(A, w, first.t_min, first.t_max, first.cost, method=method, threads=threads)
+        out = taut.solve_batch(A, w, first.t_min, first.t_max, first.cost, method=method, threads=threads,
+                               warm_start=False)
         assert out.method == method and len(out) == len(group)
         for k, case in enumerate(group):
             single = case.os if method == "ouyang-shang" else case.fc
@@ -303,6 +305,67 @@ def test_batch_matches_single(family_cases, method, threads):
     assert not failures, fail_report(failures, len(family_cases))
 
 
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("family_cases", FAMILIES, indirect=True)
+def test_warm_batch_keeps_the_statuses_and_the_optimum(family_cases, threads):
+    """solve_batch with its warm starts (the default), each group in its generated order: the status
+    of solve item by item; ouyang-shang's objective within OBJECTIVE_TOL of HiGHS's optimum (the same
+    optimum, or another point of an optimal edge), the limits held exactly and the wrench balanced;
+    feasible-center, solved cold by design, solve's bits."""
+    failures = []
+    for group in _groups(family_cases):
+        first = group[0].problem
+        A = np.stack([c.problem.A for c in group])
+        w = np.stack([c.problem.w for c in group])
+        for method in ("ouyang-shang", "feasible-center"):
+            out = taut.solve_batch(A, w, first.t_min, first.t_max, first.cost, method=method, threads=threads)
+            for k, case in enumerate(group):
+                p, single = case.problem, case.os if method == "ouyang-shang" else case.fc
+                T, errors = out.tensions[k], []
+                if out.status[k] != int(single.status):
+                    errors.append(f"{method}: warm batch status {out.status[k]}, solve {single.status.name}")
+                elif method == "feasible-center" and not np.array_equal(T, single.tensions, equal_nan=True):
+                    errors.append(f"feasible-center: batch tensions {T.tolist()} vs solve {single.tensions.tolist()}")
+                elif out.ok[k]:
+                    if np.any(T < p.t_min) or np.any(T > p.t_max):
+                        errors.append(f"{method}: tensions {T.tolist()} outside their limits")
+                    res, bound = float(np.max(np.abs(p.A @ T - p.w))), residual_bound(p.A, p.w, T)
+                    if not (res <= bound and 0.0 <= out.residual[k] <= bound):
+                        errors.append(f"{method}: ‖A·T − w‖∞ = {res:.3g}, reported {out.residual[k]:.3g}, bound {bound:.3g}")
+                    ref = case.ref
+                    if method == "ouyang-shang" and ref is not None and ref.feasible:
+                        diff = abs(out.objective[k] - ref.objective)
+                        if not diff <= OBJECTIVE_TOL * max(1.0, abs(ref.objective)):
+                            errors.append(f"objective {out.objective[k]!r} vs HiGHS {ref.objective!r} ({diff:.3g})")
+                elif not np.all(np.isnan(T)):
+                    errors.append(f"{method}: status {out.status[k]} with tensions {T.tolist()}")
+                if errors:
+                    failures.append(with_context(case, single, errors))
+    assert not failures, fail_report(failures, len(family_cases))
+
+
+def test_warm_batch_is_a_solver_loop_in_blocks(base_seed, count_scale):
+    """A warm batch is one taut.Solver fed the items in order, started afresh every 256 items: the
+    same bits, on 1, 2 and 3 threads (so never dependent on how the blocks fall to the threads)."""
+    family = cases("spatial-6x8", base_seed, count_scale)
+    p = family[0].problem
+    A = np.stack([c.problem.A for c in family] * 3)  # several blocks
+    w = np.stack([c.problem.w for c in family] * 3)
+    assert len(A) > 2 * 256
+    for method in ("ouyang-shang", "simplex", "min-norm", "centroid"):
+        loop_status, loop_tensions = [], []
+        for k in range(len(A)):
+            if k % 256 == 0:
+                solver = taut.Solver((p.n, p.m), p.t_min, p.t_max, p.cost, method=method)
+            r = solver.solve(A[k], w[k])
+            loop_status.append(int(r.status))
+            loop_tensions.append(np.array(r.tensions))
+        for threads in (1, 2, 3):
+            out = taut.solve_batch(A, w, p.t_min, p.t_max, p.cost, method=method, threads=threads)
+            assert out.status.tolist() == loop_status, (method, threads)
+            assert np.array_equal(out.tensions, np.array(loop_tensions), equal_nan=True), (method, threads)
+
+
 def test_large_batch_on_two_threads(base_seed, count_scale):
     """Every spatial matrix of the family in one batch (limits and cost of its first group), large
     enough to be split over two workers: the same answers as solve, item by item."""
@@ -311,7 +374,7 @@ def test_large_batch_on_two_threads(base_seed, count_scale):
     A = np.stack([c.problem.A for c in family])
     w = np.stack([c.problem.w for c in family])
     for method in ("ouyang-shang", "feasible-center"):
-        out = taut.solve_batch(A, w, p.t_min, p.t_max, p.cost, method=method, threads=2)
+        out = taut.solve_batch(A, w, p.t_min, p.t_max, p.cost, method=method, threads=2, warm_start=False)
         for k in range(len(family)):
             single = taut.solve(A[k], w[k], p.t_min, p.t_max, p.cost, method=method)
             assert out.status[k] == int(single.status), k
@@ -323,8 +386,9 @@ def test_batch_with_one_wrench_for_all(base_seed, count_scale):
     group = next(g for g in _groups(cases("spatial-6x8", base_seed, count_scale)) if len(g) >= 2)
     p = group[0].problem
     A = np.stack([c.problem.A for c in group])
-    shared = taut.solve_batch(A, p.w, p.t_min, p.t_max, p.cost, method="ouyang-shang", threads=2)
-    repeated = taut.solve_batch(A, np.tile(p.w, (len(group), 1)), p.t_min, p.t_max, p.cost, method="ouyang-shang", threads=2)
+    shared = taut.solve_batch(A, p.w, p.t_min, p.t_max, p.cost, method="ouyang-shang", threads=2, warm_start=False)
+    repeated = taut.solve_batch(A, np.tile(p.w, (len(group), 1)), p.t_min, p.t_max, p.cost, method="ouyang-shang",
+                                threads=2, warm_start=False)
     assert np.array_equal(shared.status, repeated.status)
     assert np.array_equal(shared.tensions, repeated.tensions, equal_nan=True)
     for k in range(len(group)):

@@ -113,3 +113,38 @@ def test_a_wrong_warm_start_changes_no_verdict(family, base_seed, count_scale):
     shown = "\n\n".join(failures[:MAX_REPORTED])
     assert not failures, (f"{len(failures)} warm answers break a rule ({dict(rules)}); the first "
                           f"{min(len(failures), MAX_REPORTED)}:\n\n{shown}")
+
+
+@pytest.mark.parametrize("family", F.FAMILIES)
+def test_warm_batches_give_the_cold_statuses(family, base_seed, count_scale):
+    """Each problem's walk (A moving) as one solve_batch, warm (the default) and cold: the same status
+    at every step for every method (the cold ones are held to the oracle by test_trust), and every
+    warm success within its limits with the residual the batch reports."""
+    problems = F.generate(family, base_seed, P.scaled(COUNT, count_scale))
+    rng = np.random.default_rng([base_seed, len(family), 1])
+    failures, items = [], 0
+    for p in problems:
+        out = F.pushed_out(rng, p)
+        A, stacked = p.A.copy(), []
+        for step, s in enumerate(PATH):
+            if step:
+                A = A * (1.0 + 1e-6 * rng.uniform(-1.0, 1.0, A.shape))
+            stacked.append((A.copy(), p.w + s * (out.w - p.w)))
+        As, ws = np.stack([a for a, _ in stacked]), np.stack([w for _, w in stacked])
+        for method in F.methods_for(p.n, p.m):
+            warm = taut.solve_batch(As, ws, p.t_min, p.t_max, p.cost, method=method, threads=1)
+            cold = taut.solve_batch(As, ws, p.t_min, p.t_max, p.cost, method=method, threads=1, warm_start=False)
+            items += len(As)
+            for k in range(len(As)):
+                T = warm.tensions[k]
+                if warm.status[k] != cold.status[k]:
+                    failures.append(f"{p.label} step {k} {method}: warm {taut.Status(warm.status[k]).name}, "
+                                    f"cold {taut.Status(cold.status[k]).name}")
+                elif warm.ok[k] and (np.any(T < p.t_min) or np.any(T > p.t_max) or
+                                     not abs(float(np.max(np.abs(As[k] @ T - ws[k]))) - warm.residual[k]) <=
+                                     1e-12 * (1.0 + float(np.max(np.abs(ws[k]))) + float(np.max(np.abs(As[k]) @ np.abs(T))))):
+                    failures.append(f"{p.label} step {k} {method}: tensions {T.tolist()} outside their limits "
+                                    f"or residual {warm.residual[k]!r} not ‖A·T − w‖∞")
+    assert items >= len(problems) * len(PATH)
+    shown = "\n".join(failures[:MAX_REPORTED])
+    assert not failures, f"{len(failures)} of {items} warm batch items differ:\n{shown}"
