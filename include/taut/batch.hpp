@@ -3,30 +3,41 @@
 // A holds k row-major n × m matrices back to back (numpy's C order for shape (k, n, m)); w holds
 // k wrenches of length n, or one wrench used for every item (w_stride = 0). Outputs: status (k),
 // tensions (k × m, row-major), objective (k), residual (k). Nothing is allocated but the worker
-// threads; the input check of the shared limits and cost is made once per range, A's and w's per item.
+// threads; the input check of the shared limits and cost is made once per range, A's and w's per
+// item. The calling thread solves one range itself.
 //
-// Warm starts (warm_start = true, the default). Items are taken in blocks of kBatchBlock; within a
-// block each solve runs on one taut::Solver (solver.hpp) and starts from the previous item's warm
-// start, as solve_trajectory and the workspace do, and each block starts afresh. So an item's answer
-// depends on its block alone, never on the number of threads (the threads take whole blocks), and
-// batches whose neighbouring items are neighbouring poses (a grid, a trajectory) solve most items
-// by one n × n factorisation. The statuses are the cold solves' (the warm paths decide only with a
-// margin; tests/python/test_trust_warm.py, test_solve_vs_highs.py); the tensions are the same
-// optimum to rounding where it is unique, and on a tie another optimal point. Feasible-center is
-// always solved cold: its point (the centre of the polygon's bounding box in the free tensions'
-// coordinates) depends on which free cables the reduction keeps, which a warm start hands on.
-// warm_start = false: every item is solved cold, exactly as solve_untimed() solves it (its bits).
+// Cold (warm_start = false, the default): every item exactly as solve_untimed() solves it, its bits.
+//
+// Warm (warm_start = true), for batches in pose order (a grid, a trajectory). The items are taken
+// in blocks of kBatchBlock; within a block each solve runs on one taut::Solver (solver.hpp) and
+// starts from the previous item's warm start, as solve_trajectory and the workspace do, and each
+// block starts afresh. So an item's answer depends on its block alone, never on the number of
+// threads (the threads take whole blocks), and where neighbouring items are neighbouring poses most
+// cost one n × n factorisation. Every answer is checked as a cold one is, and every claim holds
+// (OPTIMAL is verified, INFEASIBLE certified), but the statuses are the Solver's, which are the cold
+// ones away from the edges: where solve() refuses (RANK_DEFICIENT, ILL_CONDITIONED) a warm item
+// may decide instead (the previous item's Farkas vector proves it infeasible; the previous basis
+// gives verified tensions), or refuse where solve() decides (NUMERICAL_ERROR); within the
+// feasibility tolerance of the workspace's edge, or at an iteration limit, either may answer. The
+// tensions are the same optimum to rounding where it is unique, another optimal point on a tie.
+// Feasible-center is always solved cold: its point (the centre of the polygon's bounding box in the
+// free tensions' coordinates) depends on which free cables the reduction keeps, which a warm start
+// hands on. On items in no particular order warm starts cost more than they save.
+//
+// Stack: a warm range keeps its Solver (about 12 KB) on its thread's stack, beside the solve's own
+// (kSolverStackBytes, solver.hpp); a cold one a Problem and a Result (about 2 KB).
 #pragma once
 
 #include "taut/parallel.hpp"
 #include "taut/solve.hpp"
 #include "taut/solver.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace taut {
 
-constexpr std::ptrdiff_t kBatchBlock = 256;  // items that hand their warm starts on (one cold start each)
+constexpr std::ptrdiff_t kBatchBlock = 256;  // warm: items that hand their warm starts on (one cold start each)
 
 struct BatchOutput {
     int* status;
@@ -35,19 +46,15 @@ struct BatchOutput {
     double* residual;
 };
 
-inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A,
-                              const double* w, std::ptrdiff_t w_stride, const double* t_min,
-                              const double* t_max, const double* cost, Method method, BatchOutput out,
-                              const Settings& settings = Settings(), bool warm_start = true) noexcept {
-    warm_start = warm_start && method != Method::FEASIBLE_CENTER;  // (see the header comment)
-    SolverOptions options;
-    options.method = method;
-    options.settings = settings;
-    Solver solver(n, m, t_min, t_max, cost, options);
-    Problem& p = solver.problem();  // A and w item by item; the limits and cost are the batch's
-    Result r;
-    const bool shared_valid = solver.configured() && check_shared(p).error == InputError::NONE;
-    with_common_sizes(n, m, [&](auto N, auto M) {  // for the common sizes the copies in fixed-size packets
+namespace detail {
+
+// Items [begin, end) into p (its limits and cost the batch's), solved by solve_item(p, valid, r) and
+// written out; for the common sizes the copies run in fixed-size packets.
+template <class SolveItem>
+inline void batch_items(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A, const double* w,
+                        std::ptrdiff_t w_stride, Problem& p, bool shared_valid, Result& r, BatchOutput out,
+                        const SolveItem& solve_item) noexcept {
+    with_common_sizes(n, m, [&](auto N, auto M) {
         for (std::ptrdiff_t k = begin; k < end; ++k) {
             const double *Ak = A + k * n * m, *wk = w + k * w_stride;
             if constexpr (N > 0) {
@@ -59,13 +66,7 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
                     for (int j = 0; j < m; ++j) p.A(i, j) = Ak[i * m + j];
                 for (int i = 0; i < n; ++i) p.w[i] = wk[i];
             }
-            const bool valid = shared_valid && check_pose(p).error == InputError::NONE;
-            if (warm_start) {
-                if (k % kBatchBlock == 0) solver.reset();  // a block starts afresh
-                solver.solve_checked(valid, false, r);
-            } else {
-                detail::solve_checked(p, valid, method, r, nullptr, settings, nullptr);
-            }
+            solve_item(k, shared_valid && check_pose(p).error == InputError::NONE);
             out.status[k] = static_cast<int>(r.status);
             if constexpr (M > 0) {
                 Eigen::Map<Eigen::Matrix<double, M, 1>>(out.tensions + k * m) =
@@ -79,10 +80,44 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
     });
 }
 
-// threads ≤ 0 means one per hardware thread. With warm starts each thread takes whole blocks.
+}  // namespace detail
+
+// Items [begin, end); warm: the blocks of kBatchBlock counted from item 0 (begin on a block's start
+// for the answers of solve_batch).
+inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A,
+                              const double* w, std::ptrdiff_t w_stride, const double* t_min,
+                              const double* t_max, const double* cost, Method method, BatchOutput out,
+                              const Settings& settings = Settings(), bool warm_start = false) noexcept {
+    Result r;
+    if (!warm_start || method == Method::FEASIBLE_CENTER) {  // (see the header comment)
+        Problem p;
+        p.A.resize(n, m);
+        p.w.resize(n);
+        p.t_min = Eigen::Map<const Eigen::VectorXd>(t_min, m);
+        p.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
+        p.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
+        const bool shared_valid = check_shared(p).error == InputError::NONE;
+        detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t, bool valid) {
+            detail::solve_checked(p, valid, method, r, nullptr, settings, nullptr);
+        });
+        return;
+    }
+    SolverOptions options;
+    options.method = method;
+    options.settings = settings;
+    Solver solver(n, m, t_min, t_max, cost, options);
+    Problem& p = solver.problem();
+    const bool shared_valid = solver.configured() && check_shared(p).error == InputError::NONE;
+    detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t k, bool valid) {
+        if (k % kBatchBlock == 0) solver.reset();  // a block starts afresh
+        solver.solve_checked(valid, false, r);
+    });
+}
+
+// threads ≤ 0 means one per hardware thread. Warm, each thread takes whole blocks.
 inline void solve_batch(std::ptrdiff_t k, int n, int m, const double* A, const double* w, std::ptrdiff_t w_stride,
                         const double* t_min, const double* t_max, const double* cost, Method method, int threads,
-                        BatchOutput out, const Settings& settings = Settings(), bool warm_start = true) {
+                        BatchOutput out, const Settings& settings = Settings(), bool warm_start = false) {
     if (!warm_start || method == Method::FEASIBLE_CENTER) {
         parallel_for(k, threads, 64, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
             solve_batch_range(begin, end, n, m, A, w, w_stride, t_min, t_max, cost, method, out, settings, false);

@@ -340,22 +340,27 @@ def _python_peers(rows: list[Row], robot: PaperRobot, plan: Plan, progress: Prog
 
 
 def _batch_throughput(rows: list[Row], robot: PaperRobot, plan: Plan, progress: Progress) -> dict:
-    """taut.solve_batch over the Table 1 grid (3 × 9261 problems, solve alone), 1 and all threads."""
+    """taut.solve_batch over the Table 1 grid (3 × 9261 problems in grid order, solve alone), 1 and
+    all threads, warm (warm_start=True, the option for batches in pose order) and cold (the
+    default), taking turns."""
     table1 = [r for r in rows if r.table == 1]
     k = sum(r.size for r in table1)
     out = {"problems": k, "method": "ouyang-shang", "repeat": plan.batch_repeat, "runs": []}
     cpus = os.cpu_count() or 1
     for threads in sorted({1, 2, cpus}):
         progress.stage(f"solve_batch throughput, Table 1 grid ({k} problems), {threads} thread(s)")
-        seconds = []
+        seconds = {True: [], False: []}
         for _ in range(plan.batch_repeat):
-            start = time.perf_counter()
-            for r in table1:
-                solve_batch(r.A, r.wrenches[0], robot.t_min, robot.t_max, method="ouyang-shang", threads=threads)
-            seconds.append(time.perf_counter() - start)
-        med = float(np.median(seconds))
-        out["runs"].append({"threads": threads, "median_s": med, "best_s": float(min(seconds)),
-                            "solves_per_s": k / med, "best_solves_per_s": k / min(seconds)})
+            for warm in (True, False):
+                start = time.perf_counter()
+                for r in table1:
+                    solve_batch(r.A, r.wrenches[0], robot.t_min, robot.t_max, method="ouyang-shang", threads=threads,
+                                warm_start=warm)
+                seconds[warm].append(time.perf_counter() - start)
+        med, cold = float(np.median(seconds[True])), float(np.median(seconds[False]))
+        out["runs"].append({"threads": threads, "median_s": med, "best_s": float(min(seconds[True])),
+                            "solves_per_s": k / med, "best_solves_per_s": k / min(seconds[True]),
+                            "cold_median_s": cold, "cold_solves_per_s": k / cold})
     # With the structure matrices computed in the same timed region (pose → tensions, in batch).
     R = rotation()
     seconds = []
@@ -363,7 +368,7 @@ def _batch_throughput(rows: list[Row], robot: PaperRobot, plan: Plan, progress: 
         start = time.perf_counter()
         for r in table1:
             A = structure_matrices(robot, r.positions, R)
-            solve_batch(A, r.wrenches[0], robot.t_min, robot.t_max, method="ouyang-shang", threads=cpus)
+            solve_batch(A, r.wrenches[0], robot.t_min, robot.t_max, method="ouyang-shang", threads=cpus, warm_start=True)
         seconds.append(time.perf_counter() - start)
     out["pose_to_tensions"] = {"threads": cpus, "median_s": float(np.median(seconds)),
                                "solves_per_s": k / float(np.median(seconds)),
@@ -726,7 +731,8 @@ def _targets(ms: list[Method], batch: dict) -> list[dict]:
     two = next((r for r in batch["runs"] if r["threads"] == 2), None)
     if two and (os.cpu_count() or 1) >= 2:
         out.append({"target": "solve_batch on the Table 1 grid, 2 threads: ≥ 1,000,000 solves/s",
-                    "value": f"{two['solves_per_s']:,.0f} solves/s (median of {batch['repeat']})",
+                    "value": f"{two['solves_per_s']:,.0f} solves/s with warm_start=True, {two['cold_solves_per_s']:,.0f} "
+                             f"cold (medians of {batch['repeat']})",
                     "pass": two["solves_per_s"] >= TARGETS["batch_per_s"]})
     else:
         out.append({"target": "solve_batch on the Table 1 grid, 2 threads: ≥ 1,000,000 solves/s",
@@ -788,7 +794,8 @@ def _speed_targets(bench: dict | None, batch: dict, workspace_run: dict) -> list
     two = next((r for r in batch["runs"] if r["threads"] == 2), None)
     target = f"solve_batch on the Table 1 grid, 2 threads: ≥ {TARGETS['batch_per_s_fast']:,.0f} solves/s"
     if two and (os.cpu_count() or 1) >= 2:
-        out.append({"target": target, "value": f"{two['solves_per_s']:,.0f} solves/s (median of {batch['repeat']})",
+        out.append({"target": target, "value": f"{two['solves_per_s']:,.0f} solves/s with warm_start=True, "
+                                               f"{two['cold_solves_per_s']:,.0f} cold (medians of {batch['repeat']})",
                     "pass": two["solves_per_s"] >= TARGETS["batch_per_s_fast"]})
     else:
         out.append({"target": target, "value": "this machine has fewer than 2 cores", "pass": None})
@@ -1000,14 +1007,15 @@ def _report(rows, ms, batch, targets, info, sections=None) -> tuple[list[str], l
 
     # Batch throughput.
     title = f"taut.solve_batch throughput, Table 1 grid ({batch['problems']:,} problems, solve alone)"
-    header = ["threads", "time (median)", "solves/s (median)", "solves/s (best)"]
-    body = [[str(r["threads"]), fmt_time(r["median_s"] * 1e9), f"{r['solves_per_s']:,.0f}", f"{r['best_solves_per_s']:,.0f}"]
-            for r in batch["runs"]]
+    header = ["threads", "time (median)", "solves/s (median)", "solves/s (best)", "cold: solves/s (median)"]
+    body = [[str(r["threads"]), fmt_time(r["median_s"] * 1e9), f"{r['solves_per_s']:,.0f}", f"{r['best_solves_per_s']:,.0f}",
+             f"{r['cold_solves_per_s']:,.0f}"] for r in batch["runs"]]
     ptt = batch["pose_to_tensions"]
-    extra = (f"with the structure matrices in the timed region (pose → tensions), {ptt['threads']} threads: "
-             f"{ptt['solves_per_s']:,.0f} solves/s")
-    txt += [title, ""] + table_text(header, body, "rrrr") + ["  " + extra, ""]
-    md += [f"### {title}", ""] + table_md(header, body, "rrrr") + ["", extra, ""]
+    extra = (f"solve_batch(..., warm_start=True): warm starts item to item, for batches in pose order; cold: the "
+             f"default, every item as taut.solve solves it, timed in turn with the warm runs; with the structure matrices in the timed region (pose → tensions), "
+             f"{ptt['threads']} threads: {ptt['solves_per_s']:,.0f} solves/s")
+    txt += [title, ""] + table_text(header, body, "rrrrr") + ["  " + extra, ""]
+    md += [f"### {title}", ""] + table_md(header, body, "rrrrr") + ["", extra, ""]
 
     more_txt, more_md = _extra_sections(sections or {})
     txt += more_txt

@@ -417,20 +417,25 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
 
 
 def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: int | None = None, *,
-                settings: Settings | None = None, warm_start: bool = True) -> BatchResult:
+                settings: Settings | None = None, warm_start: bool = False) -> BatchResult:
     """``solve`` for k problems at once, looped in C++ on several threads.
 
     A: (k, n, m). w: (k, n), or (n,) for the same wrench everywhere. t_min, t_max: scalars or (m,).
     cost: (m,) or None. threads: None for every core, or a positive count. settings: see ``solve``.
 
-    warm_start (default True): the items are taken in blocks of 256, and within a block each solve
-    starts from the previous item's warm start (one ``Solver`` per block, as ``solve_trajectory``
-    and ``workspace`` do), so a batch whose neighbouring items are neighbouring poses (a grid, a
-    trajectory) mostly costs one n × n factorisation an item. The statuses are those of ``solve``;
-    the tensions are the same optimum to rounding where it is unique (another optimal point on a
-    tie), and an item's answer depends on its block only, never on ``threads``. feasible-center is
-    always solved cold (its point depends on the plane's coordinates, which a warm start hands on).
-    warm_start=False: every item exactly as ``solve`` solves it, bit for bit.
+    warm_start (default False: every item exactly as ``solve`` solves it, bit for bit). True, for
+    batches in pose order (a grid, a trajectory): the items are taken in blocks of 256, and within a
+    block each solve starts from the previous item's warm start (one ``Solver`` per block, as
+    ``solve_trajectory`` and ``workspace`` do), so that where neighbouring items are neighbouring
+    poses most cost one n × n factorisation; an item's answer depends on its block only, never on
+    ``threads``. Every answer is checked as a cold one is and every claim holds (OPTIMAL verified,
+    INFEASIBLE certified), with the Solver's statuses: those of ``solve`` away from the edges, but
+    where ``solve`` refuses (RANK_DEFICIENT, ILL_CONDITIONED) a warm item may decide (a neighbour's
+    Farkas vector, a neighbour's basis), or refuse (NUMERICAL_ERROR) where ``solve`` decides, and
+    within the feasibility tolerance of the edge either may answer. The tensions are the same
+    optimum to rounding where it is unique. feasible-center is always solved cold (its point depends
+    on the plane's coordinates, which a warm start hands on). On items in no particular order warm
+    starts cost more than they save.
     """
     # A's and w's finiteness: the core checks every item (INVALID_INPUT), and only then is the
     # offending entry looked for, by name, below (a scan of a large A costs about 5 % of its solves).
@@ -457,7 +462,7 @@ def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: in
     if k:
         _core.solve_batch(A, w, lo, hi, c, chosen, int(threads), status, tensions, objective, residual,
                           *config._core_args, bool(warm_start))
-        if (status == int(Status.INVALID_INPUT)).any():
-            real_array("A", A)  # raise the ValueError naming the first non-finite entry
-            real_array("w", given_w)
+    if not k or (status == int(Status.INVALID_INPUT)).any():
+        real_array("A", A)  # raise the ValueError naming the first non-finite entry
+        real_array("w", given_w)
     return BatchResult(status, tensions, objective, residual, _core.method_name(chosen))

@@ -326,7 +326,7 @@ TEST(Batch, WarmBlocksAreSolverLoopsWhateverTheThreads) {
             std::vector<int> status(k);
             std::vector<double> T(k * m), objective(k), residual(k);
             solve_batch(k, n, m, A.data(), w.data(), n, p0.t_min.data(), p0.t_max.data(), p0.cost.data(), method,
-                        threads, {status.data(), T.data(), objective.data(), residual.data()});
+                        threads, {status.data(), T.data(), objective.data(), residual.data()}, Settings(), true);
             for (int s = 0; s < k; ++s) {
                 ASSERT_EQ(status[s], loop_status[s]) << method_name(method) << " threads " << threads << " item " << s;
                 for (int j = 0; j < m; ++j)

@@ -208,7 +208,7 @@ def test_batch_accepts_every_method():
         w = np.einsum("knm,km->kn", A, T0)
         w[::5] *= 50.0  # some infeasible
         cold = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2, warm_start=False)
-        warm = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2)  # each item warm-started from another
+        warm = taut.solve_batch(A, w, 1.0, 100.0, method=name, threads=2, warm_start=True)  # from unrelated items
         for i in range(k):
             one = taut.solve(A[i], w[i], 1.0, 100.0, method=name)
             assert cold.status[i] == warm.status[i] == int(one.status), (name, i)

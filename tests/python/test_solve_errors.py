@@ -216,6 +216,10 @@ def test_batch_checks_limits_and_cost_like_solve(problem, argument):
 def test_empty_batch(problem):
     out = taut.solve_batch(np.zeros((0, N_DOF, M)), problem["w"], 1.0, 540.0)
     assert len(out) == 0 and out.tensions.shape == (0, M) and out.status.shape == (0,)
+    w = np.array(problem["w"], dtype=float)
+    w[2] = np.nan
+    with pytest.raises(ValueError, match=r"w\[2\] is nan"):  # no item, and still the argument is checked
+        taut.solve_batch(np.zeros((0, N_DOF, M)), w, 1.0, 540.0)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -278,9 +282,10 @@ def test_integer_input_gives_the_float64_answer(dtype, method):
                              method=method, warm_start=False)
     assert list(batch.status) == [int(want.status)] * 2
     assert np.array_equal(batch.tensions[1], want.tensions)
-    warm = taut.solve_batch(np.stack([A, A]).astype(np.int32), w.astype(np.int32), lo, hi, c.astype(np.int32), method=method)
+    warm = taut.solve_batch(np.stack([A, A]).astype(np.int32), w.astype(np.int32), lo, hi, c.astype(np.int32), method=method,
+                            warm_start=True)
     warm64 = taut.solve_batch(np.stack([A, A]).astype(float), w.astype(float), float(lo), float(hi), c.astype(float),
-                              method=method)
+                              method=method, warm_start=True)
     assert np.array_equal(warm.tensions, warm64.tensions) and np.array_equal(warm.status, warm64.status)
 
 
@@ -295,9 +300,9 @@ def test_float32_input_gives_the_float64_answer(problem, method):
     batch = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method,
                              warm_start=False)
     assert np.array_equal(batch.tensions, np.stack([want.tensions] * 3))
-    warm = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method)
+    warm = taut.solve_batch(np.stack([args32[0]] * 3), np.stack([args32[1]] * 3), *args32[2:], method=method, warm_start=True)
     warm64 = taut.solve_batch(np.stack([args32[0]] * 3).astype(np.float64), np.stack([args32[1]] * 3).astype(np.float64),
-                              *[a.astype(np.float64) for a in args32[2:]], method=method)
+                              *[a.astype(np.float64) for a in args32[2:]], method=method, warm_start=True)
     assert np.array_equal(warm.tensions, warm64.tensions)
 
 
@@ -313,9 +318,10 @@ def test_non_contiguous_input_gives_the_same_answer(problem):
     batch = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang",
                              warm_start=False)
     assert np.array_equal(batch.tensions, np.stack([want.tensions] * 4))
-    warm = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang")
+    warm = taut.solve_batch(A3, problem["w"], problem["t_min"], problem["t_max"], problem["cost"], method="ouyang-shang",
+                            warm_start=True)
     warm_c = taut.solve_batch(np.ascontiguousarray(A3), problem["w"], problem["t_min"], problem["t_max"], problem["cost"],
-                              method="ouyang-shang")
+                              method="ouyang-shang", warm_start=True)
     assert np.array_equal(warm.tensions, warm_c.tensions)
 
 

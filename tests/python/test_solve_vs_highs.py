@@ -12,7 +12,7 @@ by HiGHS once; the tests below then check, problem by problem:
   limits, balancing w, and at the centre of the polygon's bounding box in the coordinates of
   ``result.free_cables`` (the box from four HiGHS LPs).
 * ``solve_batch`` on the same problems (grouped by shared limits and cost), on 1 and 2 threads:
-  cold (``warm_start=False``), the same status and tensions as ``solve``; warm (the default), the
+  cold (the default), the same status and tensions as ``solve``; warm (``warm_start=True``), the
   same status, and for ouyang-shang HiGHS's optimum with the limits held and the wrench balanced.
 """
 
@@ -308,7 +308,7 @@ def test_batch_matches_single(family_cases, method, threads):
 @pytest.mark.parametrize("threads", [1, 2])
 @pytest.mark.parametrize("family_cases", FAMILIES, indirect=True)
 def test_warm_batch_keeps_the_statuses_and_the_optimum(family_cases, threads):
-    """solve_batch with its warm starts (the default), each group in its generated order: the status
+    """solve_batch with its warm starts (warm_start=True), each group in its generated order: the status
     of solve item by item; ouyang-shang's objective within OBJECTIVE_TOL of HiGHS's optimum (the same
     optimum, or another point of an optimal edge), the limits held exactly and the wrench balanced;
     feasible-center, solved cold by design, solve's bits."""
@@ -318,7 +318,8 @@ def test_warm_batch_keeps_the_statuses_and_the_optimum(family_cases, threads):
         A = np.stack([c.problem.A for c in group])
         w = np.stack([c.problem.w for c in group])
         for method in ("ouyang-shang", "feasible-center"):
-            out = taut.solve_batch(A, w, first.t_min, first.t_max, first.cost, method=method, threads=threads)
+            out = taut.solve_batch(A, w, first.t_min, first.t_max, first.cost, method=method, threads=threads,
+                                   warm_start=True)
             for k, case in enumerate(group):
                 p, single = case.problem, case.os if method == "ouyang-shang" else case.fc
                 T, errors = out.tensions[k], []
@@ -361,7 +362,7 @@ def test_warm_batch_is_a_solver_loop_in_blocks(base_seed, count_scale):
             loop_status.append(int(r.status))
             loop_tensions.append(np.array(r.tensions))
         for threads in (1, 2, 3):
-            out = taut.solve_batch(A, w, p.t_min, p.t_max, p.cost, method=method, threads=threads)
+            out = taut.solve_batch(A, w, p.t_min, p.t_max, p.cost, method=method, threads=threads, warm_start=True)
             assert out.status.tolist() == loop_status, (method, threads)
             assert np.array_equal(out.tensions, np.array(loop_tensions), equal_nan=True), (method, threads)
 

@@ -117,7 +117,7 @@ def test_a_wrong_warm_start_changes_no_verdict(family, base_seed, count_scale):
 
 @pytest.mark.parametrize("family", F.FAMILIES)
 def test_warm_batches_give_the_cold_statuses(family, base_seed, count_scale):
-    """Each problem's walk (A moving) as one solve_batch, warm (the default) and cold: the same status
+    """Each problem's walk (A moving) as one solve_batch, warm (warm_start=True) and cold: the same status
     at every step for every method (the cold ones are held to the oracle by test_trust), and every
     warm success within its limits with the residual the batch reports."""
     problems = F.generate(family, base_seed, P.scaled(COUNT, count_scale))
@@ -132,7 +132,7 @@ def test_warm_batches_give_the_cold_statuses(family, base_seed, count_scale):
             stacked.append((A.copy(), p.w + s * (out.w - p.w)))
         As, ws = np.stack([a for a, _ in stacked]), np.stack([w for _, w in stacked])
         for method in F.methods_for(p.n, p.m):
-            warm = taut.solve_batch(As, ws, p.t_min, p.t_max, p.cost, method=method, threads=1)
+            warm = taut.solve_batch(As, ws, p.t_min, p.t_max, p.cost, method=method, threads=1, warm_start=True)
             cold = taut.solve_batch(As, ws, p.t_min, p.t_max, p.cost, method=method, threads=1, warm_start=False)
             items += len(As)
             for k in range(len(As)):
@@ -148,3 +148,21 @@ def test_warm_batches_give_the_cold_statuses(family, base_seed, count_scale):
     assert items >= len(problems) * len(PATH)
     shown = "\n".join(failures[:MAX_REPORTED])
     assert not failures, f"{len(failures)} of {items} warm batch items differ:\n{shown}"
+
+
+def test_a_warm_batch_may_decide_where_solve_refuses():
+    """The documented difference (batch.hpp): a rank-deficient item right after an infeasible one is
+    proved INFEASIBLE by its neighbour's Farkas vector, where solve refuses it (RANK_DEFICIENT) —
+    and the claim is true (HiGHS: infeasible); warm_start=False keeps solve's status."""
+    A0 = np.array([[1.0, 1.0, -1.0, -1.0], [1.0, -1.0, 1.0, -1.0]])
+    for second_row in (np.zeros(4), 2.0 * A0[0]):  # rank 1: a zero row, a multiple of the first
+        A1 = np.array([A0[0], second_row])
+        A, w = np.stack([A0, A1]), np.array([1000.0, 0.0])  # beyond 4 cables of 100 N
+        for method in ("ouyang-shang", "simplex", "min-norm"):
+            single = taut.solve(A1, w, 1.0, 100.0, method=method)
+            assert single.status == taut.Status.RANK_DEFICIENT, method
+            cold = taut.solve_batch(A, w, 1.0, 100.0, method=method)
+            warm = taut.solve_batch(A, w, 1.0, 100.0, method=method, warm_start=True)
+            assert [taut.Status(s) for s in cold.status] == [taut.Status.INFEASIBLE, taut.Status.RANK_DEFICIENT]
+            assert [taut.Status(s) for s in warm.status] == [taut.Status.INFEASIBLE] * 2, method
+            assert O.oracle(A1, w, 1.0, 100.0, np.ones(4), min_norm=False).lp_status == "infeasible"
