@@ -13,7 +13,8 @@
 // starts from the previous item's warm start, as solve_trajectory and the workspace do, and each
 // block starts afresh. So an item's answer depends on its block alone, never on the number of
 // threads (the threads take whole blocks), and where neighbouring items are neighbouring poses most
-// cost one n × n factorisation. Every answer is checked as a cold one is, and every claim holds
+// cost one n × n factorisation (none where an item repeats the previous one's A, as in a wrench
+// sweep at one pose: the Solver's kept factors, the same bits). Every answer is checked as a cold one is, and every claim holds
 // (OPTIMAL is verified, INFEASIBLE certified), but the statuses are the Solver's, which are the cold
 // ones away from the edges: where solve() refuses (RANK_DEFICIENT, ILL_CONDITIONED) a warm item
 // may decide instead (the previous item's Farkas vector proves it infeasible; the previous basis
@@ -34,6 +35,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 
 namespace taut {
 
@@ -48,15 +50,17 @@ struct BatchOutput {
 
 namespace detail {
 
-// Items [begin, end) into p (its limits and cost the batch's), solved by solve_item(p, valid, r) and
-// written out; for the common sizes the copies run in fixed-size packets.
+// Items [begin, end) into p (its limits and cost the batch's), solved into r by solve_item(k, valid,
+// same_A) — valid: A and w pass check_pose(); same_A (asked only when compare_A): item k's A is item
+// k − 1's, bit for bit (k > begin) — and written out; for the common sizes the copies run in fixed-size packets.
 template <class SolveItem>
 inline void batch_items(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A, const double* w,
-                        std::ptrdiff_t w_stride, Problem& p, bool shared_valid, Result& r, BatchOutput out,
-                        const SolveItem& solve_item) noexcept {
+                        std::ptrdiff_t w_stride, Problem& p, bool shared_valid, bool compare_A, Result& r,
+                        BatchOutput out, const SolveItem& solve_item) noexcept {
     with_common_sizes(n, m, [&](auto N, auto M) {
         for (std::ptrdiff_t k = begin; k < end; ++k) {
             const double *Ak = A + k * n * m, *wk = w + k * w_stride;
+            const bool same_A = compare_A && k > begin && std::memcmp(Ak, Ak - n * m, sizeof(double) * n * m) == 0;
             if constexpr (N > 0) {
                 Eigen::Map<Eigen::Matrix<double, N, M>>(p.A.data()) =
                     Eigen::Map<const Eigen::Matrix<double, N, M, Eigen::RowMajor>>(Ak);
@@ -66,7 +70,7 @@ inline void batch_items(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, 
                     for (int j = 0; j < m; ++j) p.A(i, j) = Ak[i * m + j];
                 for (int i = 0; i < n; ++i) p.w[i] = wk[i];
             }
-            solve_item(k, shared_valid && check_pose(p).error == InputError::NONE);
+            solve_item(k, shared_valid && check_pose(p).error == InputError::NONE, same_A);
             out.status[k] = static_cast<int>(r.status);
             if constexpr (M > 0) {
                 Eigen::Map<Eigen::Matrix<double, M, 1>>(out.tensions + k * m) =
@@ -97,7 +101,7 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
         p.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
         p.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
         const bool shared_valid = check_shared(p).error == InputError::NONE;
-        detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t, bool valid) {
+        detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, false, r, out, [&](std::ptrdiff_t, bool valid, bool) {
             detail::solve_checked(p, valid, method, r, nullptr, settings, nullptr);
         });
         return;
@@ -108,9 +112,10 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
     Solver solver(n, m, t_min, t_max, cost, options);
     Problem& p = solver.problem();
     const bool shared_valid = solver.configured() && check_shared(p).error == InputError::NONE;
-    detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t k, bool valid) {
-        if (k % kBatchBlock == 0) solver.reset();  // a block starts afresh
-        solver.solve_checked(valid, false, r);
+    detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, true, r, out, [&](std::ptrdiff_t k, bool valid, bool same_A) {
+        const bool fresh = k % kBatchBlock == 0;  // a block starts afresh
+        if (fresh) solver.reset();
+        solver.solve_checked(valid, same_A && !fresh, r);  // the same A: the factors it kept (the same bits)
     });
 }
 

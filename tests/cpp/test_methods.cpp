@@ -289,8 +289,8 @@ TEST(Batch, WarmBlocksAreSolverLoopsWhateverTheThreads) {
     std::vector<double> A(k * n * m), w(k * n);
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-    for (int s = 0; s < k; ++s) {  // a wandering path with wrenches that leave the workspace now and then
-        const double t = 2.0 * M_PI * s / k;
+    for (int s = 0; s < k; ++s) {  // a wandering path with wrenches that leave the workspace now and then,
+        const double t = 2.0 * M_PI * (s / 3) / k;  // each pose held for three wrenches (the kept factors)
         Wrench wrench = table1_wrench() * (1.0 + 60.0 * std::max(0.0, std::sin(3.0 * t)));
         wrench[0] += jitter(rng);
         const Problem p = paper_robot(0.5 + 0.08 * std::cos(t), 0.5 + 0.08 * std::sin(2.0 * t), 0.5, wrench);
@@ -310,12 +310,13 @@ TEST(Batch, WarmBlocksAreSolverLoopsWhateverTheThreads) {
         int infeasible = 0;
         for (int s = 0; s < k; ++s) {
             if (s % kBatchBlock == 0) solver.reset();
-            Problem& q = solver.problem();
+            StructureMatrix As(n, m);
+            Wrench ws(n);
             for (int i = 0; i < n; ++i) {
-                q.w[i] = w[s * n + i];
-                for (int j = 0; j < m; ++j) q.A(i, j) = A[(s * n + i) * m + j];
+                ws[i] = w[s * n + i];
+                for (int j = 0; j < m; ++j) As(i, j) = A[(s * n + i) * m + j];
             }
-            solver.solve_checked(check_problem(q).error == InputError::NONE, false, r);
+            solver.solve(As, ws, r);  // the Solver's own test of an unchanged A
             loop_status[s] = static_cast<int>(r.status);
             infeasible += r.status == Status::INFEASIBLE;
             for (int j = 0; j < m; ++j) loop_T[s * m + j] = r.tensions[j];
