@@ -50,17 +50,16 @@ struct BatchOutput {
 
 namespace detail {
 
-// Items [begin, end) into p (its limits and cost the batch's), solved into r by solve_item(k, valid,
-// same_A) — valid: A and w pass check_pose(); same_A (asked only when compare_A): item k's A is item
-// k − 1's, bit for bit (k > begin) — and written out; for the common sizes the copies run in fixed-size packets.
+// Items [begin, end) into p (its limits and cost the batch's), solved into r by solve_item(k, valid)
+// (valid: A and w pass check_pose()) and written out; for the common sizes the copies run in
+// fixed-size packets.
 template <class SolveItem>
 inline void batch_items(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, const double* A, const double* w,
-                        std::ptrdiff_t w_stride, Problem& p, bool shared_valid, bool compare_A, Result& r,
-                        BatchOutput out, const SolveItem& solve_item) noexcept {
+                        std::ptrdiff_t w_stride, Problem& p, bool shared_valid, Result& r, BatchOutput out,
+                        const SolveItem& solve_item) noexcept {
     with_common_sizes(n, m, [&](auto N, auto M) {
         for (std::ptrdiff_t k = begin; k < end; ++k) {
             const double *Ak = A + k * n * m, *wk = w + k * w_stride;
-            const bool same_A = compare_A && k > begin && std::memcmp(Ak, Ak - n * m, sizeof(double) * n * m) == 0;
             if constexpr (N > 0) {
                 Eigen::Map<Eigen::Matrix<double, N, M>>(p.A.data()) =
                     Eigen::Map<const Eigen::Matrix<double, N, M, Eigen::RowMajor>>(Ak);
@@ -70,7 +69,7 @@ inline void batch_items(std::ptrdiff_t begin, std::ptrdiff_t end, int n, int m, 
                     for (int j = 0; j < m; ++j) p.A(i, j) = Ak[i * m + j];
                 for (int i = 0; i < n; ++i) p.w[i] = wk[i];
             }
-            solve_item(k, shared_valid && check_pose(p).error == InputError::NONE, same_A);
+            solve_item(k, shared_valid && check_pose(p).error == InputError::NONE);
             out.status[k] = static_cast<int>(r.status);
             if constexpr (M > 0) {
                 Eigen::Map<Eigen::Matrix<double, M, 1>>(out.tensions + k * m) =
@@ -101,7 +100,7 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
         p.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
         p.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
         const bool shared_valid = check_shared(p).error == InputError::NONE;
-        detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, false, r, out, [&](std::ptrdiff_t, bool valid, bool) {
+        detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t, bool valid) {
             detail::solve_checked(p, valid, method, r, nullptr, settings, nullptr);
         });
         return;
@@ -112,10 +111,16 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
     Solver solver(n, m, t_min, t_max, cost, options);
     Problem& p = solver.problem();
     const bool shared_valid = solver.configured() && check_shared(p).error == InputError::NONE;
-    detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, true, r, out, [&](std::ptrdiff_t k, bool valid, bool same_A) {
-        const bool fresh = k % kBatchBlock == 0;  // a block starts afresh
-        if (fresh) solver.reset();
-        solver.solve_checked(valid, same_A && !fresh, r);  // the same A: the factors it kept (the same bits)
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(n) * m;
+    detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t k, bool valid) {
+        if (k % kBatchBlock == 0) {  // a block starts afresh
+            solver.reset();
+            solver.solve_checked(valid, false, r);
+            return;
+        }
+        // Item k − 1's A again, bit for bit (and solved by this Solver): its kept factors, the same bits.
+        const bool same_A = k > begin && std::memcmp(A + k * size, A + (k - 1) * size, sizeof(double) * size) == 0;
+        solver.solve_checked(valid, same_A, r);
     });
 }
 
