@@ -71,6 +71,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 namespace taut {
@@ -369,9 +370,15 @@ private:
         const Problem& p = problem_;
         if (check_sizes(p).error != InputError::NONE || check_pose(p).error != InputError::NONE) return false;
         SharedData& c = checked_;
-        const bool same = has_checked_ && same_bits(c.t_min, p.t_min) && same_bits(c.t_max, p.t_max) &&
-                          same_bits(c.cost, p.cost) && same_bits(c.weights, p.weights) &&
-                          same_bits(c.t_ref, p.t_ref) && c.preferred_free_cables[0] == p.preferred_free_cables[0] &&
+        const int m = p.n_cables();  // the limits and the cost have m entries (check_sizes)
+        const bool same = has_checked_ && c.t_min.size() == m && c.t_max.size() == m && c.cost.size() == m &&
+                          with_common_sizes(p.n_dof(), m, [&](auto, auto M) {
+                              return same_words<M>(c.t_min.data(), p.t_min.data(), m) &
+                                     same_words<M>(c.t_max.data(), p.t_max.data(), m) &
+                                     same_words<M>(c.cost.data(), p.cost.data(), m);
+                          }) &&
+                          same_bits(c.weights, p.weights) && same_bits(c.t_ref, p.t_ref) &&
+                          c.preferred_free_cables[0] == p.preferred_free_cables[0] &&
                           c.preferred_free_cables[1] == p.preferred_free_cables[1];
         if (!same) {
             shared_valid_ = check_shared(p).error == InputError::NONE;
@@ -393,6 +400,20 @@ private:
         if (!matrix_unchanged) factors_.matrix_changed();  // they factor an earlier A
         detail::solve_checked(problem_, valid_input, options_.method, out, &basis_, options_.settings, &active_set_,
                               &factors_);
+    }
+
+    // Whether x and y (count values, kCount if > 0) are the same bits: the words XOR-ed and OR-ed,
+    // with no call and no early exit, for the short vectors that are mostly unchanged.
+    template <int kCount>
+    static bool same_words(const double* x, const double* y, int count) noexcept {
+        std::uint64_t differ = 0;
+        for (int k = 0; k < (kCount > 0 ? kCount : count); ++k) {
+            std::uint64_t a, b;
+            std::memcpy(&a, x + k, sizeof a);
+            std::memcpy(&b, y + k, sizeof b);
+            differ |= a ^ b;
+        }
+        return differ == 0;
     }
 
     template <typename Dense>
