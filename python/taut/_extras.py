@@ -20,7 +20,7 @@ class MissingExtra(ImportError):
 
 def install_line(module: str) -> str:
     extra, package = EXTRAS[module]
-    return f"pip install 'taut[{extra}]' (or pip install {package})"
+    return f"pip install {package} (or pip install '.[{extra}]' in taut's source folder)"
 
 
 def require(module: str, purpose: str):

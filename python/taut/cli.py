@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -73,10 +74,15 @@ def _check_angles(args, values, flag: str = "--orientation") -> None:
 
 
 def _frame_box(robot):
+    """The box of the frame anchors, (lower, upper), unbounded along an axis where the anchors
+    spread less than a tenth of their largest spread (a suspended robot's anchors, all at about the
+    ceiling's height, as CAROCA's and COGIRO's): the platform works below them, so that axis bounds
+    nothing."""
     anchors = robot.anchors
     lower, upper = anchors.min(axis=0), anchors.max(axis=0)
     slack = 1e-9 * max(1.0, float(np.max(np.abs(anchors))))
-    return lower - slack, upper + slack
+    flat = upper - lower <= 0.1 * np.max(upper - lower) + slack
+    return np.where(flat, -np.inf, lower - slack), np.where(flat, np.inf, upper + slack)
 
 
 def _outside_frame(robot, positions) -> np.ndarray:
@@ -88,7 +94,17 @@ def _outside_frame(robot, positions) -> np.ndarray:
 
 def _box_text(robot) -> str:
     lower, upper = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
-    return " × ".join(f"[{lo:g}, {hi:g}]" for lo, hi in zip(lower, upper)) + " m"
+    bounded = np.isfinite(_frame_box(robot)[0])
+    return " × ".join(f"[{lo:g}, {hi:g}]" if b else "(any)" for lo, hi, b in zip(lower, upper, bounded)) + " m"
+
+
+def _check_output(path, flag: str) -> None:
+    """A file the command will write: its folder must exist, checked before any work."""
+    if path is None or str(path) == "-":
+        return
+    folder = Path(path).parent
+    if not folder.is_dir():
+        raise CommandError(f"{flag} {str(path)!r}: the folder {str(folder)!r} does not exist")
 
 
 def _check_position(args, robot, position) -> None:
@@ -103,6 +119,7 @@ def _check_html(args) -> None:
         return
     if Path(args.html).suffix.lower() not in (".html", ".htm"):
         raise CommandError(f"--html {args.html!r}: the file name must end in .html")
+    _check_output(args.html, "--html")
     require("plotly", f"--html {args.html}")
 
 
@@ -125,14 +142,14 @@ def _check_method(args) -> None:
         raise CommandError(f"--method {args.method!r}: not a method; one of {', '.join(names)} (see `taut methods`)")
 
 
-def _load_robot(spec: str):
+def _load_robot(spec: str, flag: str = "--robot"):
     from .robot import Robot, model_path, shipped_models
 
     if spec in shipped_models():
         return Robot.load(model_path(spec))
     path = Path(spec)
     if not path.exists():
-        raise CommandError(f"--robot {spec!r}: no such file, and not a shipped model ({', '.join(shipped_models())})")
+        raise CommandError(f"{flag} {spec!r}: no such file, and not a shipped model ({', '.join(shipped_models())})")
     return Robot.load(path)
 
 
@@ -189,34 +206,46 @@ def _cost_option(robot, cost):
 
 
 def _pose_problem(args):
-    """The robot, pose, A, w and cost that the options of _add_pose_arguments give."""
+    """The robot, position, orientation (as structure_matrix takes it), A, w and cost that the options
+    of _add_pose_arguments give. Without --position the pose is the model's home pose (position and
+    orientation), else the centre of the anchors; args.pose_notes says which, for the printout."""
     robot = _load_robot(args.robot)
     if hasattr(args, "method"):
         _check_method(args)
     position = args.position
-    if position is None:  # the model's home pose, else the centre of the anchors
-        home = robot.home_position
+    home = robot.home_position
+    notes = {"position": "", "orientation": "the identity   (no --orientation)"}
+    if position is None:
         position = list(np.mean(robot.anchors, axis=0) if home is None else home)
+        notes["position"] = ("   (no --position: the model's home pose)" if home is not None else
+                             "   (no --position: the centre of the frame anchors)")
     elif len(position) == robot.dim:
         _check_position(args, robot, position)
     _check_angles(args, args.orientation)
     orientation = _orientation(robot, args.orientation, args.degrees)
-    if args.orientation is None and args.position is None:
+    if args.orientation is None and args.position is None and robot.home_orientation is not None:
         orientation = robot.home_orientation
+        angles = np.atleast_1d(robot.home_angles)
+        shown = [math.degrees(a) for a in angles] if args.degrees else list(angles)
+        unit = "°" if args.degrees else " rad"
+        notes["orientation"] = f"{', '.join(f'{v:g}' for v in shown)}{unit}   (no --orientation: the model's home pose)"
+    args.pose_notes = notes
     A = robot.structure_matrix(position, orientation)
     w = _wrench(robot, args, orientation)
-    return robot, position, A, w, _cost_option(robot, args.cost)
+    return robot, position, orientation, A, w, _cost_option(robot, args.cost)
 
 
 def _cmd_solve(args) -> int:
-    robot, position, A, w, cost = _pose_problem(args)
+    robot, position, orientation, A, w, cost = _pose_problem(args)
     _emit_warnings(args)
     result = solve(A, w, robot.t_min, robot.t_max, cost=cost, method=args.method)
     if args.json:
         out = {
             "robot": robot.name,
             "position": [float(v) for v in position],
-            "orientation": None if args.orientation is None else list(args.orientation),
+            "orientation": (list(args.orientation) if args.orientation is not None else
+                            None if orientation is None else
+                            [math.degrees(a) if args.degrees else float(a) for a in np.atleast_1d(robot.home_angles)]),
             "orientation_unit": "deg" if args.degrees else "rad",
             "wrench": [float(v) for v in w],
             "method": result.method,
@@ -234,12 +263,11 @@ def _cmd_solve(args) -> int:
     else:
         unit = "°" if args.degrees else " rad"
         print(f"taut {__version__} · {robot.name} ({robot.kind}, {robot.n_dof} DOF, {robot.n_cables} cables)")
-        print(f"position     {', '.join(f'{v:g}' for v in position)} m"
-              + ("   (no --position: the centre of the frame anchors)" if args.position is None else ""))
+        print(f"position     {', '.join(f'{v:g}' for v in position)} m{args.pose_notes['position']}")
         if args.orientation is not None:
             print(f"orientation  {', '.join(f'{v:g}' for v in args.orientation)}{unit}")
         elif robot.kind != "point2" and robot.kind != "point3":
-            print("orientation  the identity   (no --orientation)")
+            print(f"orientation  {args.pose_notes['orientation']}")
         loaded = args.wrench is not None or args.force is not None or args.moment is not None
         source = "" if loaded else ("; no --wrench: the weight alone" if robot.mass is not None and args.gravity else "; no --wrench: w = 0")
         print(f"wrench w     {', '.join(f'{v:g}' for v in w)}   (the wrench the cables supply, w = −(F; M){source})")
@@ -281,14 +309,15 @@ def _cmd_robots(args) -> int:
     from .robot import Robot, model_path, shipped_models
 
     if args.draw is not None:
-        robot = _load_robot(args.draw)
+        robot = _load_robot(args.draw, "--draw")
         if robot.home_position is None:
             raise CommandError(f"--draw {args.draw!r}: the robot has no home_pose to draw it at")
-        from .drawing import draw_robot
-
         out = args.output or f"{robot.name}.png"
         if not str(out).lower().endswith(".png"):
             raise CommandError(f"-o {out!r}: the drawing is a PNG file")
+        require("matplotlib", f"--draw {args.draw}")
+        from .drawing import draw_robot
+
         draw_robot(robot, robot.home_position, robot.home_orientation, out)
         print(f"wrote {out}: {robot.name} at its home pose {robot.home_position.tolist()} m")
         return 0
@@ -429,6 +458,7 @@ def _cmd_workspace(args) -> int:
         _warn(args, f"the grid reaches outside the frame of {robot.name} (the box of its anchors, {_box_text(robot)})")
     if args.output is not None and Path(args.output).suffix not in (".npz", ".csv"):
         raise CommandError(f"--output {args.output!r}: the file name must end in .npz or .csv")
+    _check_output(args.output, "--output")
     if args.plot is not None:
         _picture(args, "--plot", args.plot)
     _check_html(args)
@@ -439,7 +469,6 @@ def _cmd_workspace(args) -> int:
     needed = memory_needed(grid.size, len(grid.count), args.margin, args.closure)
     if needed > 1 << 30:  # fits, but not a size to take without saying so
         _warn(args, f"{grid.size:,} positions: the results take {byte_size(needed)} of memory")
-    _emit_warnings(args)
     accelerations = None
     if args.acceleration_box is not None:
         n = robot.n_dof
@@ -448,6 +477,9 @@ def _cmd_workspace(args) -> int:
                                f"upper: the reference point's acceleration in m/s², then the angular one in rad/s²), "
                                f"got {len(args.acceleration_box)}")
         accelerations = (args.acceleration_box[:n], args.acceleration_box[n:])
+    if args.threads is not None and args.threads < 1:
+        raise CommandError(f"--threads {args.threads}: give at least 1 (or leave it out for every core)")
+    _emit_warnings(args)
     result = workspace(robot, grid, orientations, wrenches, gravity=args.gravity, margin=args.margin, closure=args.closure,
                        method=args.method, threads=args.threads, progress=args.progress, accelerations=accelerations,
                        interference=args.interference, diameter=args.diameter or 0.0)
@@ -567,7 +599,7 @@ def _cmd_plot_polygon(args) -> int:
     from .polygon import feasible_polygon
 
     out = _picture(args, "--output", args.output)
-    robot, position, A, w, cost = _pose_problem(args)
+    robot, position, _, A, w, cost = _pose_problem(args)
     if robot.n_cables != robot.n_dof + 2:
         raise CommandError(f"{robot.name} has {robot.n_cables} cables for {robot.n_dof} DOF: the feasible polygon "
                            f"needs two redundant cables (m = n + 2)")
@@ -589,10 +621,9 @@ def _cmd_show(args) -> int:
             raise CommandError(f"give the robot once: {args.robot_name!r} or --robot {args.robot!r}")
         args.robot = args.robot_name
     out = _picture(args, "--output", args.output)
-    robot, position, A, w, cost = _pose_problem(args)
+    robot, position, orientation, A, w, cost = _pose_problem(args)
     _emit_warnings(args)
     result = solve(A, w, robot.t_min, robot.t_max, cost=cost, method=args.method)
-    orientation = _orientation(robot, args.orientation, args.degrees)
     plot_robot(robot, (np.asarray(position, dtype=float), orientation), result.tensions if result.ok else None,
                wrench=w, ax=out, status=f"{result.status.name} ({result.method})")
     print(f"{robot.name} at ({', '.join(f'{v:g}' for v in position)}) m: {result.status.name} ({result.method})"
@@ -664,7 +695,8 @@ def _read_trajectory_csv(path: Path, robot, degrees: bool, args=None):
 def _trajectory_input(src: Path, robot, args):
     """positions, orientations and wrenches of `taut trajectory`'s input: a CSV of samples with their
     wrenches, a CSV of waypoints (a t column, no w columns) made into a spline, or a CASPR
-    trajectory (*_trajectories.xml, .traj); the last two get w from the motion."""
+    trajectory (*_trajectories.xml, .traj); the last two get w from the motion (the platform's
+    weight and inertia: a robot without a mass gets w = 0, and a warning)."""
     motion = None
     if src.suffix in (".xml", ".traj"):
         from .importers.caspr_trajectories import read_caspr_motion
@@ -686,6 +718,9 @@ def _trajectory_input(src: Path, robot, args):
                 raise CommandError(f"{flag} applies to waypoints (a t column) or a CASPR trajectory, not to samples "
                                    f"with their wrenches")
         return _read_trajectory_csv(src, robot, args.degrees, args)
+    if robot.mass is None:
+        _warn(args, f"{robot.name} has no mass, so the wrench this motion needs is w = 0 at every sample "
+                    f"(give a robot file with a mass, e.g. --robot ouyang-shang-2016-dynamic)")
     return motion.positions, motion.orientations, motion.wrenches(robot, dynamic=not args.quasi_static)
 
 
@@ -730,7 +765,6 @@ def _waypoint_motion(src: Path, robot, args):
 
 def _json_flat_lists(obj: dict) -> str:
     """Indented JSON with each innermost list on one line (lists of samples can be long)."""
-    import re
 
     return re.sub(r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(obj, indent=2))
 
@@ -746,6 +780,7 @@ def _cmd_trajectory(args) -> int:
     to_stdout = args.output == "-"
     if to_stdout and args.json:
         raise CommandError("--json and -o - would both write to stdout: give -o FILE for the tensions, or leave out --json")
+    _check_output(args.output, "--output")
     _check_html(args)
     positions, orientations, wrenches = _trajectory_input(src, robot, args)
     outside = np.flatnonzero(_outside_frame(robot, positions))
@@ -755,11 +790,14 @@ def _cmd_trajectory(args) -> int:
     for name, values in (("--weights", args.weights), ("--t-ref", args.t_ref)):
         if values is not None and len(values) != robot.n_cables:
             raise CommandError(f"{name} needs {robot.n_cables} values for {robot.name}, got {len(values)}")
-    _emit_warnings(args)
     if args.wrench_weights is not None and len(args.wrench_weights) != robot.n_dof:
         raise CommandError(f"--wrench-weights needs {robot.n_dof} values for {robot.name}, got {len(args.wrench_weights)}")
+    cost = _cost_option(robot, args.cost)
+    if args.max_rate is not None and not args.max_rate > 0:
+        raise CommandError(f"--max-rate {args.max_rate:g}: the largest tension change per sample must be positive (N)")
+    _emit_warnings(args)
     res = solve_trajectory(robot, positions, orientations, wrenches, method=args.method, t_ref=args.t_ref,
-                           weights=args.weights, cost=_cost_option(robot, args.cost), max_rate=args.max_rate,
+                           weights=args.weights, cost=cost, max_rate=args.max_rate,
                            on_infeasible=args.on_infeasible, wrench_weights=args.wrench_weights)
     m = robot.n_cables
     out = None if to_stdout else Path(args.output or src.with_name(src.stem + "-tensions.csv"))
@@ -902,20 +940,40 @@ def _cmd_study(args) -> int:
 def _add_pose_arguments(p) -> None:
     """--robot and the options of one pose and its wrench, shared by solve and plot-polygon."""
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
-    p.add_argument("--position", type=float, nargs="+", metavar="X",
+    p.add_argument("--position", type=_finite, nargs="+", metavar="X",
                    help="platform position in m (default: the model's home pose, else the centre of the frame anchors)")
-    p.add_argument("--orientation", type=float, nargs="+", metavar="ANGLE",
+    p.add_argument("--orientation", type=_finite, nargs="+", metavar="ANGLE",
                    help="Z-Y-X Euler angles alpha beta gamma (spatial) or one angle (planar), radians unless --degrees")
     p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
-    p.add_argument("--wrench", type=float, nargs="+", metavar="W", help="the wrench w the cables supply (n values), used as given")
-    p.add_argument("--force", type=float, nargs="+", metavar="F", help="external force on the platform in N (w = −(F; M) − gravity)")
-    p.add_argument("--moment", type=float, nargs="+", metavar="M", help="external moment in N·m")
+    p.add_argument("--wrench", type=_finite, nargs="+", metavar="W", help="the wrench w the cables supply (n values), used as given")
+    p.add_argument("--force", type=_finite, nargs="+", metavar="F", help="external force on the platform in N (w = −(F; M) − gravity)")
+    p.add_argument("--moment", type=_finite, nargs="+", metavar="M", help="external moment in N·m")
     p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out of w")
-    p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+    p.add_argument("--cost", type=_finite, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+
+
+def _finite(text: str) -> float:
+    """A command-line number: finite (NaN and ±inf are refused by argparse, naming the option)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text} is not a finite number")
+    return value
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a value such as -5e-1 or -1E2 is a negative number, as -0.5 is, not an unknown
+    option (argparse before Python 3.13 knows only -5 and -0.5 as numbers)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
+    parser = _Parser(prog="taut", description="Exact, real-time cable tensions for cable-driven parallel robots.")
     parser.add_argument("--version", action="version", version=f"taut {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -930,21 +988,21 @@ def _parser() -> argparse.ArgumentParser:
                                    "orientation and every wrench of the set is feasible within the tension limits, "
                                    "and optionally whether the robot has wrench closure there.")
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
-    p.add_argument("--grid", type=float, nargs="+", metavar="BOUND",
+    p.add_argument("--grid", type=_finite, nargs="+", metavar="BOUND",
                    help="grid bounds X0 X1 Y0 Y1 [Z0 Z1] in m (default: the box of the frame anchors and the home position)")
     size = p.add_mutually_exclusive_group()
-    size.add_argument("--step", type=float, nargs="+", metavar="S", help="grid step in m, one for all axes or one per axis")
+    size.add_argument("--step", type=_finite, nargs="+", metavar="S", help="grid step in m, one for all axes or one per axis")
     size.add_argument("--count", type=int, nargs="+", metavar="N", help="points per axis, ends included (default 21)")
-    p.add_argument("--orientation", type=float, nargs="+", action="append", metavar="ANGLE",
+    p.add_argument("--orientation", type=_finite, nargs="+", action="append", metavar="ANGLE",
                    help="one orientation of the set: Z-Y-X Euler angles alpha beta gamma (spatial) or one angle "
                         "(planar), radians unless --degrees; repeat for several (default: the identity)")
     p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
-    p.add_argument("--wrench", type=float, nargs="+", action="append", metavar="W",
+    p.add_argument("--wrench", type=_finite, nargs="+", action="append", metavar="W",
                    help="one wrench w of the set (n values, w = −(F; M)); repeat for several")
-    p.add_argument("--wrench-box", type=float, nargs="+", metavar="W",
+    p.add_argument("--wrench-box", type=_finite, nargs="+", metavar="W",
                    help="a box of wrenches: n lower bounds then n upper bounds; its 2^n vertices join the set")
     p.add_argument("--no-gravity", dest="gravity", action="store_false", help="leave the platform's weight out")
-    p.add_argument("--acceleration-box", type=float, nargs="+", metavar="A",
+    p.add_argument("--acceleration-box", type=_finite, nargs="+", metavar="A",
                    help="the dynamic workspace: a box of accelerations to reach from rest, n lower bounds then n upper "
                         "(the reference point's in m/s², then the angular one in rad/s²); exact through its vertices "
                         "(see taut.workspace)")
@@ -954,15 +1012,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--interference", action="store_true",
                    help="also check, at every position and orientation, that no two cables come closer than "
                         "--diameter and no cable passes through the platform (see taut.interference)")
-    p.add_argument("--diameter", type=float, metavar="M",
+    p.add_argument("--diameter", type=_finite, metavar="M",
                    help="with --interference: the cables' diameter in m (default 0: their axes must not cross)")
     p.add_argument("--method", default="auto", help="feasibility method (default auto: exact for the robot's redundancy)")
     p.add_argument("--threads", type=int, help="worker threads (default: every core)")
     p.add_argument("-o", "--output", metavar="FILE", help="write positions, flags and ratios to FILE (.npz or .csv)")
     p.add_argument("--plot", metavar="FILE", help="draw slices and a 3-D view to FILE (.png, .pdf, .svg, .jpg, …; "
-                                                  "needs matplotlib: pip install 'taut[plot]')")
+                                                  "needs matplotlib: pip install '.[plot]')")
     p.add_argument("--html", metavar="FILE", help="an interactive view as one self-contained HTML file: z slices under "
-                                                  "a slider, coloured by margin (needs plotly: pip install 'taut[html]')")
+                                                  "a slider, coloured by margin (needs plotly: pip install '.[html]')")
     bar = p.add_mutually_exclusive_group()
     bar.add_argument("--progress", dest="progress", action="store_true", default=None,
                      help="show progress on stderr (default: on a terminal, for grids of more than 65,536 positions)")
@@ -986,8 +1044,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--cable-set", help="CASPR: the cable set's id (default: the file's default_cable_set)")
     p.add_argument("--name", help="the robot's name (default from the files)")
     p.add_argument("--no-mass", dest="mass", action="store_false", help="leave the model's mass out (a placeholder)")
-    p.add_argument("--t-min", type=float, help="WireX: the cables' lower force limit in N (replaces the file's)")
-    p.add_argument("--t-max", type=float, help="WireX: the cables' upper force limit in N (replaces the file's)")
+    p.add_argument("--t-min", type=_finite, help="WireX: the cables' lower force limit in N (replaces the file's)")
+    p.add_argument("--t-max", type=_finite, help="WireX: the cables' upper force limit in N (replaces the file's)")
     p.set_defaults(func=_cmd_import)
 
     p = sub.add_parser("methods", help="list the solver methods")
@@ -1034,7 +1092,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--spline", choices=["linear", "cubic", "quintic"],
                    help="waypoints: the spline through them (default cubic: C², at rest at both ends; quintic: rest "
                         "to rest at every waypoint; see taut.motion)")
-    p.add_argument("--step", type=float, metavar="S", help="waypoints: seconds between samples (default 0.01)")
+    p.add_argument("--step", type=_finite, metavar="S", help="waypoints: seconds between samples (default 0.01)")
     p.add_argument("--quasi-static", action="store_true",
                    help="waypoints or CASPR trajectories: w from the weight alone, not from the motion (Newton–Euler)")
     p.add_argument("--caspr-trajectory", metavar="ID", help="the trajectory of a CASPR *_trajectories.xml file to run "
@@ -1043,20 +1101,20 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", default=DEFAULT_ROBOT, help=f"a shipped model name or a robot file (default {DEFAULT_ROBOT})")
     p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
     p.add_argument("--degrees", action="store_true", help="orientation angles in degrees")
-    p.add_argument("--max-rate", type=float, metavar="N", help="largest tension change per sample in N, kept where feasible")
-    p.add_argument("--t-ref", type=float, nargs="+", metavar="T", help="min-norm: reference tensions (m values, N)")
-    p.add_argument("--weights", type=float, nargs="+", metavar="D", help="min-norm: weights (m values, > 0)")
-    p.add_argument("--cost", type=float, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
+    p.add_argument("--max-rate", type=_finite, metavar="N", help="largest tension change per sample in N, kept where feasible")
+    p.add_argument("--t-ref", type=_finite, nargs="+", metavar="T", help="min-norm: reference tensions (m values, N)")
+    p.add_argument("--weights", type=_finite, nargs="+", metavar="D", help="min-norm: weights (m values, > 0)")
+    p.add_argument("--cost", type=_finite, nargs="+", metavar="C", help="cost vector c of min cᵀT (default: all ones)")
     p.add_argument("--on-infeasible", choices=("fail", "relax", "hold"), default="fail",
                    help="a sample without a solution: fail (default), relax (limits kept, the wrench gives way: least "
                         "weighted l1 error, status RELAXED) or hold (the last valid tensions, HELD); relax and hold add "
                         "the columns e1 … en = A·T − w")
-    p.add_argument("--wrench-weights", type=float, nargs="+", metavar="S",
+    p.add_argument("--wrench-weights", type=_finite, nargs="+", metavar="S",
                    help="relax: per-DOF priorities of the wrench error (n values, > 0; default all ones)")
     p.add_argument("--json", action="store_true", help="the summary as JSON")
     p.add_argument("--html", metavar="FILE", help="an interactive view as one self-contained HTML file: the robot moving "
                                                   "under a time slider beside the tension plot (needs plotly: pip install "
-                                                  "'taut[html]')")
+                                                  "'.[html]')")
     p.set_defaults(func=_cmd_trajectory)
 
     p = sub.add_parser(
@@ -1066,7 +1124,7 @@ def _parser() -> argparse.ArgumentParser:
                     "min-norm and the max-margin point marked. Pose and wrench options as for `taut solve`.")
     _add_pose_arguments(p)
     p.add_argument("-o", "--output", default="polygon.png", metavar="FILE",
-                   help="image file, .png, .pdf, .svg, .jpg, … (default polygon.png; needs matplotlib: pip install 'taut[plot]')")
+                   help="image file, .png, .pdf, .svg, .jpg, … (default polygon.png; needs matplotlib: pip install '.[plot]')")
     p.set_defaults(func=_cmd_plot_polygon)
 
     p = sub.add_parser(
@@ -1079,7 +1137,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_pose_arguments(p)
     p.add_argument("--method", default="auto", help="solver method (see `taut methods`; default auto)")
     p.add_argument("-o", "--output", default="robot.png", metavar="FILE",
-                   help="image file, .png, .pdf, .svg, .jpg, … (default robot.png; needs matplotlib: pip install 'taut[plot]')")
+                   help="image file, .png, .pdf, .svg, .jpg, … (default robot.png; needs matplotlib: pip install '.[plot]')")
     p.set_defaults(func=_cmd_show)
 
     p = sub.add_parser(

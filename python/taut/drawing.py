@@ -80,7 +80,7 @@ def draw_robot(robot, position, orientation=None, path=None, *, close_up: int | 
                 normal = np.cross((C[close_up] - F[close_up]) / radius, axis)
                 ax.view_init(elev=float(np.degrees(np.arcsin(np.clip(normal[2], -1, 1)))),
                              azim=float(np.degrees(np.arctan2(normal[1], normal[0]))))
-            ax.set_title(f"cable {close_up}: pulley r = {radius:g} m, wrap {np.degrees(runs.wrap_angles[close_up]):.1f}°, "
+            ax.set_title(f"cable {close_up + 1}: pulley r = {radius:g} m, wrap {np.degrees(runs.wrap_angles[close_up]):.1f}°, "
                          f"swivel {np.degrees(runs.swivel_angles[close_up]):.1f}°", fontsize=9)
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")

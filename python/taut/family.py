@@ -73,14 +73,16 @@ class InvalidDesign(ValueError):
 
 def checked_mapping(where: str, value, keys, required=(), error=FamilyError) -> Mapping:
     """value, when it is a mapping whose keys are among ``keys`` and include ``required``; else ``error`` naming where."""
+    # where == "": the file's top level, whose keys are named alone
     if not isinstance(value, Mapping):
-        raise error(f"{where} = {value!r}: must be a mapping with keys {', '.join(keys)}")
+        raise error(f"{where or 'the file'} = {value!r}: must be a mapping with keys {', '.join(keys)}")
     for key in value:
         if key not in keys:
-            raise error(f"unknown key '{where}.{key}'{_suggest(key, keys)}; {where} has {', '.join(keys)}")
+            raise error(f"unknown key '{f'{where}.{key}' if where else key}'{_suggest(str(key), keys)}; "
+                        f"{where or 'the file'} has {', '.join(keys)}")
     for key in required:
         if key not in value:
-            raise error(f"missing key '{where}.{key}'")
+            raise error(f"missing key '{f'{where}.{key}' if where else key}'")
     return value
 
 

@@ -6,7 +6,7 @@ button, its cables coloured by tension on the scale of ``taut.figures.plot_robot
 limits at the ends of the colour bar), and beside it the tension of every cable against the
 sample, with a marker at the sample shown. Cables are numbered from 1, samples from 0, as in the
 trajectory CSV. ``workspace_html(result, path)`` writes the z slices of a workspace sweep under a
-slider, coloured by margin. Needs plotly: ``pip install 'taut[html]'``.
+slider, coloured by margin. Needs plotly: ``pip install '.[html]'``.
 """
 
 from __future__ import annotations
@@ -183,7 +183,7 @@ def workspace_html(result, path, *, robot=None, title: str | None = None) -> Pat
     at a time under a slider (a 2-D grid is its one slice), each position coloured by its margin
     (N; the max-margin value, ≥ 0 where wrench-feasible) when the sweep computed it, else by
     feasibility; infeasible positions are grey. ``robot`` adds the frame anchors of the slice's
-    plane. Needs plotly: ``pip install 'taut[html]'``.
+    plane. Needs plotly: ``pip install '.[html]'``.
     """
     require("plotly", "workspace_html")
     import plotly.graph_objects as go

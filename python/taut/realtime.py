@@ -153,7 +153,7 @@ class Solver:
         """Forget every warm start and the last valid tensions."""
         self._core.reset()
 
-    def _arrays(self, args):
+    def _arrays(self, args, name="solve"):
         """The core's arguments for one call, (A, w) or (position3, R, w), as C-contiguous float64
         arrays of the core's shapes, for a call that did not pass them so (_core_call); the checks
         that need a scan (finiteness, a rotation's orthonormality, a zero-length cable) are the
@@ -162,12 +162,12 @@ class Solver:
         n = self._n
         if robot is None:
             if len(args) != 2:
-                raise TypeError(f"this Solver was made from sizes: call solve(A, w), got {len(args)} arguments")
+                raise TypeError(f"this Solver was made from sizes: call {name}(A, w), got {len(args)} arguments")
             A, w = args
             return (real_array("A", A, shape=(n, self._m), finite=False),
                     real_array("w", w, shape=(n,), finite=False))
         if len(args) != 3:
-            raise TypeError("this Solver was made from a robot: call solve(position, orientation, wrench), "
+            raise TypeError(f"this Solver was made from a robot: call {name}(position, orientation, wrench), "
                             f"got {len(args)} arguments")
         position, orientation, w = args
         p = real_array("position", position, finite=False)
@@ -194,7 +194,7 @@ class Solver:
             self._robot.structure_matrix(args[0], args[1])  # a rotation that is not one; a zero-length cable
         raise ValueError("invalid input: " + _core.status_message(_core.Status.INVALID_INPUT))
 
-    def _core_call(self, args, call):
+    def _core_call(self, args, call, name):
         """call(*args) straight away (sizes and spatial robots): the core takes C-contiguous float64
         arrays of its shapes as they are and answers None for anything else, without an exception;
         then (and for planar robots and point masses) call(*args converted and checked, _arrays)."""
@@ -207,10 +207,10 @@ class Solver:
                 out = None
             if out is not None:
                 return out
-        return self._converted_call(args, call)
+        return self._converted_call(args, call, name)
 
-    def _converted_call(self, args, call):
-        out = call(*self._arrays(args))
+    def _converted_call(self, args, call, name):
+        out = call(*self._arrays(args, name))
         if out is None:  # _arrays gives the core's form: a refusal now is taut's bug, not the caller's
             raise RuntimeError("taut.Solver: the core refused the converted arrays")
         return out
@@ -218,7 +218,7 @@ class Solver:
     def solve(self, *args) -> Result:
         """One pose: ``solve(A, w)`` (made from sizes) or ``solve(position, orientation, wrench)``
         (made from a robot; orientation as in ``Robot.structure_matrix``). Returns a ``Result``."""
-        out = self._core_call(args, self._solve_core)
+        out = self._core_call(args, self._solve_core, "solve")
         status, ran, objective, residual, f0, f1, margin, seconds = out
         if status is _INVALID_INPUT:
             self._explain(args)
@@ -233,7 +233,7 @@ class Solver:
     def step(self, *args) -> Status:
         """``solve`` for a loop: the same arguments; returns the status, the tensions are in
         ``self.tensions`` (and A·T − w in ``self.wrench_error`` for RELAXED and HELD)."""
-        status = self._core_call(args, self._step_core)
+        status = self._core_call(args, self._step_core, "step")
         if status is _INVALID_INPUT:
             self._explain(args)
         return status

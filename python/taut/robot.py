@@ -655,7 +655,10 @@ def _read(path: pathlib.Path):
     suffix = path.suffix.lower()
     if suffix not in (".yaml", ".yml", ".json"):
         raise RobotFileError(f"{path.name}: unknown file type {path.suffix!r}: a robot file ends in .yaml, .yml or .json")
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise RobotFileError(f"{path.name}: not a text file in UTF-8 (byte {exc.start} is {exc.object[exc.start]:#04x})") from None
     try:
         if suffix == ".json":
             return json.loads(text, object_pairs_hook=_json_object)
@@ -951,6 +954,15 @@ class Robot:
         return home["orientation"]
 
     @property
+    def home_angles(self):
+        """The home orientation as the file gives it: spatial — the (3,) Z-Y-X Euler angles
+        (alpha, beta, gamma) [rad]; planar — the angle [rad]; None when not given."""
+        home = self._f["home_pose"]
+        if home is None or home["orientation"] is None:
+            return None
+        return np.array(home["orientation"]) if self.kind == "spatial" else float(home["orientation"])
+
+    @property
     def platform_shape(self) -> np.ndarray | None:
         """(k, dim) the vertices of the platform's declared body (platform frame), None when not
         declared: interference then uses the convex hull of the attachments."""
@@ -1046,11 +1058,11 @@ class Robot:
         if self._pulleys7.shape[0] and self._pulleys7[i, 6] > 0:
             radius = float(self._pulleys7[i, 6])
             raise ValueError(
-                f"cable {i} has no direction at {where}: its platform attachment is on the pulley's swivel axis "
+                f"cable {i + 1} (index {i}) has no direction at {where}: its platform attachment is on the pulley's swivel axis "
                 f"or within the pulley radius {radius:g} m of the pulley's centre"
             )
         raise ValueError(
-            f"cable {i} has zero length at {where}: the platform attachment coincides with the frame anchor"
+            f"cable {i + 1} (index {i}) has zero length at {where}: the platform attachment coincides with the frame anchor"
         )
 
     def cable_runs(self, position, orientation=None) -> "CableRuns":

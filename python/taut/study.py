@@ -125,7 +125,8 @@ class Evaluation:
     unless ``degrees: true``. wrenches: a list of w (w = −(F; M), as ``taut.workspace``);
     wrench_box: {lower, upper}, its vertices join the set. gravity (default true), margin (true),
     closure (false), method ("auto"). reference: {position, orientation, wrench, box}: the pose of
-    the ``wrench_box`` metric (position default: the home pose, else the centre of the anchors),
+    the ``wrench_box`` metric (position default: the home pose, else the centre of the anchors;
+    orientation default: the identity),
     the box's centre w0 (default 0, plus the weight with gravity) and half-widths h (one per DOF,
     ≥ 0). trajectory: {from, to, samples, orientation, wrench}: a straight line of positions for
     ``tension_sum_mean``.
@@ -208,7 +209,10 @@ class Evaluation:
     def wrenches(self, robot: Robot):
         n = robot.n_dof
         sets = []
-        for i, w in enumerate(self.spec.get("wrenches") or []):
+        given = self.spec.get("wrenches") or []
+        if not isinstance(given, list):
+            raise StudyError(f"evaluation.wrenches = {given!r}: a list of wrenches, each {n} numbers")
+        for i, w in enumerate(given):
             sets.append(_floats(f"evaluation.wrenches[{i}]", w, n).reshape(1, n))
         if "wrench_box" in self.spec:
             box = _mapping("evaluation.wrench_box", self.spec["wrench_box"], ("lower", "upper"), ("lower", "upper"))
@@ -366,6 +370,9 @@ def designs_of(family: Family, designs) -> list[dict]:
     """The design list of ``designs`` ("grid", {sample: random | lhs, count, seed}, or a list of
     mappings), every value checked; StudyError / FamilyError before any work."""
     if isinstance(designs, str):
+        if designs not in ("grid", "random", "lhs"):
+            raise StudyError(f"designs = {designs!r}: grid, a sample (random, lhs), optimise, or a list of "
+                             f"designs{_suggest(designs, ('grid', 'random', 'lhs'))}")
         designs = {designs: True} if designs == "grid" else {"sample": designs}
     if isinstance(designs, Mapping):
         if "grid" in designs:
@@ -807,10 +814,16 @@ def load_study(path) -> dict:
     path = pathlib.Path(path)
     try:
         spec = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise StudyError(f"{path.name}: not a text file in UTF-8 (byte {exc.start} is {exc.object[exc.start]:#04x})") from None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise StudyError(f"{path.name}: not valid YAML{where}: {' '.join(str(exc.problem or exc.context or '').split())}") from None
     except yaml.YAMLError as exc:
-        raise StudyError(f"{path.name}: not YAML: {exc}") from None
-    spec = dict(_mapping(path.name, spec, _STUDY_KEYS, ("family", "designs", "evaluation")))
+        raise StudyError(f"{path.name}: not valid YAML: {' '.join(str(exc).split())}") from None
     try:
+        spec = dict(_mapping("", spec, _STUDY_KEYS, ("family", "designs", "evaluation")))
         spec["family"] = Family.from_dict(spec["family"], relative_to=path.parent)
         spec["evaluation"] = Evaluation.from_dict(spec["evaluation"])
     except (FamilyError, StudyError) as exc:

@@ -114,7 +114,7 @@ class Grid:
 
     @property
     def size(self) -> int:
-        return int(np.prod(self.count))
+        return math.prod(self.count)  # Python's integers: a huge grid's size is exact, not wrapped
 
     @property
     def axes(self) -> list[np.ndarray]:

@@ -97,7 +97,7 @@ def test_infeasible_samples_give_exit_code_1(tmp_path, capsys):
         ("x,y,z,w1,w2,w3,w4,w5,w6\n0.5,0.5,0.5,5,5,5,0,0,0\n", ["--method", "centroid", "--t-ref"] + ["1"] * 8,
          ["min-norm"]),
         ("x,y,z,w1,w2,w3,w4,w5,w6\n0.5,0.5,0.5,5,5,5,0,0,0\n", ["--weights", "1", "2"], ["--weights", "8"]),
-        ("x,y,z,w1,w2,w3,w4,w5,w6\n0.5,0.5,0.5,5,5,5,0,0,0\n", ["--max-rate", "-1"], ["max_rate"]),
+        ("x,y,z,w1,w2,w3,w4,w5,w6\n0.5,0.5,0.5,5,5,5,0,0,0\n", ["--max-rate", "-1"], ["--max-rate", "positive"]),
     ],
 )
 def test_errors_are_one_line_and_exit_code_2(tmp_path, capsys, content, argv, words):

@@ -69,10 +69,11 @@ def test_every_command_without_the_extras_gives_no_traceback(tmp_path):
         (["robots"], 0, PAPER),
         (["methods"], 0, "ouyang-shang"),
         (["workspace", "--count", "5", "--wrench", *map(str, W), "-o", "ws.csv"], 0, "wrench-feasible"),
-        (["workspace", "--count", "5", "--wrench", *map(str, W), "--plot", "ws.png"], 2, "pip install 'taut[plot]'"),
+        (["workspace", "--count", "5", "--wrench", *map(str, W), "--plot", "ws.png"], 2, "pip install '.[plot]'"),
         (["trajectory", "line.csv"], 0, "continuity"),
-        (["plot-polygon", *PAPER_POSE, *PAPER_W], 2, "pip install 'taut[plot]'"),
-        (["show", PAPER, *PAPER_POSE, *PAPER_W], 2, "pip install 'taut[plot]'"),
+        (["plot-polygon", *PAPER_POSE, *PAPER_W], 2, "pip install '.[plot]'"),
+        (["show", PAPER, *PAPER_POSE, *PAPER_W], 2, "pip install '.[plot]'"),
+        (["robots", "--draw", "caroca-pulleys", "-o", "c.png"], 2, "pip install '.[plot]'"),
         (["reproduce", "--quick", "--no-cpp", "--out", "rq", "--no-progress"], 0, "Results in"),
     ]
     for argv, expected, text in commands:
@@ -87,13 +88,13 @@ def test_every_command_without_the_extras_gives_no_traceback(tmp_path):
         assert (tmp_path / "rq" / name).is_file(), name
     data = json.loads((tmp_path / "rq" / "results.json").read_text())
     skipped = {s["what"]: s["reason"] for s in data["skipped"]}
-    assert "pip install 'taut[plot]'" in skipped["figures"] and "pip install 'taut[plot]'" in skipped["plot"]
+    assert "pip install '.[plot]'" in skipped["figures"] and "pip install '.[plot]'" in skipped["plot"]
     assert not (tmp_path / "ws.png").exists() and (tmp_path / "ws.csv").is_file()
 
 
 def test_a_missing_extra_in_python_names_the_install_line(monkeypatch):
     monkeypatch.setitem(sys.modules, "matplotlib", None)
-    with pytest.raises(ImportError, match=r"plot_polygon needs matplotlib.*pip install 'taut\[plot\]'"):
+    with pytest.raises(ImportError, match=r"plot_polygon needs matplotlib.*pip install '\.\[plot\]'"):
         taut.figures.plot_polygon(paper_matrix(), W, 1, 540)
 
 
@@ -302,3 +303,122 @@ def test_plots_take_every_image_type(tmp_path, capsys):
     assert code == 0 and b"<svg" in (tmp_path / "p.svg").read_bytes()[:500]
     code, out, err = run(capsys, "plot-polygon", *PAPER_POSE, *PAPER_W, "-o", str(tmp_path / "p.txt"))
     assert code == 2 and ".png" in err
+
+
+# --------------------------------------------------------------------------------------------------
+# 11. what a first hour found: each default said as it is, each mistake named once, before any work
+
+
+def test_the_default_pose_is_said_as_solved_and_drawn(capsys, monkeypatch):
+    # caroca: a home pose (0, 0, 1), anchors centred far above it
+    code, out, _ = run(capsys, "solve", "--robot", "caroca")
+    assert "0, 0, 1 m   (no --position: the model's home pose)" in out
+    assert "(no --orientation: the model's home pose)" in out and "the identity" not in out
+    # its home orientation is 2°, 3°, 1°: the tensions are those of that orientation, given
+    code, out, _ = run(capsys, "solve", "--robot", "ouyang-shang-2016-dynamic", "--json")
+    home = json.loads(out)
+    code, out, _ = run(capsys, "solve", "--robot", "ouyang-shang-2016-dynamic", "--position", "0.5", "0.5", "0.5",
+                       "--orientation", "2", "3", "1", "--degrees", "--json")
+    given = json.loads(out)
+    assert home["tensions"] == given["tensions"]
+    assert np.allclose(np.degrees(home["orientation"]), [2, 3, 1]) and home["orientation_unit"] == "rad"
+    # no home pose: the centre of the anchors and the identity, as before
+    code, out, _ = run(capsys, "solve", *PAPER_W)
+    assert "(no --position: the centre of the frame anchors)" in out and "the identity   (no --orientation)" in out
+    # show draws the platform where it solved it
+    drawn = {}
+    monkeypatch.setattr(taut.figures, "plot_robot", lambda robot, pose, *a, **k: drawn.setdefault("pose", pose))
+    code, out, _ = run(capsys, "show", "ouyang-shang-2016-dynamic", "-o", "unused.png")
+    assert np.allclose(drawn["pose"][1], taut.rotation_zyx(*np.radians([2, 3, 1])))
+
+
+def test_a_motion_on_a_robot_without_mass_warns_that_w_is_zero(capsys, tmp_path):
+    src = tmp_path / "move.csv"
+    src.write_text("t,x,y,z,alpha,beta,gamma\n0,0.45,0.45,0.45,2,3,1\n0.8,0.55,0.55,0.55,6,3,0\n")
+    code, _, err = run(capsys, "trajectory", str(src), "--degrees", "--spline", "quintic", "--step", "0.02")
+    assert code == 0 and "has no mass, so the wrench this motion needs is w = 0" in err
+    code, _, err = run(capsys, "trajectory", str(src), "--degrees", "--step", "0.02", "--robot", "ouyang-shang-2016-dynamic")
+    assert "no mass" not in err
+
+
+def test_no_shipped_model_is_outside_its_own_frame_at_its_home_pose(capsys):
+    for name in taut.shipped_models():
+        robot = taut.Robot.load(taut.model_path(name))
+        if robot.home_position is None:
+            continue
+        code, _, err = run(capsys, "solve", "--robot", name, "--position", *map(str, robot.home_position),
+                           "--no-gravity", "--wrench", *["0"] * robot.n_dof)
+        assert "outside the frame" not in err, (name, err)
+    # a suspended robot (every anchor at the ceiling): the README's grid below it warns of nothing
+    code, _, err = run(capsys, "workspace", "--robot", "caroca", "--grid", "-1.5", "1.5", "-2.5", "2.5", "0.5", "2.5",
+                       "--count", "3", "3", "3", "--no-margin")
+    assert "outside the frame" not in err
+    code, _, err = run(capsys, "solve", "--robot", "caroca", "--position", "9", "0", "1")
+    assert "lies outside the frame" in err and "(any)" in err
+
+
+def test_a_grid_too_fine_to_count_is_refused_exactly(capsys):
+    grid = taut.Grid.from_step([0, 0, 0], [1, 1, 1], 1e-9)
+    assert grid.size == 1_000_000_001 ** 3
+    for argv in (["--step", "1e-9"], ["--count", "3000000"]):
+        code, _, err = run(capsys, "workspace", "--grid", "0", "1", "0", "1", "0", "1", *argv, "--no-margin")
+        assert code == 2 and err.count("\n") == 1 and "fits" in err, err
+    assert "27,000,000,000,000,000,000 positions" in err
+
+
+def test_numbers_in_exponent_form_may_be_negative(capsys):
+    code, out, _ = run(capsys, "solve", "--wrench", "-5e-1", "5.5", "5", "0.5", "0.4", "0.5", "--json")
+    code2, out2, _ = run(capsys, "solve", "--wrench", "-0.5", "5.5", "5", "0.5", "0.4", "0.5", "--json")
+    assert json.loads(out)["tensions"] == json.loads(out2)["tensions"]
+    code, out, _ = run(capsys, "solve", "--force", "0", "0", "-1E2", "--json")
+    assert code == 0 and json.loads(out)["wrench"][2] == 100.0
+
+
+def test_each_mistake_is_named_once_by_the_option_or_file_it_is_in(capsys, tmp_path):
+    code, _, err = run(capsys, "robots", "--draw", "nosuch")
+    assert code == 2 and err.startswith("taut robots: error: --draw 'nosuch'")
+    binary = tmp_path / "robot.yaml"
+    binary.write_bytes(b"\xff\xfe")
+    code, _, err = run(capsys, "solve", "--robot", str(binary))
+    assert code == 2 and "robot.yaml: not a text file in UTF-8" in err
+    for argv, flag in ((["solve", "--wrench", "nan", "1", "1", "1", "1", "1"], "--wrench"),
+                       (["solve", "--orientation", "inf", "0", "0"], "--orientation"),
+                       (["workspace", "--grid", "nan", "1", "0", "1", "0", "1"], "--grid"),
+                       (["solve", "--cost", "nan", *["1"] * 7], "--cost")):
+        with pytest.raises(SystemExit) as stop:
+            main(argv)
+        err = capsys.readouterr().err
+        assert stop.value.code == 2 and f"argument {flag}: " in err and "finite" in err and "warning" not in err, err
+    # checked before any work, and without a warning first
+    for argv in (["workspace", "--count", "5", "-o", str(tmp_path / "no" / "ws.npz")],
+                 ["workspace", "--count", "5", "--threads", "0"],
+                 ["trajectory", str(tmp_path / "move.csv"), "-o", str(tmp_path / "no" / "t.csv")]):
+        (tmp_path / "move.csv").write_text("t,x,y,z\n0,0.45,0.45,0.45\n1,0.55,0.55,0.55\n")
+        code, out, err = run(capsys, *argv)
+        assert code == 2 and err.count("\n") == 1 and "warning" not in err and out == "", (argv, err)
+    solver = taut.Solver(paper_robot())
+    with pytest.raises(TypeError, match=r"call step\(position, orientation, wrench\)"):
+        solver.step(paper_matrix(), W)
+
+
+def test_study_file_mistakes_are_one_line_naming_the_key(tmp_path):
+    from taut.study import StudyError, designs_of, load_study
+
+    def study_file(text):
+        path = tmp_path / "s.yaml"
+        path.write_text(text)
+        return path
+
+    with pytest.raises(StudyError, match=r"^s\.yaml: missing key 'family'$"):
+        load_study(study_file("name: x\n"))
+    with pytest.raises(StudyError, match=r"^s\.yaml: not valid YAML at line 3, column 1: expected ',' or ']'"):
+        load_study(study_file("designs: [1,\n  b: 2\n"))
+    with pytest.raises(StudyError, match=r"^s\.yaml: unknown key 'desings' \(did you mean 'designs'\?\)"):
+        load_study(study_file("desings: grid\n"))
+    with pytest.raises(StudyError, match=r"designs = 'gird': .*\(did you mean 'grid'\?\)"):
+        designs_of(None, "gird")
+    from taut.study import Evaluation
+
+    evaluation = Evaluation.from_dict({"grid": {"lower": [0, 0, 0], "upper": [1, 1, 1], "count": 2}, "wrenches": 5})
+    with pytest.raises(StudyError, match=r"^evaluation\.wrenches = 5: a list of wrenches, each 6 numbers$"):
+        evaluation.wrenches(paper_robot())

@@ -112,7 +112,7 @@ def test_the_command_writes_the_view_and_names_the_missing_extra(tmp_path, capsy
     monkeypatch.setitem(__import__("sys").modules, "plotly", None)
     code = main(["trajectory", str(src), "--robot", "point-mass-4", "--html", str(tmp_path / "v2.html")])
     err = capsys.readouterr().err
-    assert code == 2 and "pip install 'taut[html]'" in err and not (tmp_path / "v2.html").exists()
+    assert code == 2 and "pip install '.[html]'" in err and not (tmp_path / "v2.html").exists()
 
 
 def test_workspace_view_loads_without_errors_with_a_slice_per_level(tools, tmp_path, capsys):

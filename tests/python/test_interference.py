@@ -238,7 +238,7 @@ def test_bad_input_names_the_argument():
         taut.interference(robot, [0.5, 0.5, 0.5], diameter=-0.1)
     with pytest.raises(ValueError, match="position must have shape"):
         taut.interference(robot, [0.5, 0.5])
-    with pytest.raises(ValueError, match="cable 0 has zero length"):
+    with pytest.raises(ValueError, match=r"cable 1 \(index 0\) has zero length"):
         taut.interference(robot, robot.anchors[0] - robot.attachments[0])
 
 

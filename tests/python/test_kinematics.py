@@ -340,10 +340,10 @@ def test_structure_matrix_zero_length_cable():
     R = rz(0.3) @ ry(-0.2) @ rx(0.1)
     # put cable 3's attachment exactly on its anchor: p = b_3 − R·r_3^p
     p = robot.anchors[3] - R @ robot.attachments[3]
-    with pytest.raises(ValueError, match=r"cable 3 has zero length at position .*: the platform attachment coincides with the frame anchor"):
+    with pytest.raises(ValueError, match=r"cable 4 \(index 3\) has zero length at position .*: the platform attachment coincides with the frame anchor"):
         robot.structure_matrix(p, R)
     P = np.stack([p + 0.5, p, p - 0.5])
-    with pytest.raises(ValueError, match=r"cable 3 has zero length at pose 1 \(position"):
+    with pytest.raises(ValueError, match=r"cable 4 \(index 3\) has zero length at pose 1 \(position"):
         robot.structure_matrices(P, R)
 
 
@@ -355,7 +355,7 @@ def test_structure_matrix_zero_length_cable_other_kinds(kind):
         args = (p, 0.7)
     else:
         args = (robot.anchors[2],)
-    with pytest.raises(ValueError, match="cable 2 has zero length"):
+    with pytest.raises(ValueError, match=r"cable 3 \(index 2\) has zero length"):
         robot.structure_matrix(*args)
 
 

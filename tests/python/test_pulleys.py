@@ -246,11 +246,11 @@ def test_planar_robot_with_pulleys():
 
 def test_degenerate_pulley_pose_is_an_error_naming_the_cable():
     robot = pulley_robot([0, 0, 1], radius=0.1)
-    with pytest.raises(ValueError, match=r"cable 0 has no direction .*swivel axis"):
+    with pytest.raises(ValueError, match=r"cable 1 \(index 0\) has no direction .*swivel axis"):
         robot.structure_matrix([0.0, 0.0, 1.0])   # on the swivel axis
-    with pytest.raises(ValueError, match=r"cable 0 has no direction"):
+    with pytest.raises(ValueError, match=r"cable 1 \(index 0\) has no direction"):
         robot.cable_lengths([0.15, 0.0, 0.01])    # inside the pulley's circle
-    with pytest.raises(ValueError, match=r"pose 1 .*cable 0 has no direction|cable 0 has no direction at pose 1"):
+    with pytest.raises(ValueError, match=r"pose 1 .*cable 1 \(index 0\) has no direction|cable 1 \(index 0\) has no direction at pose 1"):
         robot.structure_matrices([[1.0, 1.0, 1.0], [0.0, 0.0, 1.0]])
 
 

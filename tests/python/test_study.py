@@ -407,6 +407,6 @@ def test_a_design_whose_evaluation_fails_is_a_row_with_the_reason():
                   "reference": {"position": [0.15, 0.10, 0.05], "box": [1, 1, 1, 0.1, 0.1, 0.1]}}
     table = study(family, "grid", evaluation, client=False)
     assert table["valid"].tolist() == [True, False, True]
-    assert table["reason"][1].startswith("evaluation: cable 0 has zero length at position [0.15, 0.1, 0.05]")
+    assert table["reason"][1].startswith("evaluation: cable 1 (index 0) has zero length at position [0.15, 0.1, 0.05]")
     with pytest.raises(StudyError, match="evaluation.method = 'simplx': not a method .*did you mean 'simplex'"):
         study(family, "grid", {**evaluation, "method": "simplx"}, client=False)
