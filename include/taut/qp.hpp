@@ -61,9 +61,16 @@ struct MinNorm {
 
 // The squared weights d_j² and the reference tensions of a problem's min-norm objective (defaults:
 // weights 1, reference 0), into d2 and ref of m values each.
+// The weights are divided by the largest, which scales the objective and moves no minimiser, so
+// that a uniform weight of any size is the default (1e-200 squared is 0, which made every feasible
+// point a minimiser). With m = n the one solution of A·T = w is the answer whatever the weights,
+// and they are not used (a spread such as 1 to 1e-12 only spoils the arithmetic there).
 inline void objective_of(const Problem& p, double* d2, double* ref) noexcept {
-    for (int j = 0; j < p.n_cables(); ++j) {
-        const double d = p.weights.size() ? p.weights[j] : 1.0;
+    const int m = p.n_cables();
+    const bool weighted = p.weights.size() != 0 && m != p.n_dof();
+    const double largest = weighted ? p.weights.head(m).maxCoeff() : 1.0;
+    for (int j = 0; j < m; ++j) {
+        const double d = weighted ? p.weights[j] / largest : 1.0;
         d2[j] = d * d;
         ref[j] = p.t_ref.size() ? p.t_ref[j] : 0.0;
     }
@@ -142,7 +149,11 @@ inline Outcome min_norm(const MinNorm& q, const Tolerance& tolerance, double* T,
     if (!started) {
         for (int j = 0; j < m; ++j) bound[j] = FREE;
         if (!detail::equality_minimiser(q, bound, T, u, settings.rank_tolerance)) {
-            out.status = Status::RANK_DEFICIENT;
+            // The rank is A's: where A passes the test and only its columns scaled by the weights
+            // fail it, the weights spread too far for the arithmetic, which says nothing of the pose.
+            Tableau t;
+            const bool full_rank = eliminate(A, *q.w, t, nullptr, nullptr, settings.rank_tolerance);
+            out.status = full_rank ? Status::NUMERICAL_ERROR : Status::RANK_DEFICIENT;
             return out;
         }
     }

@@ -50,7 +50,10 @@
 //          RELAXED and Result::wrench_error = A·T − w (computed from the returned tensions), residual
 //          its ‖·‖∞. If the LP does not reach an optimum, its status is returned instead.
 //   HOLD   any failure other than INVALID_INPUT returns the last valid tensions with status HELD and
-//          wrench_error = A·T_last − w; with no valid tensions yet, the normal result.
+//          wrench_error = A·T − w; with no valid tensions yet, the normal result. Where the limits
+//          have changed since (a trajectory's limits per sample, as cable sag gives them), each held
+//          tension is moved onto the nearer of its current limits that it lies beyond, so that the
+//          command stays within the limits it is sent under.
 //
 // Stack. One solve (any method, relax included) needs at most kSolverStackBytes = 40 KiB of stack
 // beyond the caller's frame. Measured by test_solver (Solver.StackOfOneSolveIsWithinTheStatedBound,
@@ -438,6 +441,7 @@ private:
         const int n = p.n_dof(), m = p.n_cables();
         out.status = Status::HELD;
         out.tensions = last_tensions_;
+        for (int j = 0; j < m; ++j) out.tensions[j] = min_of(max_of(out.tensions[j], p.t_min[j]), p.t_max[j]);
         out.wrench_error.resize(n);
         for (int i = 0; i < n; ++i) {
             double sum = -p.w[i];

@@ -20,6 +20,7 @@
 // Objectives other than cᵀT (the method picks one; see Method):
 //   min-norm    minimise ½ Σ_j d_j² (T_j − T_ref,j)²   d = Problem::weights (default all ones),
 //               T_ref = Problem::t_ref (default zero); a strictly convex QP, so the optimum is unique.
+//               Only the weights' ratios matter (qp::objective_of divides them by the largest).
 //   max-margin  maximise s  subject to  A·T = w,  t_min + s ≤ T ≤ t_max − s   (Borgstrom et al.
 //               2009, "optimally safe"); s* is the largest margin any balancing tensions have.
 //               Ties (several T with margin s*): the one closest to the mid-range (t_min + t_max)/2
@@ -84,8 +85,9 @@ enum class Status : int {
     FEASIBLE = 1,            // tensions within limits that balance w; the method does not optimise
     RELAXED = 2,             // the pose is infeasible; tensions within limits that balance w as nearly as
                              // possible (solver.hpp, on_infeasible = RELAX); Result::wrench_error = A·T − w
-    HELD = 3,                // the solve failed; the last valid tensions, within their limits but not
-                             // balancing this w (solver.hpp, on_infeasible = HOLD); wrench_error = A·T − w
+    HELD = 3,                // the solve failed; the last valid tensions (onto the current limits where
+                             // those changed since), not balancing this w (solver.hpp, on_infeasible =
+                             // HOLD); wrench_error = A·T − w
     // not run
     NOT_RUN = -1,
     // the problem has no solution

@@ -63,6 +63,18 @@ def real_scalar(name: str, value) -> float:
 NON_NEGATIVE = "limits must be non-negative"  # the wording of the robot files' check
 
 
+def whole_numbers(name: str, value, what: str) -> list[int]:
+    """The items of value as Python ints: each an integer (int, numpy's; not a bool, a float or a
+    string, which int() would truncate or parse), else a TypeError naming the argument."""
+    try:
+        items = list(value)
+    except TypeError:
+        raise TypeError(f"{name} must be {what}, got {value!r}") from None
+    if not all(isinstance(x, numbers.Integral) and not isinstance(x, (bool, np.bool_)) for x in items):
+        raise TypeError(f"{name} must be {what} (integers), got {value!r}")
+    return [int(x) for x in items]
+
+
 def limits(t_min, t_max, m: int, *, checked: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Tension limits as two arrays of length m (a scalar applies to every cable), each
     non-negative (``NON_NEGATIVE``; t_max ≥ t_min then makes t_max non-negative too). With checked

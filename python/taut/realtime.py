@@ -13,7 +13,9 @@ At an infeasible pose (``on_infeasible``):
   objective in this second stage). Status RELAXED, ``wrench_error`` = A·T − w. Only a certified
   INFEASIBLE is relaxed, so a feasible pose gets exactly the normal answer.
 * ``"hold"``: after any failed solve (not invalid input), the last valid tensions, status HELD and
-  ``wrench_error`` = A·T − w; before any valid tensions, the normal result.
+  ``wrench_error`` = A·T − w; before any valid tensions, the normal result. Where the limits changed
+  since (a trajectory's limits per sample), each held tension is moved onto the current limit it
+  lies beyond, so that the command is always within the limits it is sent under.
 
 ``limit_shortfall(A, w, t_min, t_max)`` says, for analysis, how far an infeasible pose is from
 feasible: by how many newtons every limit would have to widen.
@@ -24,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from ._checks import limits, real_array
+from ._checks import limits, real_array, whole_numbers
 from .kinematics import ROTATION_TOLERANCE
 from .solver import Result, Status, _cost, _method, _objective_options, _preferred_free_cables, _settings, _sizes
 
@@ -35,7 +37,7 @@ _EMPTY = np.zeros(0)
 
 def _on_infeasible_options(on_infeasible: str, wrench_weights, n: int) -> tuple[int, np.ndarray]:
     """The core's mode code and the (n,) wrench weights, checked."""
-    if on_infeasible not in _MODES:
+    if not isinstance(on_infeasible, str) or on_infeasible not in _MODES:
         raise ValueError(f"on_infeasible must be one of {', '.join(map(repr, _MODES))}, got {on_infeasible!r}")
     if wrench_weights is None:
         return _MODES[on_infeasible], np.ones(n)
@@ -97,10 +99,10 @@ class Solver:
             t_min = robot.t_min if t_min is None else t_min
             t_max = robot.t_max if t_max is None else t_max
         else:
-            try:
-                n, m = (int(x) for x in robot_or_sizes)
-            except (TypeError, ValueError):
-                raise TypeError(f"robot_or_sizes must be a taut.Robot or (n, m), got {robot_or_sizes!r}") from None
+            sizes = whole_numbers("robot_or_sizes", robot_or_sizes, "a taut.Robot or (n, m)")
+            if len(sizes) != 2:
+                raise TypeError(f"robot_or_sizes must be a taut.Robot or (n, m), got {robot_or_sizes!r}")
+            n, m = sizes
             if not (1 <= n <= _core.MAX_DOF and n <= m <= _core.MAX_CABLES):
                 raise ValueError(f"robot_or_sizes (n, m) = ({n}, {m}): need 1 ≤ n ≤ {_core.MAX_DOF} and "
                                  f"n ≤ m ≤ {_core.MAX_CABLES}")

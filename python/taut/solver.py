@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core
-from ._checks import limits, real_array
+from ._checks import limits, real_array, whole_numbers
 
 Status = _core.Status
 
@@ -267,10 +267,7 @@ def _preferred_free_cables(prefer, n: int, m: int) -> tuple[int, int]:
         return (-1, -1)
     if m != n + 2:
         raise ValueError(f"prefer_free_cables applies to m = n + 2 cables only, got n = {n}, m = {m}")
-    try:
-        pair = [int(c) for c in prefer]
-    except (TypeError, ValueError):
-        raise TypeError(f"prefer_free_cables must be two cable indices, got {prefer!r}") from None
+    pair = whole_numbers("prefer_free_cables", prefer, "two cable indices")
     if len(pair) != 2 or pair[0] == pair[1] or not all(0 <= c < m for c in pair):
         raise ValueError(f"prefer_free_cables must be two different cable indices in 0 … {m - 1}, got {prefer!r}")
     return pair[0], pair[1]

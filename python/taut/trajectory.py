@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from ._checks import limits, real_array, real_scalar
+from ._checks import NON_NEGATIVE, limits, real_array, real_scalar
 from ._text import status_summary
 from .realtime import _on_infeasible_options
 from .solver import Status, _cost, _method, _objective_options, _preferred_free_cables, _settings, _sizes
@@ -186,16 +186,32 @@ def continuity(A, w, tensions, ok=None, jump_factor: float = DEFAULT_JUMP_FACTOR
 
 
 def _sample_limits(t_min, t_max, k: int, m: int):
-    """The limits as the core takes them: (m,) each, or (k·m,) each for per-sample rows."""
+    """The limits as the core takes them: (m,) each, or (k·m,) each for per-sample rows; each
+    checked as taut.solve checks its limits (finite, non-negative, t_min ≤ t_max), named by
+    argument, sample and cable."""
     if np.ndim(t_min) != 2 and np.ndim(t_max) != 2:
         return limits(t_min, t_max, m)
     rows = []
     for name, value in (("t_min", t_min), ("t_max", t_max)):
         arr = real_array(name, value)
-        if arr.ndim < 2:
-            arr = np.broadcast_to(limits(arr, arr, m)[0], (k, m))
+        if arr.ndim == 0:
+            if float(arr) < 0.0:
+                raise ValueError(f"{name} = {float(arr)!r}: {NON_NEGATIVE}")
+            arr = np.full((k, m), float(arr))
+        elif arr.ndim == 1:
+            if arr.shape != (m,):
+                raise ValueError(f"{name} must be a scalar, ({m},) or ({k}, {m}) (a row per sample), got shape {arr.shape}")
+            negative = np.flatnonzero(arr < 0.0)
+            if negative.size:
+                raise ValueError(f"{name}[{int(negative[0])}] = {float(arr[negative[0]])!r}: {NON_NEGATIVE}")
+            arr = np.broadcast_to(arr, (k, m))
         elif arr.shape != (k, m):
             raise ValueError(f"{name} must be a scalar, ({m},) or ({k}, {m}) (a row per sample), got shape {arr.shape}")
+        else:
+            negative = np.argwhere(arr < 0.0)
+            if negative.size:
+                s, j = (int(x) for x in negative[0])
+                raise ValueError(f"{name}[{s}, {j}] = {float(arr[s, j])!r}: {NON_NEGATIVE}")
         rows.append(np.ascontiguousarray(arr))
     lo, hi = rows
     bad = np.argwhere(lo > hi)

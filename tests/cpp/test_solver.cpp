@@ -208,6 +208,34 @@ TEST(Solver, HoldGivesTheLastValidTensions) {
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.wrench_error[i], error[i], 1e-12 * 1000.0);
 }
 
+// Limits that change between solves (a trajectory's per-sample limits): the held command is moved
+// onto the limits it is sent under, and its wrench error and margin are of what is sent.
+TEST(Solver, HeldTensionsStayWithinTheCurrentLimits) {
+    const Problem good = square_point_mass(1.0, 2.0), bad = square_point_mass(0.0, 1000.0);
+    const auto solver = solver_for(good, options_for(Method::AUTO, OnInfeasible::HOLD));
+    Result r;
+    ASSERT_EQ(solver->solve(good.A, good.w, r), Status::OPTIMAL);
+    const Tensions valid = r.tensions;
+    const double lo = valid.minCoeff(), hi = valid.maxCoeff();
+    ASSERT_LT(lo, hi);  // so that the new limits below cut some tensions and keep others
+    const double cut_lo = lo + 0.25 * (hi - lo), cut_hi = hi - 0.25 * (hi - lo);
+    solver->problem().t_min.setConstant(cut_lo);
+    solver->problem().t_max.setConstant(cut_hi);
+    ASSERT_EQ(solver->solve(bad.A, bad.w, r), Status::HELD);
+    int moved = 0;
+    for (int j = 0; j < 4; ++j) {
+        EXPECT_GE(r.tensions[j], cut_lo);
+        EXPECT_LE(r.tensions[j], cut_hi);
+        const double expected = std::min(std::max(valid[j], cut_lo), cut_hi);
+        EXPECT_EQ(r.tensions[j], expected);
+        moved += r.tensions[j] != valid[j];
+    }
+    EXPECT_GT(moved, 0);
+    EXPECT_GE(r.margin, 0.0);
+    const Wrench error = bad.A * r.tensions - bad.w;
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.wrench_error[i], error[i], 1e-12 * 1000.0);
+}
+
 TEST(Solver, InvalidInputIsAStatus) {
     const Problem p = square_point_mass(1.0, 2.0);
     SolverOptions o = options_for(Method::AUTO, OnInfeasible::RELAX);

@@ -195,3 +195,51 @@ def test_methods_listed():
     names = {m["name"]: m for m in taut.methods()}
     assert {"min-norm", "centroid", "max-margin"} <= set(names)
     assert names["min-norm"]["exact"] and names["max-margin"]["exact"] and not names["centroid"]["exact"]
+
+
+# --- weights: only their ratios matter, and they never make a pose's rank -----------------------
+
+
+def test_min_norm_weights_only_their_ratios_matter(rng):
+    # A uniform weight scales the objective and moves no minimiser: 1e-200 squared underflowed to
+    # 0, which made every feasible point "optimal", and 1e160 squared overflowed the rank test.
+    checked = 0
+    for _ in range(40):
+        n = int(rng.integers(2, 7))
+        m = int(rng.integers(n + 1, min(n + 5, 16) + 1))
+        A, w, lo, hi = feasible_dense(rng, n, m)
+        plain = taut.solve(A, w, lo, hi, method="min-norm")
+        if plain.status != Status.OPTIMAL:
+            continue
+        checked += 1
+        for d in (1e-200, 3.7, 1e160):
+            r = taut.solve(A, w, lo, hi, method="min-norm", weights=d)
+            assert r.status == Status.OPTIMAL and np.array_equal(r.tensions, plain.tensions), (n, m, d)
+        d = rng.uniform(0.5, 2.0, m)
+        weighted = taut.solve(A, w, lo, hi, method="min-norm", weights=d)
+        for c in (1e-150, 1e150):
+            r = taut.solve(A, w, lo, hi, method="min-norm", weights=c * d)
+            assert r.status == weighted.status
+            if weighted.ok:
+                assert np.allclose(r.tensions, weighted.tensions, rtol=1e-12, atol=1e-12 * np.max(hi)), (n, m, c)
+    assert checked >= 20
+
+
+def test_min_norm_weights_never_decide_the_rank():
+    # m = n: one solution whatever the weights, so they are not used
+    A = np.array([[1.0, 0.5, 0.0], [0.0, 1.0, 0.5], [0.5, 0.0, 1.0]])
+    w = A @ np.array([5.0, 6.0, 7.0])
+    for weights in ([1.0, 1.0, 1e-12], [1e-300, 1.0, 1e300]):
+        r = taut.solve(A, w, 0.0, 100.0, method="min-norm", weights=weights)
+        assert r.status == Status.OPTIMAL and np.allclose(r.tensions, [5, 6, 7], atol=1e-12)
+    # r = 1, A of full rank (cond 2.2): a weight spread the arithmetic cannot carry is a numerical
+    # failure, not RANK_DEFICIENT (which says the pose cannot make every wrench)
+    A2 = np.hstack([A, [[1.0], [0.3], [0.6]]])
+    w2 = A2 @ np.array([5.0, 6.0, 7.0, 3.0])
+    r = taut.solve(A2, w2, 0.0, 100.0, method="min-norm", weights=[1.0, 1.0, 1.0, 1e-12])
+    assert r.status in (Status.OPTIMAL, Status.NUMERICAL_ERROR), r.status
+    # a matrix whose rank is short stays RANK_DEFICIENT, weighted or not
+    short = np.hstack([A2[:, :2], A2[:, :2]])
+    for weights in (None, [1.0, 1e-12, 1.0, 1.0]):
+        r = taut.solve(short, short @ np.ones(4), 0.0, 100.0, method="min-norm", weights=weights)
+        assert r.status == Status.RANK_DEFICIENT

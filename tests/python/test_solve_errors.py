@@ -337,3 +337,37 @@ def test_result_arrays_are_independent(problem):
     a, b = call(problem), call(problem)
     a.tensions[:] = 0.0
     assert np.all(b.tensions > 0.0)
+
+
+def test_limits_per_sample_are_checked_and_named_as_solve_names_them():
+    A = np.array([[1.0, 0.2, -0.5, 0.3, -0.9], [0.1, 1.0, 0.4, -0.7, 0.2], [0.3, -0.2, 1.0, 0.6, -0.4]])
+    As = np.stack([A] * 4)
+    w = A @ np.array([5.0, 6.0, 7.0, 8.0, 9.0])
+    t_min = np.zeros((4, 5))
+    t_min[2, 3] = -1.0
+    with pytest.raises(ValueError, match=r"^t_min\[2, 3\] = -1\.0: limits must be non-negative"):
+        taut.solve_sequence(As, w, t_min, 20.0)
+    for t_max, message in ((-1.0, r"^t_max = -1\.0: limits must be non-negative"),
+                           ([20.0, 20.0, -1.0, 20.0, 20.0], r"^t_max\[2\] = -1\.0: limits must be non-negative"),
+                           ([20.0, 20.0, 20.0], r"^t_max must be a scalar, \(5,\) or \(4, 5\)"),
+                           (np.full((4, 5), np.nan), r"^t_max")):
+        with pytest.raises(ValueError, match=message):
+            taut.solve_sequence(As, w, np.zeros((4, 5)), t_max)
+    robot = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    with pytest.raises(ValueError, match=r"^t_max = -5\.0"):
+        taut.solve_trajectory(robot, np.full((3, 3), 0.5), None, [0, 0, 10, 0, 0, 0], t_min=np.ones((3, 8)), t_max=-5.0)
+
+
+def test_options_that_must_be_names_or_integers_say_so():
+    A = np.array([[1.0, 0.2, -0.5, 0.3, -0.9], [0.1, 1.0, 0.4, -0.7, 0.2], [0.3, -0.2, 1.0, 0.6, -0.4]])
+    for mode in (["relax"], {"relax": 1}, None):
+        with pytest.raises(ValueError, match=r"^on_infeasible must be one of"):
+            taut.Solver((3, 5), 0.0, 20.0, on_infeasible=mode)
+        with pytest.raises(ValueError, match=r"^on_infeasible must be one of"):
+            taut.solve_sequence(np.stack([A] * 2), np.ones(3), 0.0, 20.0, on_infeasible=mode)
+    for sizes in ((3.5, 5), ("3", "5"), (True, 5)):
+        with pytest.raises(TypeError, match=r"^robot_or_sizes must be"):
+            taut.Solver(sizes, 0.0, 20.0)
+    assert repr(taut.Solver((np.int64(3), 5), 0.0, 20.0)).startswith("Solver(n = 3, m = 5")
+    with pytest.raises(TypeError, match=r"^prefer_free_cables must be two cable indices"):
+        taut.solve(A, np.ones(3), 0.0, 20.0, prefer_free_cables=(0.7, 1.2))

@@ -199,3 +199,32 @@ def test_stage_two_holds_stage_one_optimum_without_rounding_trouble(name, u):
     result = SimpleNamespace(status=status, tensions=tensions, wrench_error=A @ tensions - w)
     check_relaxed(f"{name} at u = {u}", A, w, robot.t_min, robot.t_max, np.ones(robot.n_cables), s, result, failures)
     assert not failures, "\n".join(failures)
+
+
+def test_held_tensions_keep_each_samples_own_limits(rng):
+    # Limits per sample (as cable sag gives them) that move while a stretch fails: the held command
+    # is moved onto each sample's limits, so it never leaves them (the audit's ±30 % family).
+    held = moved = 0
+    for _ in range(60):
+        n, m = 3, 5
+        A0 = rng.normal(size=(n, m))
+        As = np.array([A0 + 0.02 * k * rng.normal(size=(n, m)) for k in range(30)])
+        T0 = rng.uniform(2.0, 12.0, m)
+        ws = np.array([A @ T0 for A in As])
+        ws[10:20] *= 50.0  # a stretch no limits below hold
+        t_min = rng.uniform(0.7, 1.3, (30, m)) * 1.0
+        t_max = rng.uniform(0.7, 1.3, (30, m)) * 15.0
+        res = taut.solve_sequence(As, ws, t_min, t_max, on_infeasible="hold")
+        for s in np.flatnonzero(res.status == taut.Status.HELD):
+            held += 1
+            T = res.tensions[s]
+            assert np.all(T >= t_min[s]) and np.all(T <= t_max[s]), (s, T, t_min[s], t_max[s])
+            last = max(i for i in range(s) if res.status[i] in (taut.Status.OPTIMAL, taut.Status.FEASIBLE))
+            moved += not np.array_equal(T, res.tensions[last])
+            assert np.allclose(res.wrench_error[s], As[s] @ T - ws[s], atol=1e-9 * np.abs(ws[s]).max())
+    assert held >= 100 and moved > 0, (held, moved)
+    # limits that stay put: the held tensions are the last valid ones, bit for bit
+    res = taut.solve_sequence(As, ws, 1.0, 15.0, on_infeasible="hold")
+    for s in np.flatnonzero(res.status == taut.Status.HELD):
+        last = max(i for i in range(s) if res.status[i] in (taut.Status.OPTIMAL, taut.Status.FEASIBLE))
+        assert np.array_equal(res.tensions[s], res.tensions[last])
