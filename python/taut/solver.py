@@ -364,7 +364,7 @@ def solve(A, w, t_min, t_max, cost=None, method: str = "auto", warm_start: Resul
     infeasible by a wide margin. Other methods ignore the rest. (``taut.Solver`` carries only the
     certificate from an answer that does not balance its wrench.)
     weights, t_ref: for "min-norm" only, min ½ Σ (weights_j (T_j − t_ref_j))²; weights (m,) or a
-    scalar, > 0 (default 1), t_ref (m,) in N (default 0).
+    scalar, > 0 (default 1; only their ratios matter), t_ref (m,) in N (default 0).
     prefer_free_cables: for m = n + 2, two cable indices (0-based) to keep as the plane coordinates
     while they are well conditioned (see ``feasible_polygon``); None lets taut choose.
     settings: a ``taut.Settings`` (tolerances, iteration cap); None for the defaults.
