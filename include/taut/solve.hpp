@@ -312,6 +312,10 @@ inline Answer smooth_method(const Problem& p, Method method, Result& out, double
     Answer answer;
     out.tensions.resize(m);
     const qp::MinNorm q{&p.A, &p.w, p.t_min.data(), p.t_max.data(), d2, ref};
+    // r = 0: A·T = w has one solution, every objective's optimum. The closed form gives it as AUTO
+    // does (OPTIMAL, or INFEASIBLE with a certificate), its tolerance at the scale of the solution,
+    // where the QP's, at the lower limits' scale, refused the rounding of tensions near 1e11 N.
+    if (m == n && method == Method::MIN_NORM) return closed_form::solve(p, out.tensions);
     if (m == n + 2) {
         ouyang_shang::Reduced red;
         double pivot = NAN;

@@ -243,3 +243,28 @@ def test_min_norm_weights_never_decide_the_rank():
     for weights in (None, [1.0, 1e-12, 1.0, 1.0]):
         r = taut.solve(short, short @ np.ones(4), 0.0, 100.0, method="min-norm", weights=weights)
         assert r.status == Status.RANK_DEFICIENT
+
+
+def test_min_norm_with_as_many_cables_as_dof_is_the_one_solution(rng):
+    # r = 0: every objective's optimum is the one solution of A·T = w; min-norm gives AUTO's answer
+    # (the closed form), also where the limits are wide and the point sits on one of them (the
+    # QP's tolerance, at the lower limits' scale, refused those: NUMERICAL_ERROR on 356 of 998).
+    same = 0
+    for trial in range(400):
+        n = int(rng.integers(1, 7))
+        A = rng.normal(size=(n, n))
+        if np.linalg.cond(A) > 1e3:
+            continue
+        t_min = rng.uniform(0.0, 20.0, n)
+        t_max = t_min + (10.0 ** rng.uniform(1, 12, n) if trial % 2 else rng.uniform(1, 100, n))
+        T = np.where(rng.random(n) < 0.5, t_min, t_max) if trial % 3 else rng.uniform(t_min, t_max)
+        w = A @ T
+        if trial % 5 == 0:
+            w = w + rng.normal(size=n) * np.abs(w).max()  # mostly infeasible
+        auto = taut.solve(A, w, t_min, t_max)
+        for weights in (None, rng.uniform(1e-3, 1e3, n)):
+            r = taut.solve(A, w, t_min, t_max, method="min-norm", weights=weights)
+            assert r.status == auto.status, (trial, r.status, auto.status)
+            assert np.array_equal(r.tensions, auto.tensions, equal_nan=True)
+        same += auto.ok
+    assert same >= 150
