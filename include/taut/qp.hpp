@@ -63,11 +63,10 @@ struct MinNorm {
 // weights 1, reference 0), into d2 and ref of m values each.
 // The weights are divided by the largest, which scales the objective and moves no minimiser, so
 // that a uniform weight of any size is the default (1e-200 squared is 0, which made every feasible
-// point a minimiser). With m = n the one solution of A·T = w is the answer whatever the weights,
-// and they are not used (a spread such as 1 to 1e-12 only spoils the arithmetic there).
+// point a minimiser).
 inline void objective_of(const Problem& p, double* d2, double* ref) noexcept {
     const int m = p.n_cables();
-    const bool weighted = p.weights.size() != 0 && m != p.n_dof();
+    const bool weighted = p.weights.size() != 0;
     const double largest = weighted ? p.weights.head(m).maxCoeff() : 1.0;
     for (int j = 0; j < m; ++j) {
         const double d = weighted ? p.weights[j] / largest : 1.0;
