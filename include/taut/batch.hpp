@@ -99,7 +99,7 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
         p.t_min = Eigen::Map<const Eigen::VectorXd>(t_min, m);
         p.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
         p.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
-        const bool shared_valid = check_shared(p).error == InputError::NONE;
+        const bool shared_valid = check_shared(p).error == InputError::NONE && settings_valid(settings);
         detail::batch_items(begin, end, n, m, A, w, w_stride, p, shared_valid, r, out, [&](std::ptrdiff_t, bool valid) {
             detail::solve_checked(p, valid, method, r, nullptr, settings, nullptr);
         });

@@ -6,7 +6,11 @@
 //
 //   cable–cable      cables i and j interfere when the distance between their segments is below
 //                    the cable diameter d (the distance between centre lines at which two cables of
-//                    diameter d touch). Two cables that share an end by design (the same platform
+//                    diameter d touch), or when they meet: a distance within the rounding of its
+//                    computation, kMeetTolerance of the segments' largest coordinate, is reported as
+//                    exactly 0 and always interferes, which is what d = 0 asks for (two crossing
+//                    cables' computed distance is some 1e-17 m, not 0). Two cables that share an
+//                    end by design (the same platform
 //                    attachment, or the same frame anchor) meet there at every pose: such a pair is
 //                    not checked (its distance is reported as NaN).
 //   cable–platform   cable i interferes with the platform when its open segment (B_i, P_i) passes
@@ -42,6 +46,10 @@ namespace taut {
 
 constexpr int kMaxShapeFaces = 64;
 constexpr int kMaxCablePairs = kMaxCables * (kMaxCables - 1) / 2;
+constexpr double kMeetTolerance = 1e-12;  // a pair distance within this share of the coordinates: 0
+
+// Whether two cables at this distance (m; 0: they meet) interfere, for cables of this diameter.
+inline bool cables_touch(double distance, double diameter) noexcept { return distance < diameter || distance == 0.0; }
 
 // Closest points of two segments: X(s) and Y(t) as in the header comment.
 struct SegmentDistance {
@@ -215,11 +223,14 @@ inline void interference(const InterferenceQuery& q, const Eigen::Vector3d& p, c
         for (int j = i + 1; j < m; ++j) {
             const int k = pair_index(i, j, m);
             if (q.skip[k]) continue;
-            const double distance =
+            double distance =
                 segment_distance(seg.platform_end[i], seg.frame_end[i], seg.platform_end[j], seg.frame_end[j]).distance;
+            const double scale = max_of(max_of(seg.platform_end[i].cwiseAbs().maxCoeff(), seg.frame_end[i].cwiseAbs().maxCoeff()),
+                                        max_of(seg.platform_end[j].cwiseAbs().maxCoeff(), seg.frame_end[j].cwiseAbs().maxCoeff()));
+            if (distance <= kMeetTolerance * scale) distance = 0.0;  // they meet, to rounding
             out.distances[k] = distance;
             out.clearance = min_of(out.clearance, distance);
-            if (distance < q.diameter) {
+            if (cables_touch(distance, q.diameter)) {
                 if (out.cable_pairs == 0) {
                     out.kind = InterferenceKind::CABLE_CABLE;
                     out.cable_a = i;

@@ -453,7 +453,8 @@ inline void solve_checked(const Problem& p, bool valid_input, Method method, Res
 inline void solve_untimed(const Problem& p, Method method, Result& out, simplex::Basis* basis = nullptr,
                           const Settings& settings = Settings(), qp::ActiveSet* active_set = nullptr,
                           ouyang_shang::WarmFactors* factors = nullptr) noexcept {
-    detail::solve_checked(p, check_problem(p).error == InputError::NONE, method, out, basis, settings, active_set,
+    detail::solve_checked(p, check_problem(p).error == InputError::NONE && settings_valid(settings), method, out, basis,
+                          settings, active_set,
                           factors);
 }
 

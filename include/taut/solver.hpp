@@ -183,8 +183,10 @@ inline void solve(const Problem& p, const double* s, const Settings& settings, S
         deviation = max_of(deviation, std::fabs(sum - (z.x[m + i] - z.x[m + n + i])));
         size = max_of(size, magnitude);
     }
-    if (!(deviation <= settings.residual_tolerance * size))
+    if (!(deviation <= settings.residual_tolerance * size)) {
+        out.wrench_error.resize(0);  // only RELAXED and HELD have one
         return detail::fail(Status::NUMERICAL_ERROR, m, out, Evidence::FAILED_CHECK);
+    }
     out.status = Status::RELAXED;
     out.residual = out.wrench_error.cwiseAbs().maxCoeff();
     out.objective = p.cost.head(m).dot(out.tensions);
@@ -214,8 +216,9 @@ inline double limit_shortfall(const Problem& p, Result& out, const Settings& set
 
 class Solver {
 public:
-    // n DOF, m cables; t_min, t_max, cost: m values each. Invalid sizes or options make every solve
-    // return INVALID_INPUT (check_problem() on problem() tells which argument).
+    // n DOF, m cables; t_min, t_max, cost: m values each. Invalid sizes or options (Settings outside
+    // settings_valid(), wrench weights not > 0) make every solve return INVALID_INPUT
+    // (check_problem() on problem() tells which argument of the problem).
     Solver(int n, int m, const double* t_min, const double* t_max, const double* cost,
            const SolverOptions& options = SolverOptions()) noexcept
         : options_(options) {
@@ -227,7 +230,7 @@ public:
         problem_.t_max = Eigen::Map<const Eigen::VectorXd>(t_max, m);
         problem_.cost = Eigen::Map<const Eigen::VectorXd>(cost, m);
         if (options_.wrench_weights.size() == 0) options_.wrench_weights.setOnes(n);
-        valid_options_ = sized && options_.wrench_weights.size() == n;
+        valid_options_ = sized && options_.wrench_weights.size() == n && settings_valid(options_.settings);
         for (int i = 0; valid_options_ && i < n; ++i)
             valid_options_ = std::isfinite(options_.wrench_weights[i]) && options_.wrench_weights[i] > 0.0;
         last_tensions_.setZero(m);
@@ -427,12 +430,15 @@ private:
                 std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
     }
 
+    // INVALID_INPUT before the normal solve (sizes, options, a cable of zero length), which forgets
+    // the warm starts as every answer that does not balance the wrench does (commit()).
     Status invalid(Result& out) noexcept {
         out.wrench_error.resize(0);
         out.certificate.resize(0);
         out.method = resolve_method(options_.method, problem_.n_dof(), problem_.n_cables());
         out.info = Info();
         detail::fail(Status::INVALID_INPUT, problem_.n_cables(), out, Evidence::INPUT_CHECK);
+        commit(out);
         return out.status;
     }
 

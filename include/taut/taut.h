@@ -91,7 +91,8 @@ typedef struct taut_solver taut_solver;
 TAUT_C_API void taut_default_options(taut_options* options);
 
 /* n DOF (1..6), m cables (n..16); t_min, t_max: m values; cost: m values or NULL (all ones);
- * options: NULL for the defaults. NULL on bad sizes, NULL arrays or no memory. */
+ * options: NULL for the defaults. NULL on bad sizes, NULL arrays, codes out of range, settings
+ * outside taut::settings_valid (each tolerance in (0, 0.01), iteration_limit 1..10^7) or no memory. */
 TAUT_C_API taut_solver* taut_solver_create(int n, int m, const double* t_min, const double* t_max, const double* cost,
                                            const taut_options* options);
 /* With a geometry (kinematics.hpp) for taut_solve_pose: kind TAUT_SPATIAL etc., anchors and

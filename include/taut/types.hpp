@@ -248,6 +248,16 @@ struct Settings {
     int iteration_limit = 1000;            // simplex pivots plus bound flips; QP active-set steps
 };
 
+// Settings the numerical model keeps its promises with, as Python's taut.Settings admits them: each
+// tolerance in (0, 0.01), the iteration limit in 1 … 10⁷. Others make every solve INVALID_INPUT (a
+// negative feasibility tolerance broke the simplex's ratio test; tolerances of 0.5 and 10 passed
+// tensions 18 N off A·T = w).
+inline bool settings_valid(const Settings& s) noexcept {
+    const auto fits = [](double tolerance) { return tolerance > 0.0 && tolerance < 1e-2; };
+    return fits(s.feasibility_tolerance) && fits(s.residual_tolerance) && fits(s.rank_tolerance) &&
+           s.iteration_limit >= 1 && s.iteration_limit <= 10000000;
+}
+
 // What decided a result's status.
 enum class Evidence : int {
     NONE = 0,

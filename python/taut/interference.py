@@ -5,8 +5,9 @@ leaves the frame (the anchor, or with a pulley the tangent point: the arc on the
 checked). The rules, and the exact segment distance, are written in ``include/taut/interference.hpp``:
 
 * **cable–cable**: two cables interfere when the distance between their segments is below the cable
-  ``diameter`` (the distance between centre lines at which two cables of that diameter touch).
-  Pairs that share an end by design — the same platform attachment (IPAnema 1 joins two cables at
+  ``diameter`` (the distance between centre lines at which two cables of that diameter touch), or
+  when they meet: a distance within rounding (1e-12 of the coordinates) is reported as 0, so that
+  the default diameter 0 finds the cables that cross. Pairs that share an end by design — the same platform attachment (IPAnema 1 joins two cables at
   each platform point) or the same frame anchor — meet there at every pose and are not checked.
 * **cable–platform**: a cable interferes when it passes through the interior of the platform's
   convex body: the hull of ``platform_shape.vertices`` from the robot file, else of the
@@ -201,7 +202,9 @@ def interference(robot, position, orientation=None, *, diameter: float = 0.0, pl
     upper = np.triu_indices(m, 1)
     distances[upper] = flat_distances
     distances.T[upper] = flat_distances
-    pairs = [(int(i), int(j)) for i, j in zip(*upper) if flat_distances[_pair(i, j, m)] < d]
+    # interference.hpp's cables_touch: below the diameter, or meeting (the core reports 0 for those)
+    pairs = [(int(i), int(j)) for i, j in zip(*upper)
+             if flat_distances[_pair(i, j, m)] < d or flat_distances[_pair(i, j, m)] == 0.0]
     return InterferenceResult(_KIND_NAMES[int(kind)], pairs, [int(i) for i in np.flatnonzero(entering)], distances,
                               float(clearance), d)
 

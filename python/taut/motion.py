@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from ._checks import real_array
+from ._checks import real_array, real_scalar
 
 __all__ = ["Spline", "Motion", "ORDERS", "angular_velocity_zyx", "angular_velocity_euler"]
 
@@ -238,14 +238,19 @@ class Spline:
         if (times is None) == (step is None):
             raise ValueError("give the sample times or step=, not both and not neither")
         if step is not None:
-            step = float(step)
+            step = real_scalar("step", step)
             if not (np.isfinite(step) and step > 0):
                 raise ValueError(f"step = {step!r}: the time between samples must be positive")
+            if (self.times[-1] - self.times[0]) / step > 1e8:
+                raise ValueError(f"step = {step!r}: more than 1e8 samples over {self.times[-1] - self.times[0]:g} s")
             parts = []
             for i in range(len(self.times) - 1):
                 t0, t1 = self.times[i], self.times[i + 1]
                 count = int(np.floor((t1 - t0) / step + 1e-9)) + 1
                 part = t0 + step * np.arange(count)
+                # a whole number of steps ends on t1, not a rounding past it (0.1·3 is 0.30000000000000004)
+                if abs(part[-1] - t1) <= 1e-9 * step:
+                    part[-1] = t1
                 parts.append(part[1:] if i else part)
             times = np.concatenate(parts)
             if times[-1] < self.times[-1] - 1e-9 * step:

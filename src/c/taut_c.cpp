@@ -59,7 +59,9 @@ SolverOptions options_of(const taut_options* c, int n) noexcept {
 
 bool valid_codes(const taut_options* c) noexcept {
     return !c || (c->method >= TAUT_METHOD_AUTO && c->method <= TAUT_METHOD_MAX_MARGIN &&
-                  c->on_infeasible >= TAUT_ON_INFEASIBLE_FAIL && c->on_infeasible <= TAUT_ON_INFEASIBLE_HOLD);
+                  c->on_infeasible >= TAUT_ON_INFEASIBLE_FAIL && c->on_infeasible <= TAUT_ON_INFEASIBLE_HOLD &&
+                  settings_valid({c->settings.feasibility_tolerance, c->settings.residual_tolerance,
+                                  c->settings.rank_tolerance, c->settings.iteration_limit}));
 }
 
 // The cost, or all ones when the caller gave none.

@@ -31,6 +31,21 @@ TEST(CApi, BadArgumentsAreNullOrInvalidInput) {
     taut_default_options(&o);
     o.method = 42;
     EXPECT_EQ(taut_solver_create(2, 4, lo, hi, nullptr, &o), nullptr);
+    // settings outside taut::settings_valid (a negative tolerance read out of an array's bounds)
+    for (const double tolerance : {-1.0, 0.0, 0.5, -double(INFINITY), double(NAN)}) {
+        taut_default_options(&o);
+        o.settings.feasibility_tolerance = tolerance;
+        EXPECT_EQ(taut_solver_create(2, 4, lo, hi, nullptr, &o), nullptr) << tolerance;
+        taut_default_options(&o);
+        o.settings.residual_tolerance = tolerance;
+        EXPECT_EQ(taut_solver_create(2, 4, lo, hi, nullptr, &o), nullptr) << tolerance;
+        taut_default_options(&o);
+        o.settings.rank_tolerance = tolerance;
+        EXPECT_EQ(taut_solver_create(2, 4, lo, hi, nullptr, &o), nullptr) << tolerance;
+    }
+    taut_default_options(&o);
+    o.settings.iteration_limit = 0;
+    EXPECT_EQ(taut_solver_create(2, 4, lo, hi, nullptr, &o), nullptr);
     taut_solver* s = taut_solver_create(2, 4, lo, hi, nullptr, nullptr);
     ASSERT_NE(s, nullptr);
     double T[4], A[8] = {0}, w[2] = {0, 0};

@@ -236,6 +236,41 @@ TEST(Solver, HeldTensionsStayWithinTheCurrentLimits) {
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.wrench_error[i], error[i], 1e-12 * 1000.0);
 }
 
+// Settings outside settings_valid() are bad input on every path: the Solver, solve(), a batch.
+TEST(Solver, SettingsOutsideTheirRangeAreInvalidInput) {
+    const Problem p = square_point_mass(1.0, 2.0);
+    Result r;
+    ASSERT_EQ(solve(p, Method::SIMPLEX).status, Status::OPTIMAL);
+    for (int which = 0; which < 4; ++which)
+        for (const double bad : {-1.0, 0.0, 0.5, -double(INFINITY), double(NAN)}) {
+            Settings s;
+            if (which == 0) s.feasibility_tolerance = bad;
+            if (which == 1) s.residual_tolerance = bad;
+            if (which == 2) s.rank_tolerance = bad;
+            if (which == 3) s.iteration_limit = bad < 0.0 ? -1 : 0;
+            EXPECT_FALSE(settings_valid(s));
+            for (Method method : {Method::AUTO, Method::SIMPLEX, Method::MIN_NORM, Method::MAX_MARGIN}) {
+                EXPECT_EQ(solve(p, method, s).status, Status::INVALID_INPUT) << which << " " << bad;
+                SolverOptions o = options_for(method, OnInfeasible::RELAX);
+                o.settings = s;
+                const auto solver = solver_for(p, o);
+                EXPECT_EQ(solver->solve(p.A, p.w, r), Status::INVALID_INPUT);
+                for (const bool warm : {false, true}) {
+                    double T[4], objective, residual;
+                    int status = 0;
+                    solve_batch(1, 2, 4, p.A.data(), p.w.data(), 0, p.t_min.data(), p.t_max.data(), p.cost.data(),
+                                method, 1, BatchOutput{&status, T, &objective, &residual}, s, warm);
+                    EXPECT_EQ(status, static_cast<int>(Status::INVALID_INPUT)) << warm;
+                }
+            }
+        }
+    Settings limit;
+    limit.iteration_limit = 10000001;
+    EXPECT_FALSE(settings_valid(limit));
+    limit.iteration_limit = 10000000;
+    EXPECT_TRUE(settings_valid(limit));
+}
+
 TEST(Solver, InvalidInputIsAStatus) {
     const Problem p = square_point_mass(1.0, 2.0);
     SolverOptions o = options_for(Method::AUTO, OnInfeasible::RELAX);

@@ -220,7 +220,11 @@ def test_platform_shape_in_the_robot_file():
     # the lower ones down); half a turn about z sends the upper ones inwards and up, through the box.
     assert taut.interference(robot, [0, 0, 1], np.eye(3)).platform_cables == []
     turned = taut.interference(robot, [0, 0, 1], taut.rotation_zyx(np.pi, 0, 0))
-    assert turned.platform_cables == [0, 1, 2, 3] and turned.kind == "cable-platform"
+    assert turned.platform_cables == [0, 1, 2, 3]
+    # ... and crossed over, neighbouring cables meet (an X between the platform and the frame): with
+    # the default diameter 0 that is cable-cable, which the kind names first
+    assert turned.kind == "cable-cable" and (0, 1) in turned.pairs and turned.distances[0, 1] == 0.0
+    assert taut.interference(robot, [0, 0, 1], taut.rotation_zyx(np.pi, 0, 0), platform=False).platform_cables == []
     # without the box, the flat square of attachments: a cable can only cross it, and none does here
     plain = taut.Robot.load(taut.model_path("ipanema-1"))
     assert taut.interference(plain, [0, 0, 1], taut.rotation_zyx(np.pi, 0, 0)).platform_cables == []
@@ -264,3 +268,28 @@ def test_workspace_figure_marks_the_interfering_positions(tmp_path):
     assert 0 < result.interference_free.mean() < 1
     path = taut.plot_workspace(result, tmp_path / "ws.png", robot)
     assert path.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_cables_that_meet_interfere_with_the_default_diameter():
+    # "0: only cables that meet": two crossing cables' computed distance is ~1e-17 m, reported as 0
+    anchors = [[0.2, 2, 3], [0.4, 1.8, 3], [2, 2, 3], [-2, 2, 3], [-2, -2, 3], [2, -2, 3], [2, -2, 0], [-2, -2, 0]]
+    attach = [[0.2, 0, 0], [0, 0.2, 0], [0.1, 0.1, 0.1], [-0.1, 0.1, 0.1], [-0.1, -0.1, 0.1], [0.1, -0.1, 0.1],
+              [0.1, -0.1, -0.1], [-0.1, -0.1, -0.1]]
+    robot = taut.Robot.from_dict({"name": "cross", "kind": "spatial", "frame_anchors": anchors,
+                                  "platform_attachments": attach, "tension_limits": {"min": 0, "max": 10}})
+    hit = taut.interference(robot, [0.0, 0.0, 1.0], np.eye(3))  # cables 0 and 1 both pass (0.2, 1, 2)
+    assert hit.kind == "cable-cable" and (0, 1) in hit.pairs and hit.distances[0, 1] == 0.0
+    # cables 0 and 1 cross at their midpoints at every translation (their ends are offset by ±d);
+    # turning the platform about z parts them
+    turned = taut.rotation_zyx(0.3, 0, 0)
+    ws = taut.workspace(robot, [[0.0, 0.0, 1.0]], [np.eye(3)], interference=True, feasibility=False,
+                        progress=False, threads=1)
+    ws_turned = taut.workspace(robot, [[0.0, 0.0, 1.0]], [turned], interference=True, feasibility=False,
+                               progress=False, threads=1)
+    assert ws.interference_free.tolist() == [False] and ws_turned.interference_free.tolist() == [True]
+    # planar-5's two lower cables cross by design (the module docstring)
+    five = taut.interference(taut.Robot.load(taut.model_path("planar-5")), [-0.1, 0.2], 0.0)
+    assert five.kind == "cable-cable" and five.distances[0, 1] == 0.0
+    # cables apart by more than rounding keep their distance and do not meet
+    apart = taut.interference(robot, [0.0, 0.0, 1.0], turned)
+    assert apart.kind == "none" and apart.distances[0, 1] > 1e-3

@@ -290,3 +290,17 @@ def test_readme_quotes_the_gaps_and_the_dynamic_workspace_it_shows():
                             accelerations=([-5] * 3 + [-50] * 3, [5] * 3 + [50] * 3))
     quoted = f"({int(still.feasible.sum())} of {grid.size}) and ±5 m/s² with ±50 rad/s² at {int(moving.feasible.sum())}"
     assert quoted in " ".join(section.split())
+
+
+def test_a_step_that_divides_a_segment_ends_on_its_waypoint():
+    # 0.1 · 3 is 0.30000000000000004: the last sample of [0, 0.3] is 0.3, not past the spline's end
+    for times in ([0.0, 0.3], [0.0, 1.0, 1.7], [0.0, 0.7, 1.4, 2.1]):
+        waypoints = np.linspace(0.4, 0.6, len(times))[:, None] * np.ones((1, 3))
+        spline = taut.Spline.through("point3", np.array(times), waypoints, "cubic")
+        motion = spline.sample(step=0.1)
+        assert motion.times[-1] == times[-1] and np.all(np.diff(motion.times) > 0.05)
+        assert len(motion.times) == round((times[-1] - times[0]) / 0.1) + 1
+    spline = taut.Spline.through("point3", np.array([0.0, 1.0]), np.full((2, 3), 0.5), "cubic")
+    for bad, error in ((True, TypeError), ("a", TypeError), (1e-300, ValueError), (-0.1, ValueError)):
+        with pytest.raises(error, match="step"):
+            spline.sample(step=bad)
