@@ -333,6 +333,26 @@ TEST(Solver, PoseOverloadBuildsTheStructureMatrix) {
     for (int j = 0; j < 8; ++j) EXPECT_EQ(got.tensions[j], expected.tensions[j]);
 }
 
+// A pose the Solver refuses itself (a cable of zero length) forgets the warm starts, as every answer
+// that does not balance the wrench does: the next pose is solved as by a fresh Solver, bit for bit.
+TEST(Solver, ItsOwnInvalidInputForgetsTheWarmStarts) {
+    const Geometry g = paper_geometry();
+    const Problem p = paper_robot(0.45, 0.52, 0.55, table1_wrench());
+    const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Solver warm(g, p.t_min.data(), p.t_max.data(), p.cost.data()), fresh(g, p.t_min.data(), p.t_max.data(), p.cost.data());
+    Result r, expected;
+    for (int k = 0; k < 20; ++k)
+        ASSERT_EQ(warm.solve(Eigen::Vector3d(0.45 + 0.002 * k, 0.5, 0.5), R, p.w, r), Status::OPTIMAL);
+    ASSERT_TRUE(warm.problem().plane_warm_start.has_vertex());
+    const Eigen::Vector3d on_anchor = g.anchors.col(0) - g.attachments.col(0);  // R = I: cable 0 has no length
+    ASSERT_EQ(warm.solve(on_anchor, R, p.w, r), Status::INVALID_INPUT);
+    EXPECT_FALSE(warm.problem().plane_warm_start.has_vertex());
+    const Eigen::Vector3d next(0.49, 0.5, 0.5);
+    ASSERT_EQ(warm.solve(next, R, p.w, r), Status::OPTIMAL);
+    ASSERT_EQ(fresh.solve(next, R, p.w, expected), Status::OPTIMAL);
+    for (int j = 0; j < 8; ++j) EXPECT_EQ(r.tensions[j], expected.tensions[j]);
+}
+
 // The stack of one solve, measured by painting: the solve runs on a thread whose stack is a buffer
 // filled with a pattern; the bytes the pattern no longer holds are the ones the call used.
 namespace {
