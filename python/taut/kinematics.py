@@ -227,6 +227,9 @@ def forward_kinematics(robot, lengths, initial_position, initial_orientation=Non
         raise ValueError(f"iteration_limit = {iteration_limit!r}: must be a non-negative integer")
     step = real_scalar("step_tolerance", step_tolerance)
     rank = real_scalar("rank_tolerance", rank_tolerance)
+    for name, value in (("step_tolerance", step), ("rank_tolerance", rank)):
+        if value < 0:  # a negative rank tolerance would turn every SINGULAR into CONVERGED
+            raise ValueError(f"{name} = {value!r}: must be non-negative")
     k = L.shape[0]
     positions, rotations = np.empty((k, 3)), np.empty((k, 3, 3))
     status, iterations = np.empty(k, dtype=np.int32), np.empty(k, dtype=np.int32)

@@ -163,5 +163,8 @@ def test_bad_input_names_the_argument():
         robot.forward_kinematics(lengths, [0.5, 0.5, 0.5], 1.1 * np.eye(3))
     with pytest.raises(ValueError, match="tolerance = -1"):
         robot.forward_kinematics(lengths, [0.5, 0.5, 0.5], tolerance=-1.0)
+    for name in ("step_tolerance", "rank_tolerance"):
+        with pytest.raises(ValueError, match=f"^{name} = -1.0: must be non-negative"):
+            robot.forward_kinematics(lengths, [0.5, 0.5, 0.5], **{name: -1.0})
     start_on_anchor = robot.anchors[0] - robot.attachments[0]
     assert robot.forward_kinematics(lengths, start_on_anchor).status == FK.NO_DIRECTION
