@@ -251,7 +251,14 @@ def interference_sweep(robot, positions3: np.ndarray, rotations: np.ndarray, *, 
 def segment_distances(a, b, c, d) -> np.ndarray:
     """(k, 3): the distance between segments a–b and c–d (each (k, 3)) and the parameters s, t of
     the closest points a + s·(b − a), c + t·(d − c) (exact; ``include/taut/interference.hpp``)."""
-    arrays = [np.ascontiguousarray(real_array(name, x).reshape(-1, 3)) for name, x in zip("abcd", (a, b, c, d))]
+    arrays = []
+    for name, x in zip("abcd", (a, b, c, d)):
+        x = real_array(name, x)
+        if x.ndim not in (1, 2) or x.shape[-1] != 3:
+            raise ValueError(f"{name} must have shape (3,) or (k, 3) (points in space), got shape {x.shape}")
+        arrays.append(np.ascontiguousarray(x.reshape(-1, 3)))
+    if len({len(x) for x in arrays}) != 1:
+        raise ValueError(f"a, b, c and d must hold as many points each, got {[len(x) for x in arrays]}")
     out = np.empty((len(arrays[0]), 3))
     _core.segment_distances(*arrays, out)
     return out

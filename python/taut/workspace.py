@@ -78,9 +78,12 @@ class Grid:
     def from_count(cls, lower, upper, count) -> "Grid":
         """``count`` points per axis (an int for every axis, or one per axis), ends included."""
         lower, upper = _bounds(lower, upper)
-        counts = np.broadcast_to(np.asarray(count), (len(lower),))
+        counts = np.asarray(count)
         if counts.dtype.kind not in "iu":
             raise TypeError(f"count must be integer(s), got {count!r}")
+        if counts.ndim > 1 or counts.size not in (1, len(lower)):
+            raise ValueError(f"count must be one integer or {len(lower)} (one per axis), got {count!r}")
+        counts = np.broadcast_to(counts, (len(lower),))
         counts = tuple(int(c) for c in counts)
         counts = tuple(1 if lo == hi else c for lo, hi, c in zip(lower, upper, counts))
         return cls(lower, upper, counts)
@@ -90,7 +93,10 @@ class Grid:
         """Points ``lower + i·step`` up to ``upper`` on each axis; the span must be a whole number of
         steps (to 1e-9 relative), so that ``upper`` is on the grid."""
         lower, upper = _bounds(lower, upper)
-        steps = real_array("step", np.broadcast_to(np.asarray(step, dtype=float), (len(lower),)))
+        steps = real_array("step", step)
+        if steps.ndim > 1 or steps.size not in (1, len(lower)):
+            raise ValueError(f"step must be one number or {len(lower)} (one per axis), got {step!r}")
+        steps = np.broadcast_to(steps, (len(lower),))
         counts = []
         for i, (lo, hi, s) in enumerate(zip(lower, upper, steps)):
             if lo == hi:

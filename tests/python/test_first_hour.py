@@ -422,3 +422,20 @@ def test_study_file_mistakes_are_one_line_naming_the_key(tmp_path):
     evaluation = Evaluation.from_dict({"grid": {"lower": [0, 0, 0], "upper": [1, 1, 1], "count": 2}, "wrenches": 5})
     with pytest.raises(StudyError, match=r"^evaluation\.wrenches = 5: a list of wrenches, each 6 numbers$"):
         evaluation.wrenches(paper_robot())
+
+
+def test_grid_and_segment_arguments_are_named_when_wrong():
+    with pytest.raises(TypeError, match="step"):
+        taut.Grid.from_step([0, 0], [1, 1], "a")
+    with pytest.raises(ValueError, match=r"^step must be one number or 2"):
+        taut.Grid.from_step([0, 0], [1, 1], [0.5, 0.5, 0.5])
+    with pytest.raises(ValueError, match=r"^count must be one integer or 2"):
+        taut.Grid.from_count([0, 0], [1, 1], [2, 3, 4])
+    assert taut.Grid.from_count([0, 0], [1, 1], [2, 3]).count == (2, 3)
+    from taut.interference import segment_distances
+
+    with pytest.raises(ValueError, match=r"^a must have shape \(3,\) or \(k, 3\)"):
+        segment_distances(np.zeros(4), np.ones(4), np.zeros(4), np.ones(4))
+    with pytest.raises(ValueError, match="as many points"):
+        segment_distances(np.zeros((2, 3)), np.ones((2, 3)), np.zeros((1, 3)), np.ones((1, 3)))
+    assert segment_distances([0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0])[0, 0] == 1.0
