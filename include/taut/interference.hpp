@@ -219,15 +219,16 @@ inline void interference(const InterferenceQuery& q, const Eigen::Vector3d& p, c
         out.cable_a = bad;
         return;
     }
+    double reach[kMaxCables];  // each segment's largest coordinate: the scale of a pair's rounding
+    for (int i = 0; i < m; ++i)
+        reach[i] = max_of(seg.platform_end[i].cwiseAbs().maxCoeff(), seg.frame_end[i].cwiseAbs().maxCoeff());
     for (int i = 0; i < m; ++i)
         for (int j = i + 1; j < m; ++j) {
             const int k = pair_index(i, j, m);
             if (q.skip[k]) continue;
             double distance =
                 segment_distance(seg.platform_end[i], seg.frame_end[i], seg.platform_end[j], seg.frame_end[j]).distance;
-            const double scale = max_of(max_of(seg.platform_end[i].cwiseAbs().maxCoeff(), seg.frame_end[i].cwiseAbs().maxCoeff()),
-                                        max_of(seg.platform_end[j].cwiseAbs().maxCoeff(), seg.frame_end[j].cwiseAbs().maxCoeff()));
-            if (distance <= kMeetTolerance * scale) distance = 0.0;  // they meet, to rounding
+            if (distance <= kMeetTolerance * max_of(reach[i], reach[j])) distance = 0.0;  // they meet, to rounding
             out.distances[k] = distance;
             out.clearance = min_of(out.clearance, distance);
             if (cables_touch(distance, q.diameter)) {

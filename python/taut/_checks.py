@@ -75,28 +75,31 @@ def whole_numbers(name: str, value, what: str) -> list[int]:
     return [int(x) for x in items]
 
 
+def limit(name: str, value, m: int, *, checked: bool = True) -> np.ndarray:
+    """One tension limit (t_min or t_max) as an array of length m (a scalar applies to every
+    cable), non-negative."""
+    arr = real_array(name, value, finite=checked)
+    if arr.ndim == 0:
+        x = float(arr)
+        if x < 0.0:
+            raise ValueError(f"{name} = {x!r}: {NON_NEGATIVE}")
+        return np.full(m, x)
+    if arr.shape != (m,):
+        raise ValueError(f"{name} must be a scalar or have shape ({m},), got {arr.shape}")
+    # As arr.min() < 0.0: an array with a NaN is left to the finiteness check. For a robot's
+    # few cables a Python list is cheaper to scan than a numpy reduction (~3 µs a call).
+    values = arr.tolist()
+    if any(x < 0.0 for x in values) and not any(x != x for x in values):
+        i = int(np.flatnonzero(arr < 0.0)[0])
+        raise ValueError(f"{name}[{i}] = {float(arr[i])!r}: {NON_NEGATIVE}")
+    return arr
+
+
 def limits(t_min, t_max, m: int, *, checked: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Tension limits as two arrays of length m (a scalar applies to every cable), each
     non-negative (``NON_NEGATIVE``; t_max ≥ t_min then makes t_max non-negative too). With checked
     False, finiteness and order are left to the C++ core (which reports them as INVALID_INPUT)."""
-    def one(name, value):
-        arr = real_array(name, value, finite=checked)
-        if arr.ndim == 0:
-            x = float(arr)
-            if x < 0.0:
-                raise ValueError(f"{name} = {x!r}: {NON_NEGATIVE}")
-            return np.full(m, x)
-        if arr.shape != (m,):
-            raise ValueError(f"{name} must be a scalar or have shape ({m},), got {arr.shape}")
-        # As arr.min() < 0.0: an array with a NaN is left to the finiteness check. For a robot's
-        # few cables a Python list is cheaper to scan than a numpy reduction (~3 µs a call).
-        values = arr.tolist()
-        if any(x < 0.0 for x in values) and not any(x != x for x in values):
-            i = int(np.flatnonzero(arr < 0.0)[0])
-            raise ValueError(f"{name}[{i}] = {float(arr[i])!r}: {NON_NEGATIVE}")
-        return arr
-
-    lo, hi = one("t_min", t_min), one("t_max", t_max)
+    lo, hi = limit("t_min", t_min, m, checked=checked), limit("t_max", t_max, m, checked=checked)
     if not checked:
         return lo, hi
     bad = np.flatnonzero(lo > hi)

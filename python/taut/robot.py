@@ -649,26 +649,37 @@ def _json_object(pairs):
     return out
 
 
+def read_utf8(path: pathlib.Path, error=ValueError) -> str:
+    """The text of a file in UTF-8; ``error`` naming the file and the first byte that is not."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise error(f"{path.name}: not a text file in UTF-8 (byte {exc.start} is {exc.object[exc.start]:#04x})") from None
+
+
+def yaml_problem(exc) -> str:
+    """A PyYAML error in one line: "not valid YAML[ at line L, column C]: what"."""
+    if isinstance(exc, yaml.MarkedYAMLError):
+        mark = exc.problem_mark or exc.context_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        return f"not valid YAML{where}: {' '.join(str(exc.problem or exc.context or '').split())}"
+    return f"not valid YAML: {' '.join(str(exc).split())}"
+
+
 def _read(path: pathlib.Path):
     if path.is_dir():
         raise RobotFileError(f"{path}: a directory, not a robot file (a .yaml, .yml or .json file)")
     suffix = path.suffix.lower()
     if suffix not in (".yaml", ".yml", ".json"):
         raise RobotFileError(f"{path.name}: unknown file type {path.suffix!r}: a robot file ends in .yaml, .yml or .json")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise RobotFileError(f"{path.name}: not a text file in UTF-8 (byte {exc.start} is {exc.object[exc.start]:#04x})") from None
+    text = read_utf8(path, RobotFileError)
     try:
         if suffix == ".json":
             return json.loads(text, object_pairs_hook=_json_object)
         return yaml.load(text, Loader=_RobotYamlLoader)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = " ".join(str(exc.problem or exc.context or "").split())
-        raise RobotFileError(f"{path.name}: not valid YAML{where}: {problem}") from None
-    except (yaml.YAMLError, ValueError) as exc:
+    except yaml.YAMLError as exc:
+        raise RobotFileError(f"{path.name}: {yaml_problem(exc)}") from None
+    except ValueError as exc:  # JSON's errors, and the robot loader's own (e.g. a key given twice)
         kind = "JSON" if suffix == ".json" else "YAML"
         raise RobotFileError(f"{path.name}: not valid {kind}: {' '.join(str(exc).split())}") from None
 

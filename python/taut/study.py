@@ -70,7 +70,7 @@ from . import __version__
 from ._extras import require
 from .family import Family, FamilyError, InvalidDesign, _suggest, checked_mapping
 from .kinematics import rotation_zyx
-from .robot import Robot
+from .robot import Robot, read_utf8, yaml_problem
 from .solver import methods, solve_batch
 from .trajectory import solve_trajectory
 from .workspace import Grid, workspace, wrench_box
@@ -813,15 +813,9 @@ def load_study(path) -> dict:
 
     path = pathlib.Path(path)
     try:
-        spec = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except UnicodeDecodeError as exc:
-        raise StudyError(f"{path.name}: not a text file in UTF-8 (byte {exc.start} is {exc.object[exc.start]:#04x})") from None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        raise StudyError(f"{path.name}: not valid YAML{where}: {' '.join(str(exc.problem or exc.context or '').split())}") from None
+        spec = yaml.safe_load(read_utf8(path, StudyError))
     except yaml.YAMLError as exc:
-        raise StudyError(f"{path.name}: not valid YAML: {' '.join(str(exc).split())}") from None
+        raise StudyError(f"{path.name}: {yaml_problem(exc)}") from None
     try:
         spec = dict(_mapping("", spec, _STUDY_KEYS, ("family", "designs", "evaluation")))
         spec["family"] = Family.from_dict(spec["family"], relative_to=path.parent)

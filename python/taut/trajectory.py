@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from ._checks import NON_NEGATIVE, limits, real_array, real_scalar
+from ._checks import NON_NEGATIVE, limit, limits, real_array, real_scalar
 from ._text import status_summary
 from .realtime import _on_infeasible_options
 from .solver import Status, _cost, _method, _objective_options, _preferred_free_cables, _settings, _sizes
@@ -194,19 +194,10 @@ def _sample_limits(t_min, t_max, k: int, m: int):
     rows = []
     for name, value in (("t_min", t_min), ("t_max", t_max)):
         arr = real_array(name, value)
-        if arr.ndim == 0:
-            if float(arr) < 0.0:
-                raise ValueError(f"{name} = {float(arr)!r}: {NON_NEGATIVE}")
-            arr = np.full((k, m), float(arr))
-        elif arr.ndim == 1:
-            if arr.shape != (m,):
-                raise ValueError(f"{name} must be a scalar, ({m},) or ({k}, {m}) (a row per sample), got shape {arr.shape}")
-            negative = np.flatnonzero(arr < 0.0)
-            if negative.size:
-                raise ValueError(f"{name}[{int(negative[0])}] = {float(arr[negative[0]])!r}: {NON_NEGATIVE}")
-            arr = np.broadcast_to(arr, (k, m))
-        elif arr.shape != (k, m):
+        if arr.shape not in ((), (m,), (k, m)):
             raise ValueError(f"{name} must be a scalar, ({m},) or ({k}, {m}) (a row per sample), got shape {arr.shape}")
+        if arr.ndim < 2:  # one row for every sample, checked as taut.solve checks it
+            arr = np.broadcast_to(limit(name, arr, m), (k, m))
         else:
             negative = np.argwhere(arr < 0.0)
             if negative.size:

@@ -44,15 +44,16 @@ struct taut_solver {
 
 namespace {
 
+Settings settings_of(const taut_settings& c) noexcept {
+    return {c.feasibility_tolerance, c.residual_tolerance, c.rank_tolerance, c.iteration_limit};
+}
+
 SolverOptions options_of(const taut_options* c, int n) noexcept {
     SolverOptions o;
     if (!c) return o;
     o.method = static_cast<Method>(c->method);
     o.on_infeasible = static_cast<OnInfeasible>(c->on_infeasible);
-    o.settings.feasibility_tolerance = c->settings.feasibility_tolerance;
-    o.settings.residual_tolerance = c->settings.residual_tolerance;
-    o.settings.rank_tolerance = c->settings.rank_tolerance;
-    o.settings.iteration_limit = c->settings.iteration_limit;
+    o.settings = settings_of(c->settings);
     if (c->wrench_weights) o.wrench_weights = Eigen::Map<const Eigen::VectorXd>(c->wrench_weights, n);
     return o;
 }
@@ -60,8 +61,7 @@ SolverOptions options_of(const taut_options* c, int n) noexcept {
 bool valid_codes(const taut_options* c) noexcept {
     return !c || (c->method >= TAUT_METHOD_AUTO && c->method <= TAUT_METHOD_MAX_MARGIN &&
                   c->on_infeasible >= TAUT_ON_INFEASIBLE_FAIL && c->on_infeasible <= TAUT_ON_INFEASIBLE_HOLD &&
-                  settings_valid({c->settings.feasibility_tolerance, c->settings.residual_tolerance,
-                                  c->settings.rank_tolerance, c->settings.iteration_limit}));
+                  settings_valid(settings_of(c->settings)));
 }
 
 // The cost, or all ones when the caller gave none.
