@@ -36,6 +36,7 @@ tension_limits:
   max: 80.0
 mass: 1.0
 center_of_mass: [0.1645, 0.177, 0.149]
+inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.5, 0.5, 0.5]

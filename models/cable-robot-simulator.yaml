@@ -39,6 +39,7 @@ tension_limits:
   max: 14000.0
 mass: 100.0
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 10.0]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [5.9, 7.5, 4.3]

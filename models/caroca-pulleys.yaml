@@ -47,6 +47,7 @@ tension_limits:
   max: 1000.0
 mass: 150.0
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[6.5, 0.0, 0.0], [0.0, 20.0, 0.0], [0.0, 0.0, 22.5]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 1.0]

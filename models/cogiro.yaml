@@ -38,6 +38,7 @@ tension_limits:
   max: 5000.0
 mass: 91.058
 center_of_mass: [-0.034, -0.013, 0.264]
+inertia: [[36.598, -0.453, 3.012], [-0.453, 35.982, -1.539], [3.012, -1.539, 25.439]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 2.0]

@@ -34,6 +34,7 @@ tension_limits:
   max: 1200000.0
 mass: 30091.8
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[10000.0, 0.0, 0.0], [0.0, 10000.0, 0.0], [0.0, 0.0, 10000.0]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 100.0]

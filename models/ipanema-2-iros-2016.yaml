@@ -37,6 +37,7 @@ tension_limits:
   max: 200.0
 mass: 10.0
 center_of_mass: [0.0, 0.0, 0.5]
+inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 3.0]

@@ -30,6 +30,7 @@ tension_limits:
   max: 60.0
 mass: 5.0
 center_of_mass: [0.0, 0.0]
+inertia: 0.1  # kg·m², Izz about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0]
 home_pose:
   position: [0.0, 0.0]

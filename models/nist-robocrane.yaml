@@ -34,6 +34,7 @@ tension_limits:
   max: [1000.0, 5000.0, 1000.0, 5000.0, 5000.0, 5000.0]
 mass: 1.0
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 1.5]

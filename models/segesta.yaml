@@ -41,6 +41,7 @@ tension_limits:
   max: 5000.0
 mass: 0.125
 center_of_mass: [0.0, 0.0, 0.0]
+inertia: [[0.0003, 0.0, 0.0], [0.0, 0.0003, 0.0], [0.0, 0.0, 0.0003]]  # kg·m², about the centre of mass: CASPR's <inertia ref="com">
 gravity: [0.0, 0.0, -9.81]
 home_pose:
   position: [0.0, 0.0, 0.5]

@@ -68,6 +68,16 @@ def test_importing_the_transcribed_numbers_reproduces_the_shipped_model(name):
     assert imported == shipped
 
 
+def test_every_fixture_carries_caspr_inertia():
+    # Every CASPR bodies file at the recorded commits has an <inertia>: a fixture without one would
+    # let a shipped model drop it unnoticed (the comparison above would pass on both sides).
+    for name, (model, options) in FROM_CASPR.items():
+        bodies, _ = fixture_files(model)
+        assert "<inertia ref=" in bodies.read_text(), model
+        shipped = Robot.load(taut.model_path(name))
+        assert (shipped.inertia is not None) == options.get("mass", True), name
+
+
 def test_caspr_cable_sets_default_and_named():
     bodies, cables = fixture_files("IPAnema_1")
     default = Robot.from_caspr(bodies, cables)

@@ -6,6 +6,14 @@
       <physical>
         <mass>150</mass>
         <com_location>0 0 0</com_location>
+        <inertia ref="com">
+          <Ixx>6.5</Ixx>
+          <Iyy>20.0</Iyy>
+          <Izz>22.5</Izz>
+          <Ixy>0.0</Ixy>
+          <Ixz>0.0</Ixz>
+          <Iyz>0.0</Iyz>
+        </inertia>
       </physical>
     </link_rigid>
   </links>

@@ -6,6 +6,14 @@
       <physical>
         <mass>91.058</mass>
         <com_location>-0.034 -0.013 0.264</com_location>
+        <inertia ref="com">
+          <Ixx>36.598</Ixx>
+          <Iyy>35.982</Iyy>
+          <Izz>25.439</Izz>
+          <Ixy>-0.453</Ixy>
+          <Ixz>3.012</Ixz>
+          <Iyz>-1.539</Iyz>
+        </inertia>
       </physical>
     </link_rigid>
   </links>

@@ -6,6 +6,14 @@
       <physical>
         <mass>30091.8</mass>
         <com_location>0 0 0</com_location>
+        <inertia ref="com">
+          <Ixx>10000.0</Ixx>
+          <Iyy>10000.0</Iyy>
+          <Izz>10000.0</Izz>
+          <Ixy>0.0</Ixy>
+          <Ixz>0.0</Ixz>
+          <Iyz>0.0</Iyz>
+        </inertia>
       </physical>
     </link_rigid>
   </links>

@@ -6,6 +6,14 @@
       <physical>
         <mass>5</mass>
         <com_location>0.0 0.0 0.0</com_location>
+        <inertia ref="com">
+          <Ixx>0.0</Ixx>
+          <Iyy>0.0</Iyy>
+          <Izz>0.1</Izz>
+          <Ixy>0.0</Ixy>
+          <Ixz>0.0</Ixz>
+          <Iyz>0.0</Iyz>
+        </inertia>
       </physical>
     </link_rigid>
   </links>
