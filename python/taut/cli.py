@@ -638,21 +638,32 @@ _POSITION_COLUMNS = {"spatial": ["x", "y", "z"], "planar": ["x", "y"], "point2":
 _ORIENTATION_COLUMNS = {"spatial": ["alpha", "beta", "gamma"], "planar": ["theta"], "point2": [], "point3": []}
 
 
-def _read_trajectory_csv(path: Path, robot, degrees: bool, args=None):
-    """positions (k, dim), orientations (per Robot.structure_matrices) and wrenches (k, n) from a CSV."""
+def _csv_table(path: Path) -> list[list[str]]:
+    """The rows of a CSV file without its blank and comment (#) rows, the header first (stripped), a
+    UTF-8 byte-order mark dropped; a column named twice is an error (which one would count?)."""
     import csv
 
+    with open(path, newline="", encoding="utf-8-sig") as f:
+        rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    if rows:
+        rows[0] = [c.strip() for c in rows[0]]
+        twice = sorted({c for c in rows[0] if rows[0].count(c) > 1})
+        if twice:
+            raise CommandError(f"{path}: column(s) {', '.join(map(repr, twice))} given more than once")
+    return rows
+
+
+def _read_trajectory_csv(path: Path, robot, degrees: bool, args=None):
+    """positions (k, dim), orientations (per Robot.structure_matrices) and wrenches (k, n) from a CSV."""
     from .kinematics import rotation_zyx
 
     kind, n = robot.kind, robot.n_dof
     pos_cols, ori_cols = _POSITION_COLUMNS[kind], _ORIENTATION_COLUMNS[kind]
     w_cols = [f"w{i + 1}" for i in range(n)]
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    rows = [r for r in rows if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    rows = _csv_table(path)
     if not rows:
         raise CommandError(f"{path}: empty file (expected a header row: {','.join(pos_cols + ori_cols + w_cols)})")
-    header = [c.strip() for c in rows[0]]
+    header = rows[0]
     known = set(pos_cols + ori_cols + w_cols)
     for c in header:
         if c not in known:
@@ -698,43 +709,38 @@ def _trajectory_input(src: Path, robot, args):
     trajectory (*_trajectories.xml, .traj); the last two get w from the motion (the platform's
     weight and inertia: a robot without a mass gets w = 0, and a warning)."""
     motion = None
-    if src.suffix in (".xml", ".traj"):
+    if src.suffix.lower() in (".xml", ".traj"):
         from .importers.caspr_trajectories import read_caspr_motion
 
         motion = read_caspr_motion(src, robot.kind, args.caspr_trajectory)
     elif args.caspr_trajectory is not None:
         raise CommandError("--caspr-trajectory applies to a CASPR *_trajectories.xml file")
     else:
-        import csv
-
-        with open(src, newline="") as f:
-            header = next((r for r in csv.reader(f) if r and any(c.strip() for c in r)
-                           and not r[0].lstrip().startswith("#")), [])
-        if "t" in [c.strip() for c in header]:
-            motion = _waypoint_motion(src, robot, args)
+        rows = _csv_table(src)
+        if rows and "t" in rows[0]:
+            motion = _waypoint_motion(src, rows, robot, args)
     if motion is None:
-        for flag, given in (("--spline", args.spline), ("--step", args.step), ("--quasi-static", args.quasi_static)):
+        for flag, given in (("--spline", args.spline), ("--step", args.step is not None),
+                            ("--quasi-static", args.quasi_static)):
             if given:
                 raise CommandError(f"{flag} applies to waypoints (a t column) or a CASPR trajectory, not to samples "
                                    f"with their wrenches")
-        return _read_trajectory_csv(src, robot, args.degrees, args)
+        return (*_read_trajectory_csv(src, robot, args.degrees, args), None)
     if robot.mass is None:
         _warn(args, f"{robot.name} has no mass, so the wrench this motion needs is w = 0 at every sample "
                     f"(give a robot file with a mass, e.g. --robot ouyang-shang-2016-dynamic)")
-    return motion.positions, motion.orientations, motion.wrenches(robot, dynamic=not args.quasi_static)
+    return (motion.positions, motion.orientations, motion.wrenches(robot, dynamic=not args.quasi_static),
+            motion.times)
 
 
-def _waypoint_motion(src: Path, robot, args):
-    """The Motion of a waypoint CSV: t, the position and (optionally) the orientation columns."""
+def _waypoint_motion(src: Path, rows: list[list[str]], robot, args):
+    """The Motion of a waypoint CSV (its rows by _csv_table): t, the position and (optionally) the
+    orientation columns."""
     from .motion import Spline
 
     kind = robot.kind
     pos_cols, ori_cols = _POSITION_COLUMNS[kind], _ORIENTATION_COLUMNS[kind]
-    import csv
-
-    with open(src, newline="") as f:
-        rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
-    names = [c.strip() for c in rows[0]]
+    names = rows[0]
     values = np.empty((len(rows) - 1, len(names)))
     for r, row in enumerate(rows[1:]):
         if len(row) != len(names):
@@ -752,6 +758,8 @@ def _waypoint_motion(src: Path, robot, args):
     missing = [c for c in pos_cols if c not in names]
     if missing:
         raise CommandError(f"{src}: missing column(s) {', '.join(missing)}")
+    if any(c in names for c in ori_cols) and not all(c in names for c in ori_cols):
+        raise CommandError(f"{src}: give all of the orientation columns {', '.join(ori_cols)} or none")
     columns = [data["t"]] + [data[c] for c in pos_cols]
     angles = [data[c] if c in names else np.zeros(values.shape[0]) for c in ori_cols]
     if args.degrees:
@@ -759,8 +767,14 @@ def _waypoint_motion(src: Path, robot, args):
     values = np.column_stack(columns + angles)
     if not np.isfinite(values).all():
         raise CommandError(f"{src}: every waypoint value must be a finite number")
-    spline = Spline.through(kind, values[:, 0], values[:, 1:], args.spline or "cubic")
-    return spline.sample(step=args.step if args.step is not None else 0.01)
+    step = 0.01 if args.step is None else args.step
+    if not step > 0:
+        raise CommandError(f"--step {step:g}: the time between samples must be positive (s)")
+    try:
+        spline = Spline.through(kind, values[:, 0], values[:, 1:], args.spline or "cubic")
+        return spline.sample(step=step)
+    except ValueError as e:  # the waypoints' times (too few, not increasing) or too many samples
+        raise CommandError(f"{src}: {e}") from None
 
 
 def _json_flat_lists(obj: dict) -> str:
@@ -782,7 +796,7 @@ def _cmd_trajectory(args) -> int:
         raise CommandError("--json and -o - would both write to stdout: give -o FILE for the tensions, or leave out --json")
     _check_output(args.output, "--output")
     _check_html(args)
-    positions, orientations, wrenches = _trajectory_input(src, robot, args)
+    positions, orientations, wrenches, times = _trajectory_input(src, robot, args)
     outside = np.flatnonzero(_outside_frame(robot, positions))
     if outside.size:
         _warn(args, f"{outside.size} sample(s) lie outside the frame of {robot.name} (the box of its anchors, "
@@ -802,14 +816,16 @@ def _cmd_trajectory(args) -> int:
     m = robot.n_cables
     out = None if to_stdout else Path(args.output or src.with_name(src.stem + "-tensions.csv"))
     errors = res.wrench_error is not None  # relax or hold: A·T − w columns
-    lines = ["sample,status," + ",".join(f"t{j + 1}" for j in range(m)) + ",margin,rate_exceeded"
+    lines = ["sample," + ("time," if times is not None else "") + "status,"
+             + ",".join(f"t{j + 1}" for j in range(m)) + ",margin,rate_exceeded"
              + "".join(f",e{i + 1}" for i in range(robot.n_dof) if errors)]
     for s in range(len(res)):
         status = Status(int(res.status[s])).name
+        time = f"{times[s]:.10g}," if times is not None else ""
         values = ",".join("" if not np.isfinite(t) else f"{t:.10g}" for t in res.tensions[s])
         margin = "" if not np.isfinite(res.margin[s]) else f"{res.margin[s]:.10g}"
         error = "".join("," if not np.isfinite(e) else f",{e:.10g}" for e in res.wrench_error[s]) if errors else ""
-        lines.append(f"{s},{status},{values},{margin},{int(res.rate_exceeded[s])}{error}")
+        lines.append(f"{s},{time}{status},{values},{margin},{int(res.rate_exceeded[s])}{error}")
     text = "\n".join(lines) + "\n"
     if to_stdout:
         sys.stdout.write(text)
@@ -818,7 +834,8 @@ def _cmd_trajectory(args) -> int:
     if args.html is not None:
         from .html import trajectory_html
 
-        trajectory_html(robot, positions, orientations, res, args.html)
+        trajectory_html(robot, positions, orientations, res, args.html,
+                        **({} if times is None else {"x": times, "xlabel": "time [s]"}))
     report = sys.stderr if to_stdout else sys.stdout
     c = res.continuity
     ok = int(res.ok.sum())
@@ -1080,7 +1097,8 @@ def _parser() -> argparse.ArgumentParser:
                     "angles for spatial, theta for planar; radians unless --degrees), and the wrench the cables "
                     "supply w1 … wn (n = the robot's DOF, w = −(F; M), gravity included: used as given). Lines "
                     "starting with # are skipped. Output columns: sample,status,t1 … tm,margin,rate_exceeded "
-                    "(margin: the smallest distance of the tensions to a limit, N). Then it prints a continuity "
+                    "(margin: the smallest distance of the tensions to a limit, N; from waypoints or a CASPR "
+                    "trajectory a time column, s, follows sample). Then it prints a continuity "
                     "summary: the largest tension step, and the steps out of proportion to the motion, each step's "
                     "rate of change against its neighbours' (the test is defined in taut.trajectory). Exit code 1 "
                     "when a sample has no solution (RELAXED and HELD samples count as answered). Instead of samples with their wrenches the input can be waypoints, "
@@ -1092,7 +1110,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--spline", choices=["linear", "cubic", "quintic"],
                    help="waypoints: the spline through them (default cubic: C², at rest at both ends; quintic: rest "
                         "to rest at every waypoint; see taut.motion)")
-    p.add_argument("--step", type=_finite, metavar="S", help="waypoints: seconds between samples (default 0.01)")
+    p.add_argument("--step", type=_finite, metavar="S", help="waypoints: seconds between samples, from the first waypoint's time; the last waypoint's time is "
+                        "a sample too (default 0.01)")
     p.add_argument("--quasi-static", action="store_true",
                    help="waypoints or CASPR trajectories: w from the weight alone, not from the motion (Newton–Euler)")
     p.add_argument("--caspr-trajectory", metavar="ID", help="the trajectory of a CASPR *_trajectories.xml file to run "

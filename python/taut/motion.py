@@ -232,9 +232,15 @@ class Spline:
         ddq = 2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))
         return q, dq / h, ddq / h**2
 
-    def sample(self, times=None, *, step: float | None = None) -> "Motion":
-        """The ``Motion`` at the given times (k,), or every ``step`` seconds on each segment from its
-        start (CASPR's sampling: t_i, t_i + step, … up to t_{i+1}, and the last waypoint's time)."""
+    def sample(self, times=None, *, step: float | None = None, per_segment: bool = False) -> "Motion":
+        """The ``Motion`` at the given times (k,), or every ``step`` seconds: t_0, t_0 + step, … and
+        the last waypoint's time t_end (also when step does not divide the span).
+
+        per_segment=True samples as CASPR does (``JointTrajectory.m``), for a CASPR trajectory's
+        samples to be CASPR's: each segment every step from its own start, t_i, t_i + step, … ≤
+        t_{i+1}, the first sample of each later segment left out (it is the previous segment's
+        end only when step divides that segment), and no t_end added: waypoints between two
+        steps are not samples, and the spacing restarts at each segment."""
         if (times is None) == (step is None):
             raise ValueError("give the sample times or step=, not both and not neither")
         if step is not None:
@@ -243,18 +249,22 @@ class Spline:
                 raise ValueError(f"step = {step!r}: the time between samples must be positive")
             if (self.times[-1] - self.times[0]) / step > 1e8:
                 raise ValueError(f"step = {step!r}: more than 1e8 samples over {self.times[-1] - self.times[0]:g} s")
-            parts = []
-            for i in range(len(self.times) - 1):
-                t0, t1 = self.times[i], self.times[i + 1]
+
+            def every_step(t0, t1):
                 count = int(np.floor((t1 - t0) / step + 1e-9)) + 1
                 part = t0 + step * np.arange(count)
                 # a whole number of steps ends on t1, not a rounding past it (0.1·3 is 0.30000000000000004)
                 if abs(part[-1] - t1) <= 1e-9 * step:
                     part[-1] = t1
-                parts.append(part[1:] if i else part)
-            times = np.concatenate(parts)
-            if times[-1] < self.times[-1] - 1e-9 * step:
-                times = np.append(times, self.times[-1])
+                return part
+
+            if per_segment:
+                times = np.concatenate([every_step(self.times[i], self.times[i + 1])[1 if i else 0:]
+                                        for i in range(len(self.times) - 1)])
+            else:
+                times = every_step(self.times[0], self.times[-1])
+                if times[-1] < self.times[-1]:
+                    times = np.append(times, self.times[-1])
         t = real_array("times", times, ndim=1)
         q, dq, ddq = self.evaluate(t)
         return Motion.from_coordinates(self.kind, t, q, dq, ddq, euler=self.euler)

@@ -19,8 +19,9 @@ def run(capsys, *argv):
 
 
 def tensions_of(path):
-    lines = path.read_text().splitlines()[1:]
-    return np.array([[float(v) for v in line.split(",")[2:10]] for line in lines])
+    lines = path.read_text().splitlines()
+    first = lines[0].split(",").index("t1")
+    return np.array([[float(v) for v in line.split(",")[first:first + 8]] for line in lines[1:]])
 
 
 @pytest.mark.parametrize("quasi_static", [False, True])
@@ -70,3 +71,43 @@ def test_workspace_acceleration_box(capsys):
     assert f"wrench-feasible  {int(want.feasible.sum()):,} positions" in out
     code, out, err = run(capsys, *argv, "--acceleration-box", 1, 2, 3)
     assert code == 2 and "--acceleration-box needs 12 values" in err
+
+
+def test_samples_of_waypoints_carry_their_times(tmp_path, capsys):
+    src = tmp_path / "waypoints.csv"
+    src.write_text("\ufefft,x,y,z\n0,0,0,1\n0.25,0.1,0,1\n0.5,0.1,0.1,1\n")  # a byte-order mark, as Excel writes
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ipanema-1", "--step", "0.1", "--quasi-static")
+    assert code == 0, err
+    lines = (tmp_path / "waypoints-tensions.csv").read_text().splitlines()
+    assert lines[0].startswith("sample,time,status,t1,")
+    assert [float(line.split(",")[1]) for line in lines[1:]] == [0.0, 0.1, 0.2, 0.3, 0.4, 0.5]
+
+
+@pytest.mark.parametrize("content, argv, words", [
+    ("t,x,y,z\n0,0,0,1\n", [], ["bad.csv", "times has 1 value"]),
+    ("t,x,y,z\n0,0,0,1\n1,0.1,0,1\n", ["--step", "0"], ["--step 0", "positive"]),
+    ("t,x,y,z,gamma\n0,0,0,1,0\n1,0.1,0,1,0\n", [], ["orientation columns alpha, beta, gamma"]),
+    ("t,x,y,z,t\n0,0,0,1,5\n1,0.1,0,1,6\n", [], ["'t' given more than once"]),
+])
+def test_waypoint_files_that_cannot_be_read_as_meant(tmp_path, capsys, content, argv, words):
+    src = tmp_path / "bad.csv"
+    src.write_text(content)
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ipanema-1", *argv)
+    assert code == 2 and err.count("\n") == 1, err
+    for word in words:
+        assert word in err, err
+
+
+def test_sample_files_refuse_a_column_given_twice(tmp_path, capsys):
+    src = tmp_path / "twice.csv"
+    src.write_text("x,y,z,w1,w2,w3,w4,w5,w6,x\n0,0,1,0,0,245,0,0,0,0.9\n")
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ipanema-1")
+    assert code == 2 and "'x' given more than once" in err
+
+
+def test_caspr_trajectory_suffix_in_capitals(tmp_path, capsys):
+    src = tmp_path / "EXAMPLE_TRAJECTORIES.XML"
+    src.write_bytes((CASPR / "example_trajectories.xml").read_bytes())
+    code, out, err = run(capsys, "trajectory", src, "--robot", "ipanema-1", "--caspr-trajectory", "line",
+                         "-o", tmp_path / "t.csv")
+    assert "16 samples" in out, err

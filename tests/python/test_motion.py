@@ -292,6 +292,20 @@ def test_readme_quotes_the_gaps_and_the_dynamic_workspace_it_shows():
     assert quoted in " ".join(section.split())
 
 
+def test_step_samples_are_uniform_from_the_start_and_end_on_the_last_waypoint():
+    spline = taut.Spline.through("point3", np.array([0.0, 0.25, 0.5]), np.full((3, 3), 0.5), "cubic")
+    np.testing.assert_allclose(spline.sample(step=0.1).times, [0.0, 0.1, 0.2, 0.3, 0.4, 0.5], atol=1e-15)
+    short = taut.Spline.through("point3", np.array([0.0, 0.25]), np.full((2, 3), 0.5), "cubic")
+    np.testing.assert_allclose(short.sample(step=0.1).times, [0.0, 0.1, 0.2, 0.25], atol=1e-15)
+    # CASPR's own sampling: each segment from its start, its first sample dropped after the first,
+    # no end added (JointTrajectory.m: t_p:time_step:t_{p+1}, then time_section(:, 1) = [] for p > 1)
+    np.testing.assert_allclose(spline.sample(step=0.1, per_segment=True).times, [0.0, 0.1, 0.2, 0.35, 0.45],
+                               atol=1e-15)
+    np.testing.assert_allclose(short.sample(step=0.1, per_segment=True).times, [0.0, 0.1, 0.2], atol=1e-15)
+    even = taut.Spline.through("point3", np.array([0.0, 1.0, 1.5]), np.full((3, 3), 0.5), "cubic")
+    np.testing.assert_allclose(even.sample(step=0.1, per_segment=True).times, np.linspace(0, 1.5, 16), atol=1e-12)
+
+
 def test_a_step_that_divides_a_segment_ends_on_its_waypoint():
     # 0.1 · 3 is 0.30000000000000004: the last sample of [0, 0.3] is 0.3, not past the spline's end
     for times in ([0.0, 0.3], [0.0, 1.0, 1.7], [0.0, 0.7, 1.4, 2.1]):

@@ -17,7 +17,8 @@ q is CASPR's joint vector: SPATIAL_EULER_XYZ (x y z a b g) with R = Rx(a)·Ry(b)
 spatial spline has ``euler="xyz"`` and q̇, q̈ are those angles' rates (turned into ω, α in the base
 frame when sampled); PLANAR_XY (x y θ); TRANSLATIONAL_XYZ (x y z). Each coordinate is interpolated
 on its own, as CASPR does, and sampled as CASPR samples: every ``time_step`` from each segment's
-start (``Spline.sample(step=...)``).
+start, the first sample of each later segment left out, no end added
+(``Spline.sample(step=..., per_segment=True)``).
 """
 
 from __future__ import annotations
@@ -123,7 +124,7 @@ def read_caspr_motion(path, kind: str, trajectory: str | None = None) -> Motion:
     if trajectory not in splines:
         raise ValueError(f"{path.name}: no trajectory {trajectory!r}; the trajectories are {', '.join(splines)}")
     spline, step = splines[trajectory]
-    return spline.sample(step=step)
+    return spline.sample(step=step, per_segment=True)
 
 
 def read_caspr_traj(path, kind: str):
