@@ -181,6 +181,29 @@ def test_what_caspr_cannot_express_is_not_exported(tmp_path):
     assert not (tmp_path / "b.xml").exists()
 
 
+def test_export_escapes_names_and_refuses_what_would_come_back_changed(tmp_path):
+    d = Robot.load(taut.model_path("caroca-pulleys")).to_dict()
+    d["name"] = 'CAROCA "big" & <small>'
+    robot = Robot.from_dict(d)
+    robot.to_caspr(tmp_path / "b.xml", tmp_path / "c.xml", cable_set="a&b")
+    back = Robot.from_caspr(tmp_path / "b.xml", tmp_path / "c.xml", "a&b", name=robot.name)
+    assert back.provenance["cable_set"] == "a&b"
+    np.testing.assert_array_equal(back.anchors, robot.anchors)
+    d["pulleys"][2]["zero_direction"] = [0.0, 1.0, 0.0]  # CASPR has no such field
+    with pytest.raises(ValueError, match=r"cable 3's pulley has zero_direction \[0\.0, 1\.0, 0\.0\]"):
+        Robot.from_dict(d).to_caspr(tmp_path / "b2.xml", tmp_path / "c2.xml")
+
+
+def test_a_joint_offset_from_the_base_origin_is_refused(tmp_path):
+    bodies, cables = write_model(tmp_path)
+    text = bodies.read_text().replace("</physical>", "</physical><parent><num>0</num><location>0.5 0 0</location></parent>")
+    bodies.write_text(text)
+    with pytest.raises(ModelImportError, match=r"M_bodies\.xml:\d+: <location>: '0\.5 0 0': the link's joint is offset"):
+        Robot.from_caspr(bodies, cables)
+    bodies.write_text(text.replace("0.5 0 0", "0 0 0"))
+    assert Robot.from_caspr(bodies, cables).n_cables > 0
+
+
 # --- bad files: one line naming the file, the line and the element; nothing written -----------------
 
 def run_import(*args):
@@ -301,6 +324,12 @@ def test_wirex_model_reads_chains_pulley_frames_mass_and_limits():
     (lambda s: s.replace("  </robot>", '    <platform id="1" mass="2"/>\n  </robot>'),
      r"ipanema1-pulleys\.wcrfx:\d+: <platform>: 2 platforms"),
     (lambda s: s.replace('motionpattern="3R3T"', 'motionpattern="2R3T"'), r"<robot>: motionpattern = '2R3T' is not imported"),
+    (lambda s: s.replace('<chain id="1" platform_id="1"', '<chain id="1" platform_id="2"', 1),
+     r"ipanema1-pulleys\.wcrfx:9: <chain>: platform_id = '2', where an earlier chain has 1: taut imports robots with one"),
+    (lambda s: s.replace('a31="0" a32="0" a33="1"', 'a31="0" a32="0" a33="0"', 1),
+     r"ipanema1-pulleys\.wcrfx:6: <base>: the pulley frame a11 … a33 is not a rotation"),
+    (lambda s: s.replace('a11="1" a12="0"', 'a11="2" a12="0"', 1),
+     r"ipanema1-pulleys\.wcrfx:6: <base>: the pulley frame a11 … a33 is not a rotation .*: 2 0 0 0 1 0 0 0 1"),
 ])
 def test_bad_wirex_file_is_one_line_naming_file_line_and_element(tmp_path, edit, message):
     bad = tmp_path / WIREX.name
@@ -311,6 +340,12 @@ def test_bad_wirex_file_is_one_line_naming_file_line_and_element(tmp_path, edit,
     done = run_import("wirex", bad, "-o", out)
     assert done.returncode == 2 and len(done.stderr.strip().splitlines()) == 1, done.stderr
     assert not out.exists()
+
+
+def test_wirex_chains_may_name_their_one_platform_by_any_id(tmp_path):
+    renumbered = tmp_path / WIREX.name  # the same name: the file's name is part of the description
+    renumbered.write_text(WIREX.read_text().replace('platform_id="1"', 'platform_id="0"'))
+    assert Robot.from_wirex(renumbered) == Robot.from_wirex(WIREX)
 
 
 def test_taut_import_wirex(tmp_path):

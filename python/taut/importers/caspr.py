@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import math
 import pathlib
+from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
@@ -114,6 +115,11 @@ def _bodies(path) -> dict:
     if kind == "point3" and any(com):
         com_element.fail(f"{com_element.text!r}: a TRANSLATIONAL_XYZ point mass has its centre of mass at its point")
     inertia = _inertia(physical, kind, mass, com)
+    parent = link.find("parent")
+    location = None if parent is None else parent.find("location")
+    if location is not None and any(location.numbers(3)):
+        location.fail(f"{location.text!r}: the link's joint is offset from the base frame's origin; taut imports "
+                      f"links jointed at the origin (0 0 0)")
     home = None
     q = joint.attribute_numbers("q_initial", {"spatial": 6, "planar": 3, "point3": 3}[kind])
     if q is not None:
@@ -308,17 +314,18 @@ def write_caspr(robot, bodies_xml, cables_xml, cable_set: str = "original") -> N
             q = f' q_initial="{x!r} {y!r} {float(home.get("orientation") or 0.0)!r}"'
         else:
             q = f' q_initial="{xyz(home["position"])}"'
+    _check_zero_directions(robot)
     mass = robot.mass if robot.mass is not None else 1.0
     pathlib.Path(bodies_xml).write_text(
         '<?xml version="1.0" encoding="utf-8"?>\n<bodies_system>\n  <links>\n'
-        f'    <link_rigid num="1" name="{robot.name}">\n      <joint type="{joint}"{q}/>\n'
+        f'    <link_rigid num="1" name={quoteattr(robot.name)}>\n      <joint type="{joint}"{q}/>\n'
         f'      <physical>\n        <mass>{mass!r}</mass>\n        <com_location>{xyz(robot.center_of_mass)}</com_location>\n'
         f'        <end_location>0 0 0</end_location>\n        <inertia ref="com">{_inertia_xml(robot)}</inertia>\n'
         '      </physical>\n'
         '      <parent><num>0</num><location>0 0 0</location></parent>\n    </link_rigid>\n  </links>\n</bodies_system>\n',
         encoding="utf-8")
-    lines = ['<?xml version="1.0" encoding="utf-8"?>', f'<cables default_cable_set="{cable_set}">',
-             f'  <cable_set id="{cable_set}">']
+    lines = ['<?xml version="1.0" encoding="utf-8"?>', f'<cables default_cable_set={quoteattr(cable_set)}>',
+             f'  <cable_set id={quoteattr(cable_set)}>']
     pulleys = robot.to_dict().get("pulleys") or [None] * robot.n_cables
     for i in range(robot.n_cables):
         lines += [f'    <cable_ideal name="cable {i + 1}" attachment_reference="joint">',
@@ -335,6 +342,24 @@ def write_caspr(robot, bodies_xml, cables_xml, cable_set: str = "original") -> N
                   '      </attachments>', '    </cable_ideal>']
     lines += ['  </cable_set>', '</cables>', '']
     pathlib.Path(cables_xml).write_text("\n".join(lines), encoding="utf-8")
+
+
+def _check_zero_directions(robot) -> None:
+    """CASPR's pulleys have no zero_direction (where the swivel angle is 0): a robot that gives one
+    other than the default would come back with other swivel angles, so it is refused."""
+    if not robot.has_pulleys:
+        return
+    d = robot.to_dict()
+    for entry in d["pulleys"]:
+        if entry is not None:
+            entry.pop("zero_direction", None)
+    defaults = type(robot).from_dict(d).pulleys
+    for i, (given, default) in enumerate(zip(robot.pulleys, defaults)):
+        if given is not None and not np.allclose(given["zero_direction"], default["zero_direction"], rtol=0, atol=1e-12):
+            raise ValueError(
+                f"robot {robot.name!r}: cable {i + 1}'s pulley has zero_direction {given['zero_direction']}, which "
+                f"CASPR's pulleys cannot hold (read back, the swivel angles would be measured from "
+                f"{default['zero_direction']}); leave zero_direction out to export")
 
 
 def _inertia_xml(robot) -> str:

@@ -87,9 +87,14 @@ def read_wirex(path, *, name: str | None = None, mass: bool = True, t_min=None, 
     if len(platforms) > 1:
         platforms[1].fail(f"{len(platforms)} platforms: taut imports robots with one platform")
     anchors, attachments, pulleys = [], [], []
+    platform_ids = {}  # the chains' platform_id values: one platform, so one value
     for chain in chains:
-        if "platform_id" in chain.attrib and chain.attribute_numbers("platform_id", 1)[0] != 1:
-            chain.fail(f"platform_id = {chain.attrib['platform_id']!r}: taut imports robots with one platform")
+        if "platform_id" in chain.attrib:
+            platform_ids.setdefault(chain.attribute_numbers("platform_id", 1)[0], chain)
+            if len(platform_ids) > 1:
+                first = next(iter(platform_ids))
+                chain.fail(f"platform_id = {chain.attrib['platform_id']!r}, where an earlier chain has "
+                           f"{first:g}: taut imports robots with one platform")
         base = chain.require("base")
         anchors.append(_point(base, dim))
         attachments.append(_point(chain.require("platform"), dim))
@@ -99,6 +104,10 @@ def read_wirex(path, *, name: str | None = None, mass: bool = True, t_min=None, 
         if radius > 0:
             frame = np.array([[_attribute(base, f"a{r}{c}", 1.0 if r == c else 0.0) for c in (1, 2, 3)] for r in (1, 2, 3)])
             axis, zero = frame[:, 2], frame[:, 0]
+            # The frame is a rotation, written to a few digits: more than rounding off is refused.
+            if np.abs(frame.T @ frame - np.eye(3)).max() > 1e-3:
+                base.fail("the pulley frame a11 … a33 is not a rotation (its columns are not orthonormal): "
+                          + " ".join(f"{x:g}" for x in frame.ravel()))
             if dim == 2:
                 if abs(axis[2]) > 1e-12 or abs(zero[2]) > 1e-12:
                     base.fail("a planar model's pulley axis and zero direction lie in the plane (a33 = a31 = 0)")
