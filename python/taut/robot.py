@@ -550,7 +550,10 @@ def _home_pose(value, kind: str):
                 _fail(f"home_pose.orientation = {_show(orientation)}: Z-Y-X Euler angles (alpha, beta, gamma) in rad, 3 numbers")
             for j, x in enumerate(orientation):
                 _number(f"home_pose.orientation[{j}]", x)
-            orientation = real_array("home_pose.orientation", orientation, shape=(3,)).tolist()
+            try:
+                orientation = real_array("home_pose.orientation", orientation, shape=(3,)).tolist()
+            except (TypeError, ValueError) as exc:
+                _fail(str(exc))
         elif kind == "planar":
             orientation = _scalar("home_pose.orientation", orientation)
         else:
@@ -612,7 +615,7 @@ def _provenance(value):
 # --- file reading ----------------------------------------------------------------------------------
 
 class _RobotYamlLoader(yaml.SafeLoader):
-    """SafeLoader that rejects a key given twice and reads 1e3 / 2.5e-2 as numbers (YAML 1.2)."""
+    """SafeLoader that rejects a key given twice and reads 1e3, 2.5e-2 and -.5 as numbers (YAML 1.2)."""
 
 
 def _construct_mapping(loader, node, deep=False):
@@ -637,6 +640,11 @@ _RobotYamlLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
     re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
     list("-+0123456789"),
+)
+_RobotYamlLoader.add_implicit_resolver(  # -.5 and +.5 (YAML 1.1 reads .5 only)
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]\.[0-9][0-9_]*(?:[eE][-+]?[0-9]+)?$"),
+    list("-+"),
 )
 
 

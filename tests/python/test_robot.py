@@ -305,6 +305,14 @@ def test_yaml_exponents_without_dot_are_numbers(tmp_path):
     np.testing.assert_array_equal(Robot.load(tmp_path / "r.yaml").t_max, 540.0)
 
 
+def test_yaml_signed_numbers_without_a_leading_digit_are_numbers(tmp_path):
+    d = valid_spatial()
+    d["center_of_mass"] = ["-.1", "+.2", "-.5e-1"]  # written below without quotes
+    text = yaml.safe_dump(d).replace("'-.1'", "-.1").replace("'+.2'", "+.2").replace("'-.5e-1'", "-.5e-1")
+    (tmp_path / "r.yaml").write_text(text, encoding="utf-8")
+    np.testing.assert_array_equal(Robot.load(tmp_path / "r.yaml").center_of_mass, [-0.1, 0.2, -0.05])
+
+
 # --- validation errors -----------------------------------------------------------------------------
 
 def _set(path, value):
@@ -406,6 +414,8 @@ ERRORS = [
     ("gravity-text", valid_spatial, _set(("gravity",), [0, 0, "down"]), ["gravity[2] = 'down'", "not a number"]),
     ("gravity-length-planar", valid_planar, _set(("gravity",), [0, 0, -9.81]), ["gravity = [0, 0, -9.81]", "2 numbers"]),
     ("limits-not-mapping", valid_spatial, _set(("tension_limits",), [1, 540]), ["tension_limits = [1, 540]", "min' and 'max'"]),
+    ("home-orientation-nan", valid_spatial, _set(("home_pose",), {"position": [0.5, 0.5, 0.5], "orientation": [0, float("nan"), 0]}),
+     ["home_pose.orientation[1] is nan"]),
 ]
 
 
