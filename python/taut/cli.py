@@ -363,7 +363,7 @@ def _cmd_import(args) -> int:
             raise CommandError("taut import caspr takes two files: BODIES.xml CABLES.xml")
         if args.t_min is not None or args.t_max is not None:
             raise CommandError("--t-min / --t-max apply to WireX models (CASPR files give their limits)")
-        options = {"mass": args.mass}
+        options = {"mass": args.mass, "inertia": args.inertia}
         if args.name:
             options["name"] = args.name
         robot = Robot.from_caspr(args.files[0], args.files[1], args.cable_set, **options)
@@ -372,6 +372,8 @@ def _cmd_import(args) -> int:
             raise CommandError("taut import wirex takes one file: ROBOT.wcrfx")
         if args.cable_set is not None:
             raise CommandError("--cable-set applies to CASPR models only")
+        if not args.inertia:
+            raise CommandError("--no-inertia applies to CASPR models (WireX files give no inertia)")
         robot = Robot.from_wirex(args.files[0], name=args.name, mass=args.mass, t_min=args.t_min, t_max=args.t_max)
     text = robot.to_yaml()
     if args.output in (None, "-"):
@@ -1060,7 +1062,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", metavar="ROBOT.yaml", help="the robot file to write (default: stdout)")
     p.add_argument("--cable-set", help="CASPR: the cable set's id (default: the file's default_cable_set)")
     p.add_argument("--name", help="the robot's name (default from the files)")
-    p.add_argument("--no-mass", dest="mass", action="store_false", help="leave the model's mass out (a placeholder)")
+    p.add_argument("--no-mass", dest="mass", action="store_false",
+                   help="leave the model's mass (and inertia) out: a placeholder")
+    p.add_argument("--no-inertia", dest="inertia", action="store_false",
+                   help="CASPR: leave the model's inertia out (a placeholder, e.g. the identity to_caspr writes for "
+                        "a robot without one)")
     p.add_argument("--t-min", type=_finite, help="WireX: the cables' lower force limit in N (replaces the file's)")
     p.add_argument("--t-max", type=_finite, help="WireX: the cables' upper force limit in N (replaces the file's)")
     p.set_defaults(func=_cmd_import)

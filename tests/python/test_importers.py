@@ -273,6 +273,12 @@ def test_taut_import_writes_the_robot(tmp_path):
     robot = Robot.load(out)
     assert robot.has_pulleys and robot.name == "c"
     assert yaml.safe_load(out.read_text())["pulleys"][0] == {"radius": 0.045, "axis": [0.0, 0.0, 1.0]}
+    assert robot.inertia is not None
+    done = run_import("caspr", *fixture_files("CAROCA"), "--no-inertia", "-o", out)
+    assert done.returncode == 0, done.stderr
+    assert Robot.load(out).inertia is None and Robot.load(out).mass == 150
+    done = run_import("wirex", WIREX, "--no-inertia")
+    assert done.returncode == 2 and "--no-inertia applies to CASPR models" in done.stderr
 
 
 @pytest.mark.parametrize("name, feasible_at_home", [("fast", False), ("nist-robocrane", True)])
