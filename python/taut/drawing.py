@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["draw_robot"]
+__all__ = ["draw_robot", "cable_paths"]
 
 
 def _arc(center, entry, axis, radius, angle, count=60):
@@ -16,6 +16,25 @@ def _arc(center, entry, axis, radius, angle, count=60):
     e = (center - entry) / radius
     phi = np.linspace(0.0, angle, count)[:, None]
     return center + radius * (-np.cos(phi) * e + np.sin(phi) * axis)
+
+
+def cable_paths(robot, position, orientation=None) -> list[np.ndarray]:
+    """Each cable's course at one pose as a polyline (q, 3) in the base frame (z = 0 for a planar
+    robot): from its platform attachment to where it leaves the frame (the anchor, or with a pulley
+    the tangent point) and, with a pulley, on along the wound arc to the anchor F."""
+    runs = robot.cable_runs(position, orientation)
+    dim = robot.dim
+    pad = (lambda a: np.pad(np.asarray(a, dtype=float), [(0, 0)] * (np.ndim(a) - 1) + [(0, 3 - dim)]))
+    B = pad(np.asarray(position, dtype=float)) + pad(robot.attachments) @ robot._rotation(orientation).T
+    P, C, F = pad(runs.exit_points), pad(runs.centers), pad(robot.anchors)
+    paths = []
+    for i, pulley in enumerate(robot.pulleys or [None] * robot.n_cables):
+        if pulley is None:
+            paths.append(np.stack([B[i], F[i]]))
+        else:
+            arc = _arc(C[i], F[i], pad(np.array(pulley["axis"])), pulley["radius"], runs.wrap_angles[i])
+            paths.append(np.vstack([B[i], P[i], arc[::-1]]))
+    return paths
 
 
 def draw_robot(robot, position, orientation=None, path=None, *, close_up: int | None = None, title=None):

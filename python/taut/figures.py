@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .drawing import cable_paths
+
 #: The paper's trajectories: (name, x label, description).
 LINE_WRENCH = (5.5, 5.0, 5.5, 0.4, 0.5, 0.4)
 PAPER_ORIENTATION_DEG = (2.0, 3.0, 1.0)
@@ -344,15 +346,18 @@ def plot_robot(robot, pose, tensions=None, *, wrench=None, ax=None, title=None, 
     t_hi = float(inverse(1.0))
     norm = colors.FuncNorm((forward, inverse), t_lo, t_hi)
     cmap = plt.get_cmap("plasma_r")
+    # each cable from its platform point to where it leaves the frame, and over its pulley's arc
+    courses = cable_paths(robot, position, orientation) if robot.has_pulleys else [np.stack(e) for e in zip(points, anchors)]
     for i in range(m):
+        course = courses[i][:, pick].T
         if tensions is None or not np.isfinite(tensions[i]):
-            line(points[i], anchors[i], color="0.55", lw=1.0, zorder=3)
+            ax.plot(*course, color="0.55", lw=1.0, zorder=3)
             continue
         t = tensions[i]
         on_limit = min(abs(t - robot.t_min[i]), abs(t - robot.t_max[i])) <= 1e-9 * (1.0 + abs(t))
         share = float(np.clip(norm(t), 0.0, 1.0))
-        line(points[i], anchors[i], color=cmap(0.08 + 0.92 * share), lw=1.4 + 3.6 * share,
-             ls=(0, (3, 1.5)) if on_limit else "-", zorder=3, solid_capstyle="round")
+        ax.plot(*course, color=cmap(0.08 + 0.92 * share), lw=1.4 + 3.6 * share,
+                ls=(0, (3, 1.5)) if on_limit else "-", zorder=3, solid_capstyle="round")
     offset = 0.035 * size
     for i in range(m):  # the label sits just outside the anchor, away from the frame's centre
         away = anchors[i] - (lower + upper) / 2

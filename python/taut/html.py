@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ._extras import require
+from .drawing import cable_paths
 from .figures import tension_scale, tension_ticks
 
 #: At most this many animation frames; a longer trajectory shows every k-th sample in the 3-D view
@@ -89,9 +90,15 @@ def trajectory_html(robot, positions, orientations, result, path, *, x=None, xla
 
     Scatter = go.Scatter3d if space else go.Scatter
 
+    def courses(s):  # each cable from its platform point to the frame, over its pulley's arc
+        if not robot.has_pulleys:
+            return [np.stack(ends) for ends in zip(p3[s] + local @ rotations[s].T, anchors)]
+        angle = {"spatial": rotations[s], "planar": float(np.arctan2(rotations[s][1, 0], rotations[s][0, 0]))}
+        return cable_paths(robot, positions[s], angle.get(robot.kind))
+
     def cable_traces(s):
-        exits = p3[s] + local @ rotations[s].T
-        return [Scatter(**xyz(np.vstack([exits[i], anchors[i]])), mode="lines", showlegend=False,
+        course = courses(s)
+        return [Scatter(**xyz(course[i]), mode="lines", showlegend=False,
                         line=dict(color=colour(tensions[s, i]), width=width(tensions[s, i])),
                         hovertext=f"cable {i + 1}: " + (f"{tensions[s, i]:.4g} N" if np.isfinite(tensions[s, i]) else "no solution"),
                         hoverinfo="text")

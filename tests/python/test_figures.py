@@ -77,15 +77,20 @@ def test_plot_robot_draws_every_cable_coloured_by_its_tension(name, tmp_path):
     else:
         R3 = np.eye(3)
     starts = np.pad(np.asarray(position, float), (0, 3 - robot.dim)) + np.pad(robot.attachments, ((0, 0), (0, 3 - robot.dim))) @ R3.T
+    # A cable runs from its platform point to its anchor; over a pulley, by the tangent point where
+    # it leaves the frame (Robot.cable_runs) and the wound arc.
+    runs = robot.cable_runs(position, orientation)
+    exits = np.pad(runs.exit_points, ((0, 0), (0, 3 - robot.dim)))
     drawn = {}
     for line in ax.get_lines():
         data = np.array(line.get_data_3d() if hasattr(line, "get_data_3d") else line.get_data()).T
-        if data.shape[0] != 2:
+        if data.shape[0] < 2:
             continue
-        end = np.pad(data[1], (0, 3 - data.shape[1]))
-        start = np.pad(data[0], (0, 3 - data.shape[1]))
-        # By both ends: some cables share an anchor (NIST RoboCrane).
-        hit = np.flatnonzero(np.all(np.abs(anchors - end) < 1e-12, axis=1) & np.all(np.abs(starts - start) < 1e-9, axis=1))
+        data = np.pad(data, ((0, 0), (0, 3 - data.shape[1])))
+        # By both ends (some cables share an anchor: NIST RoboCrane) and the exit point.
+        hit = np.flatnonzero(np.all(np.abs(anchors - data[-1]) < 1e-12, axis=1)
+                             & np.all(np.abs(starts - data[0]) < 1e-9, axis=1)
+                             & np.all(np.abs(exits - data[1]) < 1e-9, axis=1))
         if hit.size:
             drawn[int(hit[0])] = (line.get_linewidth(), mcolors.to_rgba(line.get_color()))
     assert sorted(drawn) == list(range(robot.n_cables))  # one line per cable, ending at its anchor
