@@ -98,6 +98,10 @@ def test_version_and_the_installed_command():
     assert done.returncode == 0 and done.stdout.strip() == f"taut {taut.__version__}"
     done = subprocess.run([sys.executable, "-m", "taut.cli", "solve", "--wrench", "1"], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
+    done = subprocess.run([sys.executable, "-m", "taut", "--version"], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == f"taut {taut.__version__}"
+    done = subprocess.run([sys.executable, "-m", "taut", "solve", "--wrench", "1"], capture_output=True, text=True)
+    assert done.returncode == 2 and "taut solve: error:" in done.stderr and "Traceback" not in done.stderr
 
 
 def test_workspace_interference(capsys, tmp_path):
