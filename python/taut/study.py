@@ -43,7 +43,9 @@ Results: with ``out=DIR``, every finished batch is written at once as ``DIR/part
 the end ``DIR/results.parquet`` holds the table, with the study (family, evaluation, designs), taut's
 version and the machine in its metadata (key ``taut.study``, JSON; also ``DIR/study.json``).
 ``resume=True`` keeps the designs already in ``DIR/parts`` and evaluates only the others (a
-different study in DIR is an error). ``seconds`` (the design's evaluation time), ``sweep_seconds``
+different study in DIR is an error, and so is a sample drawn without a seed, whose designs differ
+from run to run). Every design of a list or sample is its own row with its own id, designs with
+the same values included. ``seconds`` (the design's evaluation time), ``sweep_seconds``
 (the C++ workspace sweep's part of it) and ``worker`` differ from run to run; every other column is
 the same on any engine.
 """
@@ -562,6 +564,16 @@ def _key(values: Mapping, names) -> tuple:
     return tuple(float(values[n]) for n in names)
 
 
+def _check_resumed(done: dict, listed: list, names) -> None:
+    """The rows kept from DIR/parts must be this study's designs, id for id (a sample without a seed
+    draws other designs each run)."""
+    for i, row in done.items():
+        if i >= len(listed) or _key(row, names) != _key(listed[i], names):
+            raise StudyError(f"--resume: design {i} in the folder's parts ({dict(zip(names, _key(row, names)))}) is "
+                             f"not this study's design {i}{'' if i >= len(listed) else f' ({listed[i]})'}; a sample "
+                             f"needs a seed to be resumed")
+
+
 def _batches(pending: list, size: int) -> list:
     return [pending[i:i + size] for i in range(0, len(pending), size)]
 
@@ -656,20 +668,24 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         info["engine"] = "serial" if engine.client is None else f"dask {engine.slots} worker thread(s)"
         if store is not None:
             store.write_meta(info)
-        cache = {_key(r, family.names): r for r in (store.done if store else [])}
+        # rows by design id: two designs with the same values are two rows (keyed by values, the
+        # second overwrote the first and the table repeated its id)
+        cache = {int(r["design"]): r for r in (store.done if store else [])}
+        if listed is not None:
+            _check_resumed(cache, listed, family.names)
         bar = _Progress(progress, len(listed) if listed is not None else plan["budget"])
         if cache:
             bar.add(len(cache))
 
         def evaluate(pending: list[tuple[int, dict]], total=None) -> None:
-            todo = [(i, v) for i, v in pending if _key(v, family.names) not in cache]
+            todo = [(i, v) for i, v in pending if i not in cache]
             if not todo:
                 return
             size = batch_size or auto_batch_size(family, evaluation, len(todo), engine.slots, engine.threads)
             info["batch_size"] = size
             for rows in engine.run(family, evaluation, _batches(todo, size), retries):
                 for row in rows:
-                    cache[_key(row, family.names)] = row
+                    cache[int(row["design"])] = row
                 if store is not None:
                     store.add(rows)
                 if on_batch is not None:
@@ -684,7 +700,7 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         bar.close()
     finally:
         engine.close()
-    rows = list(cache.values()) if optimise else [cache[_key(v, family.names)] for v in listed]
+    rows = list(cache.values())
     table = pd.DataFrame(rows)
     columns = ["design", *family.names, *(["generation"] if optimise else []), "valid", "reason", *METRICS, "poses",
                *RUN_COLUMNS]
@@ -767,8 +783,8 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
     params = list(family.parameters.values())
     bounds = [(0.0, len(p.values) - 1.0) if p.discrete else (p.lower, p.upper) for p in params]
     integrality = [p.discrete for p in params]
-    state = {"generation": 0, "next_id": 1 + max((int(r["design"]) for r in cache.values()), default=-1)}
-    by_key = {k: r for k, r in cache.items()}
+    state = {"generation": 0, "next_id": 1 + max(cache, default=-1)}
+    by_key = {_key(r, family.names): r for r in cache.values()}  # a proposal made before is not run again
 
     def values_of(x) -> dict:
         return {p.name: (sorted(p.values)[int(round(v))] if p.discrete else float(np.clip(v, p.lower, p.upper)))
@@ -785,8 +801,8 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
                 state["next_id"] += 1
         generation = state["generation"]
         evaluate(pending, plan["budget"])
-        for key, row in cache.items():
-            by_key.setdefault(key, row)
+        for row in cache.values():
+            by_key.setdefault(_key(row, family.names), row)
             row.setdefault("generation", generation)
         state["generation"] += 1
         return [_score(by_key[_key(v, family.names)], plan) for v in designs]

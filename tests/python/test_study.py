@@ -219,6 +219,41 @@ def test_parquet_metadata_and_resume(tmp_path, serial_table):
     assert meta["study"]["family"]["base"] == "ouyang-shang-2016" and meta["study"]["evaluation"]["grid"]["count"] == 7
 
 
+def test_repeated_designs_keep_their_rows_and_ids(tmp_path):
+    """Two designs with the same values are two rows with their own ids, in the parts and the table
+    (rows keyed by values overwrote each other: a sample of 5 came back as designs 3, 3, 3, 4, 4)."""
+    family = {"base": "ouyang-shang-2016", "parameters": {"frame_scale": {"values": [0.9, 1.1]}},
+              "transforms": [{"scale_frame": "frame_scale"}]}
+    evaluation = {"grid": {"lower": [0.3] * 3, "upper": [0.7] * 3, "count": 3}, "wrenches": [W]}
+    sample = study(family, {"sample": "random", "count": 5, "seed": 0}, evaluation, client=False)
+    assert sample["design"].tolist() == [0, 1, 2, 3, 4] and sample["frame_scale"].nunique() == 2
+    listed = [{"frame_scale": 0.9}, {"frame_scale": 1.1}, {"frame_scale": 0.9}]
+    out = tmp_path / "listed"
+
+    def stop_after(design):
+        def on_batch(rows):
+            if rows[-1]["design"] == design:
+                raise KeyboardInterrupt
+        return on_batch
+
+    with pytest.raises(KeyboardInterrupt):  # designs 0 and 1 done, then resumed
+        study(family, listed, evaluation, client=False, out=out, batch_size=1, on_batch=stop_after(1))
+    table = study(family, listed, evaluation, client=False, out=out, batch_size=1, resume=True)
+    assert table["design"].tolist() == [0, 1, 2] and table["frame_scale"].tolist() == [0.9, 1.1, 0.9]
+    metrics = list(METRICS)
+    pd.testing.assert_frame_equal(table.loc[[0], metrics].reset_index(drop=True), table.loc[[2], metrics].reset_index(drop=True))
+    parts = pd.concat([pd.read_parquet(p) for p in sorted((out / "parts").glob("*.parquet"))])
+    same_rows(parts.sort_values("design"), table)
+    same_rows(pd.read_parquet(out / "results.parquet"), table)
+    ranged = {**family, "parameters": {"frame_scale": {"range": [0.9, 1.1]}}}
+    unseeded = {"sample": "random", "count": 2}
+    with pytest.raises(KeyboardInterrupt):
+        study(ranged, unseeded, evaluation, client=False, out=tmp_path / "unseeded", batch_size=1,
+              on_batch=stop_after(0))
+    with pytest.raises(StudyError, match="--resume: design 0 in the folder's parts .* needs a seed"):
+        study(ranged, unseeded, evaluation, client=False, out=tmp_path / "unseeded", resume=True)
+
+
 def test_optimiser_keeps_the_constraint():
     family = {**PAPER_FAMILY, "parameters": {"frame_scale": {"range": [0.7, 1.3]},
                                              "platform_scale": {"range": [0.5, 2.5]}}}
