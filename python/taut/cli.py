@@ -494,7 +494,8 @@ def _cmd_workspace(args) -> int:
 
         written.append(str(workspace_html(result, args.html, robot=robot)))
 
-    unit = {3: "m³", 2: "m²", 1: "m"}.get(grid.dimension, "")
+    measure, unit = {3: ("volume", "m³"), 2: ("area", "m²"), 1: ("length", "m")}.get(grid.dimension, ("volume", ""))
+    extent = grid.dimension > 0  # a grid of one point has no volume (NaN; null in the JSON)
     margin = None
     if result.margin is not None:
         held = result.margin[result.feasible & np.isfinite(result.margin)]
@@ -511,13 +512,13 @@ def _cmd_workspace(args) -> int:
             "method": result.method,
             "feasible": int(result.feasible.sum()),
             "fraction": result.fraction,
-            "volume": result.volume,
+            "volume": result.volume if extent else None,
             "volume_unit": unit,
             "not_feasible": not_feasible,
             "margin": margin,
             "closure": None if result.closure is None else int(result.closure.sum()),
             "closure_fraction": result.closure_fraction,
-            "closure_volume": result.closure_volume,
+            "closure_volume": result.closure_volume if extent else None,
             "interference_free": None if free is None else int(free.sum()),
             "feasible_and_interference_free": None if free is None else int((free & result.feasible).sum()),
             "cable_diameter": None if free is None else result.interference.diameter,
@@ -549,7 +550,7 @@ def _cmd_workspace(args) -> int:
     print(f"wrenches         {result.wrenches.shape[1]} per orientation (w as given, {weight})")
     print(f"method           {result.method}")
     print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "
-          f"{'area' if grid.dimension == 2 else 'volume'} {result.volume:.6g} {unit}")
+          f"{measure} {result.volume:.6g} {unit}".rstrip())
     if not_feasible:
         why = {"INVALID_INPUT": " (a cable of zero length: the position is on an anchor)", "NOT_RUN": " (not checked)"}
         print("not feasible     " + ", ".join(f"{k} {v:,}{why.get(k, '')}" for k, v in not_feasible.items()))
@@ -558,7 +559,7 @@ def _cmd_workspace(args) -> int:
               f"(median {margin['median']:.4g} N)")
     if result.closure is not None:
         print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
-              f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")
+              f"{measure} {result.closure_volume:.6g} {unit}".rstrip())
     if free is not None:
         usable = free & result.feasible
         print(f"interference     none at {int(free.sum()):,} positions ({100 * free.mean():.2f} %), cable diameter "

@@ -8,8 +8,9 @@ the metrics of the evaluation.
 Metrics (NaN where they do not apply: an invalid design, nothing feasible, a part not asked for):
 
 * ``feasible_fraction``: the share of the evaluation's positions that are wrench-feasible for every
-  orientation and wrench of its set (``taut.workspace``); ``feasible_volume``: feasible points × the
-  grid's cell volume (m³, m² in a plane);
+  orientation and wrench of its set (``taut.workspace``); ``feasible_volume``: the feasible volume by the
+  trapezoid rule over the grid (``WorkspaceResult.volume``: a box feasible everywhere gives the
+  box's volume; m³, m² in a plane, NaN for a grid of one point);
 * ``margin_min``, ``margin_median``, ``margin_mean``: the margin (the max-margin value s*, N) over the
   feasible positions (``margin: true``, the default);
 * ``closure_fraction``: the share with wrench closure (``closure: true``);

@@ -73,6 +73,9 @@ class Grid:
                 raise ValueError(f"grid axis {i}: upper bound {hi} is below lower bound {lo}")
             if c < 1 or (c == 1 and hi != lo):
                 raise ValueError(f"grid axis {i}: {c} point(s) cannot span {lo} … {hi}; give at least 2")
+            if c > 1 and hi == lo:
+                raise ValueError(f"grid axis {i}: {c} points on the zero-length span {lo} … {hi} would repeat one "
+                                 f"position {c} times; give count 1 for a fixed coordinate")
 
     @classmethod
     def from_count(cls, lower, upper, count) -> "Grid":
@@ -138,9 +141,21 @@ class Grid:
 
     @property
     def cell_volume(self) -> float:
-        """The volume (area, length) each point stands for: the product of the steps of the axes
-        with more than one point."""
-        return float(np.prod([s for s, c in zip(self.step, self.count) if c > 1]))
+        """The volume (area, length) an interior point stands for: the product of the steps of the
+        axes with more than one point; NaN for a grid of one point, which has no extent."""
+        return math.prod(s for s, c in zip(self.step, self.count) if c > 1) if self.dimension else math.nan
+
+    def volume_of(self, inside) -> float:
+        """The volume (area, length) of the set whose indicator on the grid's points is ``inside``
+        ((size,) bool), by the trapezoid rule: a point stands for its cell, halved on each axis where
+        it is at an end (a face point for half a cell, a corner of a box for an eighth). A box that
+        is inside at every point has exactly the box's volume; points × cell volume would be
+        (count/(count − 1))^d times it. NaN for a grid of one point (no extent)."""
+        v = np.asarray(inside).reshape(self.count)
+        for c in reversed(self.count):  # one axis at a time: no per-point array of weights
+            ends = 0.5 * v[..., 0] + 0.5 * v[..., -1] if c > 1 else 0.0
+            v = v.sum(axis=-1, dtype=float) - ends
+        return float(v) * self.cell_volume
 
     def positions(self) -> np.ndarray:
         """All points, shape (size, number of axes)."""
@@ -231,13 +246,16 @@ class WorkspaceResult:
 
     @property
     def volume(self) -> float | None:
-        """Feasible grid points × the grid's cell volume (m³, or m² for a plane); None without a grid."""
-        return None if self.grid is None else float(self.feasible.sum()) * self.grid.cell_volume
+        """The wrench-feasible volume (m³; m² for a plane of the grid), by the trapezoid rule over the
+        grid (``Grid.volume_of``: a grid feasible everywhere gives its box's volume); None without a
+        grid, NaN for a grid of one point."""
+        return None if self.grid is None else self.grid.volume_of(self.feasible)
 
     @property
     def closure_volume(self) -> float | None:
+        """The wrench-closure volume, as ``volume``."""
         c = self.closure
-        return None if self.grid is None or c is None else float(c.sum()) * self.grid.cell_volume
+        return None if self.grid is None or c is None else self.grid.volume_of(c)
 
     @property
     def poses(self) -> int:

@@ -263,6 +263,9 @@ def test_grid_from_step_and_count():
         Grid.from_count([0, 1, 0], [1, 0, 1], 5)
     with pytest.raises(ValueError, match="at least 2"):
         Grid.from_count([0, 0, 0], [1, 1, 1], 1)
+    with pytest.raises(ValueError, match="axis 2: 4 points on the zero-length span 0.5 … 0.5 would repeat"):
+        Grid((0.3, 0.3, 0.5), (0.7, 0.7, 0.5), (3, 3, 4))  # 36 positions, 9 of them different
+    assert np.isnan(Grid.from_count([0.5] * 3, [0.5] * 3, 3).cell_volume)  # one point: no extent (was 1)
 
 
 def test_fraction_volume_and_files(tmp_path):
@@ -270,7 +273,7 @@ def test_fraction_volume_and_files(tmp_path):
     grid = Grid.from_count([0.3, 0.3, 0.3], [0.7, 0.7, 0.7], 9)
     result = workspace(r, grid, PAPER_ORIENTATION, PAPER_W, closure=True)
     assert result.fraction == pytest.approx(result.feasible.mean())
-    assert result.volume == pytest.approx(result.feasible.sum() * 0.05**3)
+    assert result.feasible.all() and result.volume == pytest.approx(0.4**3, rel=1e-12)  # the box's
     assert result.grid_view(result.feasible).shape == (9, 9, 9)
     data = np.load(result.save(tmp_path / "ws.npz"))
     np.testing.assert_array_equal(data["feasible"], result.feasible)
@@ -289,6 +292,30 @@ def test_fraction_volume_and_files(tmp_path):
     assert names == [taut.Status(int(v)).name for v in result.status]
     with pytest.raises(ValueError, match=".npz or .csv"):
         result.save(tmp_path / "ws.txt")
+
+
+def test_a_box_feasible_everywhere_has_the_box_volume(capsys):
+    """Not (count/(count − 1))^d times it, as counting every point as a whole cell gave (1.95 times
+    for 5³ points); a grid of one point has no volume (it was 1)."""
+    r = robot(PAPER)
+    box = workspace(r, Grid.from_count([0.4] * 3, [0.6] * 3, 5), margin=False, closure=True)
+    assert box.feasible.all() and box.closure.all()
+    assert box.volume == pytest.approx(0.2**3, rel=1e-12) and box.closure_volume == pytest.approx(0.2**3, rel=1e-12)
+    plane = workspace(r, Grid.from_count([0.4, 0.4, 0.5], [0.6, 0.7, 0.5], 5), margin=False)
+    assert plane.feasible.all() and plane.volume == pytest.approx(0.2 * 0.3, rel=1e-12)
+    part = workspace(r, Grid.from_count([0.1] * 3, [0.9] * 3, 9), PAPER_ORIENTATION, PAPER_W, margin=False)
+    assert 0 < part.feasible.sum() < 729
+    ends = np.where(np.isin(np.arange(9), [0, 8]), 0.5, 1.0)  # the trapezoid rule: half a cell per end
+    weights = ends[:, None, None] * ends[None, :, None] * ends[None, None, :]
+    assert part.volume == pytest.approx((weights.ravel() * part.feasible).sum() * 0.1**3, rel=1e-12)
+    point = workspace(r, Grid.from_count([0.5] * 3, [0.5] * 3, 1), margin=False)
+    assert point.feasible.all() and np.isnan(point.volume)
+    code, out, _ = run(capsys, "workspace", "--grid", "0.4", "0.6", "0.4", "0.6", "0.4", "0.6", "--count", "5", "--json")
+    assert code == 0 and json.loads(out)["volume"] == pytest.approx(0.2**3, rel=1e-12)
+    code, out, _ = run(capsys, "workspace", "--grid", "0.5", "0.5", "0.5", "0.5", "0.5", "0.5", "--json")
+    assert code == 0 and json.loads(out)["volume"] is None
+    code, out, _ = run(capsys, "workspace", "--grid", "0.4", "0.6", "0.4", "0.7", "0.5", "0.5", "--count", "5")
+    assert code == 0 and "area 0.06 m²" in out
 
 
 def test_threads_and_chunks_do_not_change_the_answer():
