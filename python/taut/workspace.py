@@ -354,7 +354,11 @@ def _orientation_set(robot, orientations) -> tuple[np.ndarray, list]:
             raise ValueError("orientations is empty: give at least one rotation matrix, or None")
         return np.ascontiguousarray(R), list(R)
     if kind == "planar":
-        angles = real_array("orientations", orientations).reshape(-1)
+        angles = real_array("orientations", orientations)
+        if angles.ndim > 1:  # a rotation matrix would become 9 angles
+            raise ValueError(f"orientations of a planar robot ({robot.name}) are angles about z: one number or "
+                             f"shape (q,), got shape {angles.shape}")
+        angles = angles.reshape(-1)
         if angles.size == 0:
             raise ValueError("orientations is empty: give at least one angle, or None")
         return _rz(angles), [float(a) for a in angles]

@@ -340,6 +340,8 @@ def test_bad_input_names_the_argument():
         workspace(point, [[0.5, 0.5]], orientations=[0.1])
     with pytest.raises(ValueError, match="orientations"):
         workspace(paper, [[0.5, 0.5, 0.5]], orientations=np.ones((3, 3)))
+    with pytest.raises(ValueError, match=r"orientations of a planar robot \(planar-5\) .*got shape \(3, 3\)"):
+        workspace(robot("planar-5"), [[1.0, 0.75]], orientations=np.eye(3))  # was 9 angles
     with pytest.raises(ValueError, match=r"wrenches must have shape \(6,\) or \(s, 6\)"):
         workspace(paper, [[0.5, 0.5, 0.5]], wrenches=[1.0, 2.0])
     with pytest.raises(ValueError, match="positions.*finite"):
