@@ -868,9 +868,14 @@ def _cmd_study(args) -> int:
         spec = load_study(args.study)
     except (StudyError, OSError) as exc:
         raise CommandError(str(exc)) from None
+    for flag, value, low in (("--count", args.count, 1), ("--batch-size", args.batch_size, 1),
+                             ("--threads", args.threads, 1), ("--top", args.top, 0)):
+        if value is not None and value < low:
+            raise CommandError(f"{flag} {value}: give at least {low}")
     designs = spec["designs"]
     if args.designs is not None:
-        designs = "grid" if args.designs == "grid" else {"sample": args.designs, "count": args.count or 32,
+        designs = "grid" if args.designs == "grid" else {"sample": args.designs,
+                                                         "count": 32 if args.count is None else args.count,
                                                          "seed": args.seed}
     elif args.count is not None or args.seed is not None:
         if not isinstance(designs, dict) or "sample" not in designs:
@@ -893,7 +898,8 @@ def _cmd_study(args) -> int:
         _picture(args, "figures", out / "study-parameters.png")
     client = args.scheduler  # connected (and checked) by study() before any work
     table = study(spec["family"], designs, spec["evaluation"], client=client, out=out, resume=args.resume,
-                  batch_size=args.batch_size or spec.get("batch_size"), threads=args.threads or spec.get("threads"),
+                  batch_size=spec.get("batch_size") if args.batch_size is None else args.batch_size,
+                  threads=spec.get("threads") if args.threads is None else args.threads,
                   progress=args.progress)
     written = [str(out / "results.parquet")]
     info = table.attrs["taut.study"]

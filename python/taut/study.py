@@ -74,7 +74,7 @@ from ._extras import require
 from .family import Family, FamilyError, InvalidDesign, _suggest, checked_mapping
 from .kinematics import rotation_zyx
 from .robot import Robot, read_utf8, yaml_problem
-from .solver import methods, solve_batch
+from .solver import _method, methods, solve_batch
 from .trajectory import solve_trajectory
 from .workspace import Grid, workspace, wrench_box
 
@@ -248,6 +248,11 @@ class Evaluation:
     def check(self, robot: Robot) -> None:
         """Every part read against one robot (the family's nominal design): wrong sizes fail here,
         before any work."""
+        method = self.spec.get("method", "auto")
+        try:  # a method for other redundancies would fail every design alike, not one
+            _method(method, robot.n_dof, robot.n_cables)
+        except ValueError as exc:
+            raise StudyError(f"evaluation.method = {method!r} cannot solve {robot.name}: {exc}") from None
         self.grid(robot)
         self.orientations(robot)
         self.wrenches(robot)
@@ -655,8 +660,9 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     optimise = isinstance(designs, Mapping) and "optimise" in designs
     plan = _optimiser_plan(family, designs["optimise"]) if optimise else None
     listed = None if optimise else designs_of(family, designs)
-    if batch_size is not None and (isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1):
-        raise StudyError(f"batch_size = {batch_size!r}: a positive integer")
+    for name, value in (("batch_size", batch_size), ("threads", threads)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+            raise StudyError(f"{name} = {value!r}: a positive integer (or None for the default)")
     fingerprint = {"family": family.describe(), "evaluation": evaluation.spec,
                    "designs": designs if optimise or isinstance(designs, (str, Mapping)) else listed}
     store = _Store(out, fingerprint, resume) if out is not None else None

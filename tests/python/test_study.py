@@ -328,6 +328,17 @@ def test_bad_evaluation_fails_before_any_work(tmp_path):
         study(PAPER_FAMILY, "grid", {**EVALUATION, "orientation": [0, 0, 0]}, client=False, **no_work(tmp_path))
 
 
+def test_a_method_or_thread_count_that_fits_no_design_fails_before_any_work(tmp_path):
+    """They made every design an "invalid" row (method interval on the r = 2 robot, threads -2)."""
+    with pytest.raises(StudyError, match="evaluation.method = 'interval' cannot solve ouyang-shang-2016 .*: method "
+                                         "'interval' needs m = n [+] 1 cables"):
+        study(PAPER_FAMILY, "grid", {**EVALUATION, "method": "interval"}, client=False, **no_work(tmp_path))
+    for threads in (-2, 0, 1.5, True):
+        with pytest.raises(StudyError, match=f"threads = {threads!r}: a positive integer"):
+            study(PAPER_FAMILY, "grid", EVALUATION, client=False, threads=threads, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()
+
+
 def test_unreachable_scheduler_fails_before_any_work(tmp_path):
     with pytest.raises(StudyError, match="'tcp://127.0.0.1:9': no Dask scheduler answers there"):
         study(PAPER_FAMILY, "grid", EVALUATION, client="tcp://127.0.0.1:9", **no_work(tmp_path))
@@ -369,6 +380,29 @@ def test_cli_study_resume_and_errors(tmp_path, capsys):
     assert sample.returncode == 0 and json.loads(sample.stdout)["designs"] == 4
     bad = taut_study("--out", str(tmp_path / "other"), "--scheduler", "tcp://127.0.0.1:9")
     assert bad.returncode == 2 and "tcp://127.0.0.1:9" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_cli_study_options_are_checked_before_any_work(tmp_path, capsys):
+    """0 and negative counts were taken as "the default" (`or`) or made every design invalid."""
+    import yaml
+
+    from taut.cli import main
+
+    path, out = tmp_path / "paper.yaml", tmp_path / "never"
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid", "evaluation": EVALUATION}))
+    for args, message in ((["--designs", "random", "--count", "0"], "--count 0: give at least 1"),
+                          (["--batch-size", "0"], "--batch-size 0: give at least 1"),
+                          (["--threads", "0"], "--threads 0: give at least 1"),
+                          (["--threads", "-2"], "--threads -2: give at least 1"),
+                          (["--top", "-1"], "--top -1: give at least 0")):
+        assert main(["study", str(path), "--out", str(out), *args]) == 2
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid",
+                                    "evaluation": {**EVALUATION, "method": "interval"}}))
+    assert main(["study", str(path), "--out", str(out)]) == 2
+    assert "error: evaluation.method = 'interval' cannot solve" in capsys.readouterr().err
+    assert not out.exists()
 
 
 def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
