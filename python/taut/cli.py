@@ -477,6 +477,9 @@ def _cmd_workspace(args) -> int:
                                f"upper: the reference point's acceleration in m/s², then the angular one in rad/s²), "
                                f"got {len(args.acceleration_box)}")
         accelerations = (args.acceleration_box[:n], args.acceleration_box[n:])
+        if robot.mass is None:  # as `taut trajectory` warns of a motion on a robot without a mass
+            _warn(args, f"{robot.name} has no mass, so --acceleration-box adds no inertial wrench: the wrench set is "
+                        f"the same without it (give a robot file with a mass, e.g. --robot ouyang-shang-2016-dynamic)")
     if args.threads is not None and args.threads < 1:
         raise CommandError(f"--threads {args.threads}: give at least 1 (or leave it out for every core)")
     _emit_warnings(args)
@@ -546,7 +549,8 @@ def _cmd_workspace(args) -> int:
     else:
         weight = f"plus the weight of {robot.mass:g} kg"
     if args.acceleration_box is not None:
-        weight += ", plus the inertial wrench of each vertex of the acceleration box"
+        weight += (", plus the inertial wrench of each vertex of the acceleration box" if robot.mass is not None else
+                   "; the acceleration box adds nothing")
     print(f"wrenches         {result.wrenches.shape[1]} per orientation (w as given, {weight})")
     print(f"method           {result.method}")
     print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "

@@ -507,7 +507,9 @@ def workspace(
     base frame — that the platform must reach from rest at every position and orientation (the
     dynamic feasible workspace). At zero velocity the wrench is affine in the accelerations, so the
     box's vertices, added to every wrench of the set, decide it exactly
-    (``taut.motion.acceleration_wrench_sets``, where what changes with a velocity is said too).
+    (``taut.motion.acceleration_wrench_sets``, where what changes with a velocity is said too). A
+    robot without a mass needs no wrench to accelerate (``Robot.dynamic_wrench``): the box then
+    adds nothing (``taut workspace`` warns of it).
     interference: also check cable–cable and cable–platform interference at every position and
     orientation (``result.interference``, ``result.interference_free``); diameter: the cables'
     diameter [m] for it.

@@ -70,3 +70,8 @@ def test_workspace_acceleration_box(capsys):
     assert f"wrench-feasible  {int(want.feasible.sum()):,} positions" in out
     code, out, err = run(capsys, *argv, "--acceleration-box", 1, 2, 3)
     assert code == 2 and "--acceleration-box needs 12 values" in err
+    assert "no mass" not in err
+    massless = ["--robot", "ouyang-shang-2016", *argv[3:]]  # the paper's robot: no mass, nothing to accelerate
+    code, out, err = run(capsys, "workspace", *massless, "--acceleration-box", *box)
+    assert code == 0 and "warning: ouyang-shang-2016 has no mass, so --acceleration-box adds no inertial wrench" in err
+    assert "no mass, so no gravity; the acceleration box adds nothing" in out and "inertial wrench of each" not in out
