@@ -398,12 +398,11 @@ def _cmd_methods(args) -> int:
 
 
 def _workspace_grid(robot, args):
-    from .workspace import Grid
+    from .workspace import Grid, frame_box
 
     dim = robot.dim
     if args.grid is None:  # the anchors' box, stretched to the home pose (suspended robots: below the anchors)
-        points = robot.anchors if robot.home_position is None else np.vstack([robot.anchors, robot.home_position])
-        lower, upper = points.min(axis=0), points.max(axis=0)
+        lower, upper = frame_box(robot)
     else:
         if len(args.grid) != 2 * dim:
             raise CommandError(

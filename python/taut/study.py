@@ -76,7 +76,7 @@ from .kinematics import rotation_zyx
 from .robot import Robot, read_utf8, yaml_problem
 from .solver import _method, methods, solve_batch
 from .trajectory import solve_trajectory
-from .workspace import Grid, workspace, wrench_box
+from .workspace import Grid, frame_box, workspace, wrench_box
 
 __all__ = ["Evaluation", "StudyError", "METRICS", "study", "load_study", "designs_of", "pareto_front"]
 
@@ -123,7 +123,8 @@ class Evaluation:
     """What is computed for each design (the study file's ``evaluation``; see the module docstring).
 
     grid: {lower, upper, count | step} fixed positions, or {within: frame, count | step, inset}: the
-    box of each design's frame anchors, shrunk by ``inset`` (a share of each side, default 0) on
+    box of each design's frame anchors, stretched to its home pose (``taut.workspace.frame_box``, as
+    ``taut workspace``'s default grid), shrunk by ``inset`` (a share of each side, default 0) on
     every side. orientations: a list of Z-Y-X angle triples (spatial) or angles (planar), radians
     unless ``degrees: true``. wrenches: a list of w (w = −(F; M), as ``taut.workspace``);
     wrench_box: {lower, upper}, its vertices join the set. gravity (default true), margin (true),
@@ -146,9 +147,9 @@ class Evaluation:
                 raise StudyError(f"evaluation.grid.within = {grid['within']!r}: the only box is 'frame'")
             if "lower" in grid or "upper" in grid:
                 raise StudyError("evaluation.grid: give within: frame, or lower and upper, not both")
-            inset = float(grid.get("inset", 0.0))
-            if not 0 <= inset < 0.5:
-                raise StudyError(f"evaluation.grid.inset = {grid.get('inset')!r}: a share of each side in [0, 0.5)")
+            inset = grid.get("inset", 0.0)
+            if isinstance(inset, bool) or not isinstance(inset, (int, float)) or not 0 <= inset < 0.5:
+                raise StudyError(f"evaluation.grid.inset = {inset!r}: a share of each side, a number in [0, 0.5)")
         elif "lower" not in grid or "upper" not in grid:
             raise StudyError("evaluation.grid: give lower and upper, or within: frame")
         if ("count" in grid) == ("step" in grid):
@@ -187,7 +188,7 @@ class Evaluation:
     def grid(self, robot: Robot) -> Grid:
         g = self.spec["grid"]
         if g.get("within") == "frame":
-            lower, upper = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
+            lower, upper = frame_box(robot)  # as taut workspace's default grid: a suspended robot's is not flat
             inset = float(g.get("inset", 0.0)) * (upper - lower)
             lower, upper = lower + inset, upper - inset
         else:

@@ -172,6 +172,15 @@ def _bounds(lower, upper) -> tuple[tuple[float, ...], tuple[float, ...]]:
     return tuple(float(v) for v in lower), tuple(float(v) for v in upper)
 
 
+def frame_box(robot) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper): the box of the frame anchors, stretched to take in the home pose, where the
+    robot has one (a suspended robot's anchors are all at about one height and its platform works
+    below them: the anchors alone give a flat box). The default grid of ``taut workspace`` and
+    ``within: frame`` in a study."""
+    points = robot.anchors if robot.home_position is None else np.vstack([robot.anchors, robot.home_position])
+    return points.min(axis=0), points.max(axis=0)
+
+
 def wrench_box(lower, upper) -> np.ndarray:
     """The vertices of the box ``lower ≤ w ≤ upper`` of wrenches, shape (2^d, n) with d the number
     of components whose bounds differ. Checking them is checking the whole box: the wrenches the

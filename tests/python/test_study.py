@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -337,6 +338,23 @@ def test_a_method_or_thread_count_that_fits_no_design_fails_before_any_work(tmp_
         with pytest.raises(StudyError, match=f"threads = {threads!r}: a positive integer"):
             study(PAPER_FAMILY, "grid", EVALUATION, client=False, threads=threads, **no_work(tmp_path))
     assert not (tmp_path / "never").exists()
+
+
+def test_within_frame_is_taut_workspaces_default_box_and_inset_is_checked(capsys):
+    """CAROCA's anchors are all at z = 3.221 m: their box alone made a flat grid at the ceiling."""
+    from taut.cli import main
+
+    caroca = taut.Robot.load(taut.model_path("caroca"))
+    grid = Evaluation.from_dict({"grid": {"within": "frame", "count": 3}}).grid(caroca)
+    assert grid.dimension == 3 and grid.lower == (-1.659, -3.159, 1.0) and grid.upper == (1.659, 3.159, 3.221)
+    assert main(["workspace", "--robot", "caroca", "--count", "3", "--no-margin", "--json"]) == 0
+    shown = json.loads(capsys.readouterr().out)["grid"]
+    assert (tuple(shown["lower"]), tuple(shown["upper"])) == (grid.lower, grid.upper)
+    inset = Evaluation.from_dict({"grid": {"within": "frame", "count": 3, "inset": 0.25}}).grid(caroca)
+    np.testing.assert_allclose(inset.lower, [-1.659 / 2, -3.159 / 2, 1.0 + 2.221 / 4], rtol=1e-12)
+    for bad in ("abc", [0.1], True, 0.5, -0.1, float("nan")):
+        with pytest.raises(StudyError, match=re.escape(f"evaluation.grid.inset = {bad!r}: a share of each side")):
+            Evaluation.from_dict({"grid": {"within": "frame", "count": 3, "inset": bad}})
 
 
 def test_unreachable_scheduler_fails_before_any_work(tmp_path):
