@@ -626,8 +626,17 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     category_names = ["infeasible", "closure only", "wrench-feasible"] if closure is not None else ["infeasible", "", "wrench-feasible"]
 
     planar = grid is not None and grid.dimension <= 2
+    if grid is not None:  # the panels' axes: x, y (slices at each z), or the two with extent of a flat grid (x, z)
+        extra = 3 - len(grid.count)  # a robot in a plane: its grid has two axes
+        shape, lows, highs = grid.shape + (1,) * extra, grid.lower + (0.0,) * extra, grid.upper + (0.0,) * extra
+        order = sorted(range(3), key=lambda i: shape[i] == 1) if planar else [0, 1, 2]
+        a, b, c = order
+        steps, grid_axes = grid.step + (0.0,) * extra, grid.axes + [np.zeros(1)] * extra
+
+        def panel(array):  # a per-position array as (panel x, panel y, slice)
+            return np.asarray(array).reshape(shape).transpose(order)
     if planar:
-        aspect = (grid.upper[1] - grid.lower[1]) / max(grid.upper[0] - grid.lower[0], 1e-12)
+        aspect = (highs[b] - lows[b]) / max(highs[a] - lows[a], 1e-12)
         size = (10, float(np.clip(1.3 + 7.5 * aspect, 4, 11)))
     else:
         size = (17, 7.5) if grid is not None else (10, 8)
@@ -635,18 +644,16 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     fig.suptitle(title, fontsize=13)
     image = None
     if grid is not None:
-        shape = grid.shape + (1,) * (3 - len(grid.shape))
-        cats = categories.reshape(shape)
-        values = None if quantity is None else np.where(feasible, quantity, np.nan).reshape(shape)
+        cats = panel(categories)
+        values = None if quantity is None else panel(np.where(feasible, quantity, np.nan))
         levels = _slice_levels(cats, slices)
         cols = 1 if planar else 3
         rows = math.ceil(len(levels) / cols)
         sub = fig.subfigures(1, 1 if planar else 2, width_ratios=None if planar else [1.35, 1])
         slice_fig = sub if planar else sub[0]
         axes = np.atleast_1d(slice_fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False)).ravel()
-        xs, ys = grid.axes[0], grid.axes[1]
-        extent = [xs[0] - grid.step[0] / 2, xs[-1] + grid.step[0] / 2, ys[0] - grid.step[1] / 2, ys[-1] + grid.step[1] / 2]
-        zs = grid.axes[2] if len(grid.axes) == 3 else np.zeros(1)
+        xs, ys, zs = grid_axes[a], grid_axes[b], grid_axes[c]
+        extent = [xs[0] - steps[a] / 2, xs[-1] + steps[a] / 2, ys[0] - steps[b] / 2, ys[-1] + steps[b] / 2]
         for ax, level in zip(axes, levels):
             if values is None:
                 image = ax.imshow(cats[:, :, level].T, origin="lower", extent=extent, cmap=category_colours,
@@ -658,19 +665,19 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
                                   vmin=np.nanmin(values) if np.isfinite(values).any() else 0,
                                   vmax=np.nanmax(values) if np.isfinite(values).any() else 1, interpolation="nearest")
             if robot is not None:  # the anchors that lie in the slice's rectangle, with room to see them
-                anchors = np.asarray(robot.anchors)[:, :2]
+                anchors = np.asarray(robot.anchors)[:, [a, b]]
                 seen = ((anchors >= np.array(extent[0::2]) - 1e-9) & (anchors <= np.array(extent[1::2]) + 1e-9)).all(axis=1)
                 if seen.any():
                     ax.scatter(anchors[seen, 0], anchors[seen, 1], s=40, c="k", marker="s", zorder=3, clip_on=False)
                     pad = 0.03 * max(extent[1] - extent[0], extent[3] - extent[2])
                     ax.set_xlim(extent[0] - pad, extent[1] + pad)
                     ax.set_ylim(extent[2] - pad, extent[3] + pad)
-            share = feasible.reshape(shape)[:, :, level].mean()
+            share = panel(feasible)[:, :, level].mean()
             free = result.interference_free
             if free is not None:  # interfering positions hatched in red over the slice
-                clash = ~free.reshape(shape)[:, :, level].T
-                ax.contourf(np.linspace(extent[0], extent[1], clash.shape[1] + 1)[:-1] + grid.step[0] / 2,
-                            np.linspace(extent[2], extent[3], clash.shape[0] + 1)[:-1] + grid.step[1] / 2,
+                clash = ~panel(free)[:, :, level].T
+                ax.contourf(np.linspace(extent[0], extent[1], clash.shape[1] + 1)[:-1] + steps[a] / 2,
+                            np.linspace(extent[2], extent[3], clash.shape[0] + 1)[:-1] + steps[b] / 2,
                             clash.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxx"]) if clash.any() else None
                 ax.imshow(np.ma.masked_where(~clash, clash), origin="lower", extent=extent, cmap=ListedColormap(["#d62728"]),
                           alpha=0.45, interpolation="nearest", vmin=0, vmax=1)
@@ -680,9 +687,9 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
         for ax in axes[len(levels):]:
             ax.set_visible(False)
         for ax in axes[(rows - 1) * cols:]:
-            ax.set_xlabel("x [m]")
+            ax.set_xlabel(f"{'xyz'[a]} [m]")
         for ax in axes[::cols]:
-            ax.set_ylabel("y [m]")
+            ax.set_ylabel(f"{'xyz'[b]} [m]")
         if values is None:
             bar = slice_fig.colorbar(image, ax=axes.tolist(), ticks=[0, 1, 2], shrink=0.8)
             bar.ax.set_yticklabels(category_names)

@@ -362,6 +362,23 @@ def test_picture(tmp_path):
     assert plot_workspace(flat, tmp_path / "planar.png").stat().st_size > 0
 
 
+def test_a_vertical_slice_is_drawn_on_its_own_two_axes(tmp_path, monkeypatch):
+    """A grid at fixed y was drawn as 41 empty x–y strips, one per z."""
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    drawn = []
+    monkeypatch.setattr(Figure, "savefig", lambda fig, *args, **kwargs: drawn.append(fig))
+    result = workspace(robot(PAPER), Grid.from_count([0, 0.5, 0], [1, 0.5, 1], [41, 1, 41]), margin=False)
+    assert 0 < result.feasible.sum() < result.feasible.size
+    plot_workspace(result, tmp_path / "xz.png", robot=robot(PAPER))
+    panels = [ax for ax in drawn[0].get_axes() if ax.images]
+    assert len(panels) == 1 and (panels[0].get_xlabel(), panels[0].get_ylabel()) == ("x [m]", "z [m]")
+    shown = np.asarray(panels[0].images[0].get_array())  # rows z, columns x
+    np.testing.assert_array_equal(shown, 2 * result.feasible.reshape(41, 41).T)
+    assert panels[0].get_ylim()[1] > 0.9  # z up to 1 m, not a strip of one point
+
+
 def run(capsys, *argv):
     code = main(list(argv))
     out, err = capsys.readouterr()
