@@ -92,7 +92,8 @@ struct WorkspaceQuery {
 // The verdict on one position.
 struct PoseVerdict {
     Status status = Status::NOT_RUN;  // the first failing solve over the set, else the last success;
-                                      // INVALID_INPUT when a cable has zero length at this position
+                                      // INVALID_INPUT when a cable has zero length at this position,
+                                      // or (with sag limits) a cable's sag t_min exceeds its t_max
     double margin = NAN;              // min over the set of s*; NaN when a solve had no s* (rank A < n,
                                       // a cable of zero length) or the margin was not asked
     double closure_ratio = NAN;       // min over orientations of ρ ∈ [0, 1]; NaN if rank A < n for one

@@ -201,7 +201,8 @@ class WorkspaceResult:
     grid: C order of ``grid.shape``; ``grid_view`` reshapes)."""
 
     positions: np.ndarray  # (k, dim): dim = robot.dim, 2 for a robot in a plane
-    status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status
+    status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status; INVALID_INPUT
+    # where a cable has zero length (the position on an anchor) or a sag limit exceeds the cable's t_max
     margin: np.ndarray | None  # (k,) N: min over the set of the max-margin value s*; None unless asked
     closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
     rotations: np.ndarray  # (q, 3, 3)
@@ -524,7 +525,8 @@ def workspace(
     diameter [m] for it.
     sag: None, or the keyword arguments of ``taut.sag_min_tensions`` (linear_density, max_sag,
     max_relative_sag, min_frequency, gravity) as a dict: the lower limits then follow each cable's
-    sag at every position and orientation.
+    sag at every position and orientation; where one exceeds the cable's t_max the position's status
+    is INVALID_INPUT (no tensions are allowed at all), as where a cable has zero length.
     """
     total = where.size if isinstance(where, Grid) else None
     if total is not None:

@@ -128,3 +128,6 @@ def test_workspace_with_sag_limits_agrees_with_highs():
     assert 0 < result.feasible.sum() < plain.feasible.sum()  # the sag limits shrink the workspace
     with pytest.raises(ValueError, match="sag has an unknown key 'max_sags'"):
         taut.workspace(robot, grid, sag={"linear_density": 0.2, "max_sags": 0.01})
+    tight = taut.workspace(robot, [[0.0, 0.0, 1.0]], sag={"linear_density": 5.0, "max_sag": 1e-4}, margin=False)
+    assert sag_min_tensions(robot, [0.0, 0.0, 1.0], linear_density=5.0, max_sag=1e-4).max() > robot.t_max.max()
+    assert tight.status_counts() == {"INVALID_INPUT": 1}  # a sag limit above t_max, as the docstring says
