@@ -194,12 +194,14 @@ def workspace_html(result, path, *, robot=None, title: str | None = None) -> Pat
     grid = result.grid
     if grid is None:
         raise ValueError("workspace_html draws a sweep on a Grid; these positions were given as an array")
-    shape = grid.shape + (1,) * (3 - len(grid.shape))
-    feasible = result.feasible.reshape(shape)
+    from .workspace import _panels
+
+    (a, b, c), panel = _panels(grid)  # x, y at each z; a flat grid on its two axes with extent (x, z)
+    names = ["xyz"[i] for i in (a, b, c)]
+    feasible = panel(result.feasible)
     by_margin = result.margin is not None
-    values = np.where(feasible, result.margin.reshape(shape), np.nan) if by_margin else np.where(feasible, 1.0, np.nan)
-    xs, ys = grid.axes[0], grid.axes[1]
-    zs = grid.axes[2] if len(grid.axes) == 3 else np.zeros(1)
+    values = np.where(feasible, panel(result.margin), np.nan) if by_margin else np.where(feasible, 1.0, np.nan)
+    xs, ys, zs = (grid.axes[i] if i < len(grid.axes) else np.zeros(1) for i in (a, b, c))
     finite = values[np.isfinite(values)]
     vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
     if vmax <= vmin:
@@ -212,15 +214,16 @@ def workspace_html(result, path, *, robot=None, title: str | None = None) -> Pat
                            hoverinfo="skip"),
                 go.Heatmap(x=xs, y=ys, z=values[:, :, level].T, zmin=vmin, zmax=vmax, colorscale="Viridis",
                            showscale=by_margin, colorbar=dict(title=dict(text="margin [N]", side="top")),
-                           hovertemplate="x %{x:.4g} m, y %{y:.4g} m" + (": margin %{z:.4g} N" if by_margin else "")
-                                         + f"<extra>z = {zs[level]:.4g} m, {share:.0f} % feasible</extra>")]
+                           hovertemplate=f"{names[0]} %{{x:.4g}} m, {names[1]} %{{y:.4g}} m"
+                                         + (": margin %{z:.4g} N" if by_margin else "")
+                                         + f"<extra>{names[2]} = {zs[level]:.4g} m, {share:.0f} % feasible</extra>")]
 
     levels = list(range(len(zs)))
     start = int(np.argmax(feasible.reshape(-1, len(zs)).sum(axis=0)))  # the slice with the most feasible positions
     fig = go.Figure(data=layers(start))
     if robot is not None:
         anchors = np.asarray(robot.anchors)
-        fig.add_trace(go.Scatter(x=anchors[:, 0], y=anchors[:, 1], mode="markers+text", name="frame anchors",
+        fig.add_trace(go.Scatter(x=anchors[:, a], y=anchors[:, b], mode="markers+text", name="frame anchors",
                                  text=[str(i + 1) for i in range(len(anchors))], textposition="top center",
                                  marker=dict(symbol="square", size=9, color="black")))
     fig.frames = [go.Frame(name=str(level), traces=[0, 1], data=layers(level)) for level in levels]
@@ -231,8 +234,9 @@ def workspace_html(result, path, *, robot=None, title: str | None = None) -> Pat
     fig.update_layout(
         title=dict(text=title or f"{result.robot_name or 'robot'}: wrench-feasible {100 * result.fraction:.1f} % of "
                                  f"{len(result):,} positions; colour: {colour}", font=dict(size=13)),
-        sliders=[dict(active=start, steps=steps, currentvalue=dict(prefix="z [m]: "), pad=dict(t=40))] if len(zs) > 1 else [],
-        xaxis=dict(title="x [m]"), yaxis=dict(title="y [m]", scaleanchor="x"), height=720,
+        sliders=[dict(active=start, steps=steps, currentvalue=dict(prefix=f"{names[2]} [m]: "), pad=dict(t=40))]
+        if len(zs) > 1 else [],
+        xaxis=dict(title=f"{names[0]} [m]"), yaxis=dict(title=f"{names[1]} [m]", scaleanchor="x"), height=720,
         legend=dict(x=0.0, y=1.08, orientation="h"),
     )
     fig.write_html(path, include_plotlyjs=True, full_html=True, auto_play=False)

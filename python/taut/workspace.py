@@ -599,6 +599,15 @@ def _slice_levels(categories: np.ndarray, slices: int) -> list[int]:
     return sorted(set(np.linspace(first, last, min(slices, last - first + 1)).round().astype(int)))
 
 
+def _panels(grid: Grid):
+    """The axes a picture of the grid shows, (panel x, panel y, slice) — x, y at each z, or for a flat
+    grid its two axes with extent (x, z for a vertical slice) — and a function that turns a
+    per-position array into an array of those three axes."""
+    shape = grid.shape + (1,) * (3 - len(grid.shape))  # a robot in a plane: its grid has two axes
+    order = sorted(range(3), key=lambda i: shape[i] == 1) if grid.dimension <= 2 else [0, 1, 2]
+    return order, lambda values: np.asarray(values).reshape(shape).transpose(order)
+
+
 def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -> Path:
     """A PNG of the result: slices of a grid at evenly spaced z (or the plane of a 2-D grid),
     coloured by margin where one was computed and by feasibility otherwise, beside a 3-D scatter of
@@ -628,15 +637,11 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     category_names = ["infeasible", "closure only", "wrench-feasible"] if closure is not None else ["infeasible", "", "wrench-feasible"]
 
     planar = grid is not None and grid.dimension <= 2
-    if grid is not None:  # the panels' axes: x, y (slices at each z), or the two with extent of a flat grid (x, z)
-        extra = 3 - len(grid.count)  # a robot in a plane: its grid has two axes
-        shape, lows, highs = grid.shape + (1,) * extra, grid.lower + (0.0,) * extra, grid.upper + (0.0,) * extra
-        order = sorted(range(3), key=lambda i: shape[i] == 1) if planar else [0, 1, 2]
-        a, b, c = order
+    if grid is not None:
+        (a, b, c), panel = _panels(grid)
+        extra = 3 - len(grid.count)
+        lows, highs = grid.lower + (0.0,) * extra, grid.upper + (0.0,) * extra
         steps, grid_axes = grid.step + (0.0,) * extra, grid.axes + [np.zeros(1)] * extra
-
-        def panel(array):  # a per-position array as (panel x, panel y, slice)
-            return np.asarray(array).reshape(shape).transpose(order)
     if planar:
         aspect = (highs[b] - lows[b]) / max(highs[a] - lows[a], 1e-12)
         size = (10, float(np.clip(1.3 + 7.5 * aspect, 4, 11)))

@@ -137,3 +137,20 @@ def test_workspace_view_loads_without_errors_with_a_slice_per_level(tools, tmp_p
         taut.html.workspace_html(taut.workspace(taut.Robot.load(taut.model_path("point-mass-4")), [[0.5, 0.5]]),
                                  tmp_path / "no.html")
     assert taut.html.workspace_html(result, tmp_path / "api.html").stat().st_size > 1_000_000
+
+
+def test_workspace_view_of_a_vertical_slice_shows_its_two_axes(tmp_path, monkeypatch):
+    """A grid at fixed y was drawn as a strip of one y per z level, under a slider of 41 levels."""
+    go = pytest.importorskip("plotly.graph_objects")
+    drawn = []
+    monkeypatch.setattr(go.Figure, "write_html", lambda fig, *args, **kwargs: drawn.append(fig))
+    paper = taut.Robot.load(taut.model_path("ouyang-shang-2016"))
+    result = taut.workspace(paper, taut.Grid.from_count([0, 0.5, 0], [1, 0.5, 1], [41, 1, 41]), margin=False)
+    assert 0 < result.feasible.sum() < result.feasible.size
+    taut.html.workspace_html(result, tmp_path / "xz.html", robot=paper)
+    fig = drawn[0]
+    assert (fig.layout.xaxis.title.text, fig.layout.yaxis.title.text) == ("x [m]", "z [m]")
+    assert len(fig.frames) == 1 and not fig.layout.sliders
+    shown = np.asarray(fig.data[1].z, dtype=float)  # rows z, columns x; NaN where infeasible
+    np.testing.assert_array_equal(np.isfinite(shown), result.feasible.reshape(41, 41).T)
+    np.testing.assert_array_equal(fig.data[2].y, paper.anchors[:, 2])  # the anchors' z, not their y
