@@ -400,12 +400,11 @@ def _cmd_methods(args) -> int:
 
 
 def _workspace_grid(robot, args):
-    from .workspace import Grid
+    from .workspace import Grid, frame_box
 
     dim = robot.dim
     if args.grid is None:  # the anchors' box, stretched to the home pose (suspended robots: below the anchors)
-        points = robot.anchors if robot.home_position is None else np.vstack([robot.anchors, robot.home_position])
-        lower, upper = points.min(axis=0), points.max(axis=0)
+        lower, upper = frame_box(robot)
     else:
         if len(args.grid) != 2 * dim:
             raise CommandError(
@@ -479,6 +478,9 @@ def _cmd_workspace(args) -> int:
                                f"upper: the reference point's acceleration in m/s², then the angular one in rad/s²), "
                                f"got {len(args.acceleration_box)}")
         accelerations = (args.acceleration_box[:n], args.acceleration_box[n:])
+        if robot.mass is None:  # as `taut trajectory` warns of a motion on a robot without a mass
+            _warn(args, f"{robot.name} has no mass, so --acceleration-box adds no inertial wrench: the wrench set is "
+                        f"the same without it (give a robot file with a mass, e.g. --robot ouyang-shang-2016-dynamic)")
     if args.threads is not None and args.threads < 1:
         raise CommandError(f"--threads {args.threads}: give at least 1 (or leave it out for every core)")
     _emit_warnings(args)
@@ -496,7 +498,8 @@ def _cmd_workspace(args) -> int:
 
         written.append(str(workspace_html(result, args.html, robot=robot)))
 
-    unit = {3: "m³", 2: "m²", 1: "m"}.get(grid.dimension, "")
+    measure, unit = {3: ("volume", "m³"), 2: ("area", "m²"), 1: ("length", "m")}.get(grid.dimension, ("volume", ""))
+    extent = grid.dimension > 0  # a grid of one point has no volume (NaN; null in the JSON)
     margin = None
     if result.margin is not None:
         held = result.margin[result.feasible & np.isfinite(result.margin)]
@@ -513,13 +516,13 @@ def _cmd_workspace(args) -> int:
             "method": result.method,
             "feasible": int(result.feasible.sum()),
             "fraction": result.fraction,
-            "volume": result.volume,
+            "volume": result.volume if extent else None,
             "volume_unit": unit,
             "not_feasible": not_feasible,
             "margin": margin,
             "closure": None if result.closure is None else int(result.closure.sum()),
             "closure_fraction": result.closure_fraction,
-            "closure_volume": result.closure_volume,
+            "closure_volume": result.closure_volume if extent else None,
             "interference_free": None if free is None else int(free.sum()),
             "feasible_and_interference_free": None if free is None else int((free & result.feasible).sum()),
             "cable_diameter": None if free is None else result.interference.diameter,
@@ -547,11 +550,12 @@ def _cmd_workspace(args) -> int:
     else:
         weight = f"plus the weight of {robot.mass:g} kg"
     if args.acceleration_box is not None:
-        weight += ", plus the inertial wrench of each vertex of the acceleration box"
+        weight += (", plus the inertial wrench of each vertex of the acceleration box" if robot.mass is not None else
+                   "; the acceleration box adds nothing")
     print(f"wrenches         {result.wrenches.shape[1]} per orientation (w as given, {weight})")
     print(f"method           {result.method}")
     print(f"wrench-feasible  {int(result.feasible.sum()):,} positions ({100 * result.fraction:.2f} %), "
-          f"{'area' if grid.dimension == 2 else 'volume'} {result.volume:.6g} {unit}")
+          f"{measure} {result.volume:.6g} {unit}".rstrip())
     if not_feasible:
         why = {"INVALID_INPUT": " (a cable of zero length: the position is on an anchor)", "NOT_RUN": " (not checked)"}
         print("not feasible     " + ", ".join(f"{k} {v:,}{why.get(k, '')}" for k, v in not_feasible.items()))
@@ -560,7 +564,7 @@ def _cmd_workspace(args) -> int:
               f"(median {margin['median']:.4g} N)")
     if result.closure is not None:
         print(f"wrench-closure   {int(result.closure.sum()):,} positions ({100 * result.closure_fraction:.2f} %), "
-              f"{'area' if grid.dimension == 2 else 'volume'} {result.closure_volume:.6g} {unit}")
+              f"{measure} {result.closure_volume:.6g} {unit}".rstrip())
     if free is not None:
         usable = free & result.feasible
         print(f"interference     none at {int(free.sum()):,} positions ({100 * free.mean():.2f} %), cable diameter "
@@ -886,9 +890,14 @@ def _cmd_study(args) -> int:
         spec = load_study(args.study)
     except (StudyError, OSError) as exc:
         raise CommandError(str(exc)) from None
+    for flag, value, low in (("--count", args.count, 1), ("--batch-size", args.batch_size, 1),
+                             ("--threads", args.threads, 1), ("--top", args.top, 0)):
+        if value is not None and value < low:
+            raise CommandError(f"{flag} {value}: give at least {low}")
     designs = spec["designs"]
     if args.designs is not None:
-        designs = "grid" if args.designs == "grid" else {"sample": args.designs, "count": args.count or 32,
+        designs = "grid" if args.designs == "grid" else {"sample": args.designs,
+                                                         "count": 32 if args.count is None else args.count,
                                                          "seed": args.seed}
     elif args.count is not None or args.seed is not None:
         if not isinstance(designs, dict) or "sample" not in designs:
@@ -911,7 +920,8 @@ def _cmd_study(args) -> int:
         _picture(args, "figures", out / "study-parameters.png")
     client = args.scheduler  # connected (and checked) by study() before any work
     table = study(spec["family"], designs, spec["evaluation"], client=client, out=out, resume=args.resume,
-                  batch_size=args.batch_size or spec.get("batch_size"), threads=args.threads or spec.get("threads"),
+                  batch_size=spec.get("batch_size") if args.batch_size is None else args.batch_size,
+                  threads=spec.get("threads") if args.threads is None else args.threads,
                   progress=args.progress)
     written = [str(out / "results.parquet")]
     info = table.attrs["taut.study"]

@@ -8,8 +8,9 @@ the metrics of the evaluation.
 Metrics (NaN where they do not apply: an invalid design, nothing feasible, a part not asked for):
 
 * ``feasible_fraction``: the share of the evaluation's positions that are wrench-feasible for every
-  orientation and wrench of its set (``taut.workspace``); ``feasible_volume``: feasible points × the
-  grid's cell volume (m³, m² in a plane);
+  orientation and wrench of its set (``taut.workspace``); ``feasible_volume``: the feasible volume by the
+  trapezoid rule over the grid (``WorkspaceResult.volume``: a box feasible everywhere gives the
+  box's volume; m³, m² in a plane, NaN for a grid of one point);
 * ``margin_min``, ``margin_median``, ``margin_mean``: the margin (the max-margin value s*, N) over the
   feasible positions (``margin: true``, the default);
 * ``closure_fraction``: the share with wrench closure (``closure: true``);
@@ -43,7 +44,9 @@ Results: with ``out=DIR``, every finished batch is written at once as ``DIR/part
 the end ``DIR/results.parquet`` holds the table, with the study (family, evaluation, designs), taut's
 version and the machine in its metadata (key ``taut.study``, JSON; also ``DIR/study.json``).
 ``resume=True`` keeps the designs already in ``DIR/parts`` and evaluates only the others (a
-different study in DIR is an error). ``seconds`` (the design's evaluation time), ``sweep_seconds``
+different study in DIR is an error, and so is a sample drawn without a seed, whose designs differ
+from run to run). Every design of a list or sample is its own row with its own id, designs with
+the same values included. ``seconds`` (the design's evaluation time), ``sweep_seconds``
 (the C++ workspace sweep's part of it) and ``worker`` differ from run to run; every other column is
 the same on any engine.
 """
@@ -71,9 +74,9 @@ from ._extras import require
 from .family import Family, FamilyError, InvalidDesign, _suggest, checked_mapping
 from .kinematics import rotation_zyx
 from .robot import Robot, read_utf8, yaml_problem
-from .solver import methods, solve_batch
+from .solver import _method, methods, solve_batch
 from .trajectory import solve_trajectory
-from .workspace import Grid, workspace, wrench_box
+from .workspace import Grid, frame_box, workspace, wrench_box
 
 __all__ = ["Evaluation", "StudyError", "METRICS", "study", "load_study", "designs_of", "pareto_front"]
 
@@ -120,7 +123,8 @@ class Evaluation:
     """What is computed for each design (the study file's ``evaluation``; see the module docstring).
 
     grid: {lower, upper, count | step} fixed positions, or {within: frame, count | step, inset}: the
-    box of each design's frame anchors, shrunk by ``inset`` (a share of each side, default 0) on
+    box of each design's frame anchors, stretched to its home pose (``taut.workspace.frame_box``, as
+    ``taut workspace``'s default grid), shrunk by ``inset`` (a share of each side, default 0) on
     every side. orientations: a list of Z-Y-X angle triples (spatial) or angles (planar), radians
     unless ``degrees: true``. wrenches: a list of w (w = −(F; M), as ``taut.workspace``);
     wrench_box: {lower, upper}, its vertices join the set. gravity (default true), margin (true),
@@ -143,9 +147,9 @@ class Evaluation:
                 raise StudyError(f"evaluation.grid.within = {grid['within']!r}: the only box is 'frame'")
             if "lower" in grid or "upper" in grid:
                 raise StudyError("evaluation.grid: give within: frame, or lower and upper, not both")
-            inset = float(grid.get("inset", 0.0))
-            if not 0 <= inset < 0.5:
-                raise StudyError(f"evaluation.grid.inset = {grid.get('inset')!r}: a share of each side in [0, 0.5)")
+            inset = grid.get("inset", 0.0)
+            if isinstance(inset, bool) or not isinstance(inset, (int, float)) or not 0 <= inset < 0.5:
+                raise StudyError(f"evaluation.grid.inset = {inset!r}: a share of each side, a number in [0, 0.5)")
         elif "lower" not in grid or "upper" not in grid:
             raise StudyError("evaluation.grid: give lower and upper, or within: frame")
         if ("count" in grid) == ("step" in grid):
@@ -184,7 +188,7 @@ class Evaluation:
     def grid(self, robot: Robot) -> Grid:
         g = self.spec["grid"]
         if g.get("within") == "frame":
-            lower, upper = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
+            lower, upper = frame_box(robot)  # as taut workspace's default grid: a suspended robot's is not flat
             inset = float(g.get("inset", 0.0)) * (upper - lower)
             lower, upper = lower + inset, upper - inset
         else:
@@ -245,6 +249,11 @@ class Evaluation:
     def check(self, robot: Robot) -> None:
         """Every part read against one robot (the family's nominal design): wrong sizes fail here,
         before any work."""
+        method = self.spec.get("method", "auto")
+        try:  # a method for other redundancies would fail every design alike, not one
+            _method(method, robot.n_dof, robot.n_cables)
+        except ValueError as exc:
+            raise StudyError(f"evaluation.method = {method!r} cannot solve {robot.name}: {exc}") from None
         self.grid(robot)
         self.orientations(robot)
         self.wrenches(robot)
@@ -562,6 +571,16 @@ def _key(values: Mapping, names) -> tuple:
     return tuple(float(values[n]) for n in names)
 
 
+def _check_resumed(done: dict, listed: list, names) -> None:
+    """The rows kept from DIR/parts must be this study's designs, id for id (a sample without a seed
+    draws other designs each run)."""
+    for i, row in done.items():
+        if i >= len(listed) or _key(row, names) != _key(listed[i], names):
+            raise StudyError(f"--resume: design {i} in the folder's parts ({dict(zip(names, _key(row, names)))}) is "
+                             f"not this study's design {i}{'' if i >= len(listed) else f' ({listed[i]})'}; a sample "
+                             f"needs a seed to be resumed")
+
+
 def _batches(pending: list, size: int) -> list:
     return [pending[i:i + size] for i in range(0, len(pending), size)]
 
@@ -642,8 +661,9 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     optimise = isinstance(designs, Mapping) and "optimise" in designs
     plan = _optimiser_plan(family, designs["optimise"]) if optimise else None
     listed = None if optimise else designs_of(family, designs)
-    if batch_size is not None and (isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1):
-        raise StudyError(f"batch_size = {batch_size!r}: a positive integer")
+    for name, value in (("batch_size", batch_size), ("threads", threads)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+            raise StudyError(f"{name} = {value!r}: a positive integer (or None for the default)")
     fingerprint = {"family": family.describe(), "evaluation": evaluation.spec,
                    "designs": designs if optimise or isinstance(designs, (str, Mapping)) else listed}
     store = _Store(out, fingerprint, resume) if out is not None else None
@@ -656,20 +676,24 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         info["engine"] = "serial" if engine.client is None else f"dask {engine.slots} worker thread(s)"
         if store is not None:
             store.write_meta(info)
-        cache = {_key(r, family.names): r for r in (store.done if store else [])}
+        # rows by design id: two designs with the same values are two rows (keyed by values, the
+        # second overwrote the first and the table repeated its id)
+        cache = {int(r["design"]): r for r in (store.done if store else [])}
+        if listed is not None:
+            _check_resumed(cache, listed, family.names)
         bar = _Progress(progress, len(listed) if listed is not None else plan["budget"])
         if cache:
             bar.add(len(cache))
 
         def evaluate(pending: list[tuple[int, dict]], total=None) -> None:
-            todo = [(i, v) for i, v in pending if _key(v, family.names) not in cache]
+            todo = [(i, v) for i, v in pending if i not in cache]
             if not todo:
                 return
             size = batch_size or auto_batch_size(family, evaluation, len(todo), engine.slots, engine.threads)
             info["batch_size"] = size
             for rows in engine.run(family, evaluation, _batches(todo, size), retries):
                 for row in rows:
-                    cache[_key(row, family.names)] = row
+                    cache[int(row["design"])] = row
                 if store is not None:
                     store.add(rows)
                 if on_batch is not None:
@@ -684,7 +708,7 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         bar.close()
     finally:
         engine.close()
-    rows = list(cache.values()) if optimise else [cache[_key(v, family.names)] for v in listed]
+    rows = list(cache.values())
     table = pd.DataFrame(rows)
     columns = ["design", *family.names, *(["generation"] if optimise else []), "valid", "reason", *METRICS, "poses",
                *RUN_COLUMNS]
@@ -767,8 +791,8 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
     params = list(family.parameters.values())
     bounds = [(0.0, len(p.values) - 1.0) if p.discrete else (p.lower, p.upper) for p in params]
     integrality = [p.discrete for p in params]
-    state = {"generation": 0, "next_id": 1 + max((int(r["design"]) for r in cache.values()), default=-1)}
-    by_key = {k: r for k, r in cache.items()}
+    state = {"generation": 0, "next_id": 1 + max(cache, default=-1)}
+    by_key = {_key(r, family.names): r for r in cache.values()}  # a proposal made before is not run again
 
     def values_of(x) -> dict:
         return {p.name: (sorted(p.values)[int(round(v))] if p.discrete else float(np.clip(v, p.lower, p.upper)))
@@ -785,8 +809,8 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
                 state["next_id"] += 1
         generation = state["generation"]
         evaluate(pending, plan["budget"])
-        for key, row in cache.items():
-            by_key.setdefault(key, row)
+        for row in cache.values():
+            by_key.setdefault(_key(row, family.names), row)
             row.setdefault("generation", generation)
         state["generation"] += 1
         return [_score(by_key[_key(v, family.names)], plan) for v in designs]

@@ -73,6 +73,9 @@ class Grid:
                 raise ValueError(f"grid axis {i}: upper bound {hi} is below lower bound {lo}")
             if c < 1 or (c == 1 and hi != lo):
                 raise ValueError(f"grid axis {i}: {c} point(s) cannot span {lo} … {hi}; give at least 2")
+            if c > 1 and hi == lo:
+                raise ValueError(f"grid axis {i}: {c} points on the zero-length span {lo} … {hi} would repeat one "
+                                 f"position {c} times; give count 1 for a fixed coordinate")
 
     @classmethod
     def from_count(cls, lower, upper, count) -> "Grid":
@@ -138,9 +141,21 @@ class Grid:
 
     @property
     def cell_volume(self) -> float:
-        """The volume (area, length) each point stands for: the product of the steps of the axes
-        with more than one point."""
-        return float(np.prod([s for s, c in zip(self.step, self.count) if c > 1]))
+        """The volume (area, length) an interior point stands for: the product of the steps of the
+        axes with more than one point; NaN for a grid of one point, which has no extent."""
+        return math.prod(s for s, c in zip(self.step, self.count) if c > 1) if self.dimension else math.nan
+
+    def volume_of(self, inside) -> float:
+        """The volume (area, length) of the set whose indicator on the grid's points is ``inside``
+        ((size,) bool), by the trapezoid rule: a point stands for its cell, halved on each axis where
+        it is at an end (a face point for half a cell, a corner of a box for an eighth). A box that
+        is inside at every point has exactly the box's volume; points × cell volume would be
+        (count/(count − 1))^d times it. NaN for a grid of one point (no extent)."""
+        v = np.asarray(inside).reshape(self.count)
+        for c in reversed(self.count):  # one axis at a time: no per-point array of weights
+            ends = 0.5 * v[..., 0] + 0.5 * v[..., -1] if c > 1 else 0.0
+            v = v.sum(axis=-1, dtype=float) - ends
+        return float(v) * self.cell_volume
 
     def positions(self) -> np.ndarray:
         """All points, shape (size, number of axes)."""
@@ -155,6 +170,15 @@ def _bounds(lower, upper) -> tuple[tuple[float, ...], tuple[float, ...]]:
     lower = real_array("lower", lower, ndim=1)
     upper = real_array("upper", upper, shape=lower.shape)
     return tuple(float(v) for v in lower), tuple(float(v) for v in upper)
+
+
+def frame_box(robot) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper): the box of the frame anchors, stretched to take in the home pose, where the
+    robot has one (a suspended robot's anchors are all at about one height and its platform works
+    below them: the anchors alone give a flat box). The default grid of ``taut workspace`` and
+    ``within: frame`` in a study."""
+    points = robot.anchors if robot.home_position is None else np.vstack([robot.anchors, robot.home_position])
+    return points.min(axis=0), points.max(axis=0)
 
 
 def wrench_box(lower, upper) -> np.ndarray:
@@ -177,7 +201,8 @@ class WorkspaceResult:
     grid: C order of ``grid.shape``; ``grid_view`` reshapes)."""
 
     positions: np.ndarray  # (k, dim): dim = robot.dim, 2 for a robot in a plane
-    status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status
+    status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status; INVALID_INPUT
+    # where a cable has zero length (the position on an anchor) or a sag limit exceeds the cable's t_max
     margin: np.ndarray | None  # (k,) N: min over the set of the max-margin value s*; None unless asked
     closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
     rotations: np.ndarray  # (q, 3, 3)
@@ -231,13 +256,16 @@ class WorkspaceResult:
 
     @property
     def volume(self) -> float | None:
-        """Feasible grid points × the grid's cell volume (m³, or m² for a plane); None without a grid."""
-        return None if self.grid is None else float(self.feasible.sum()) * self.grid.cell_volume
+        """The wrench-feasible volume (m³; m² for a plane of the grid), by the trapezoid rule over the
+        grid (``Grid.volume_of``: a grid feasible everywhere gives its box's volume); None without a
+        grid, NaN for a grid of one point."""
+        return None if self.grid is None else self.grid.volume_of(self.feasible)
 
     @property
     def closure_volume(self) -> float | None:
+        """The wrench-closure volume, as ``volume``."""
         c = self.closure
-        return None if self.grid is None or c is None else float(c.sum()) * self.grid.cell_volume
+        return None if self.grid is None or c is None else self.grid.volume_of(c)
 
     @property
     def poses(self) -> int:
@@ -336,7 +364,11 @@ def _orientation_set(robot, orientations) -> tuple[np.ndarray, list]:
             raise ValueError("orientations is empty: give at least one rotation matrix, or None")
         return np.ascontiguousarray(R), list(R)
     if kind == "planar":
-        angles = real_array("orientations", orientations).reshape(-1)
+        angles = real_array("orientations", orientations)
+        if angles.ndim > 1:  # a rotation matrix would become 9 angles
+            raise ValueError(f"orientations of a planar robot ({robot.name}) are angles about z: one number or "
+                             f"shape (q,), got shape {angles.shape}")
+        angles = angles.reshape(-1)
         if angles.size == 0:
             raise ValueError("orientations is empty: give at least one angle, or None")
         return _rz(angles), [float(a) for a in angles]
@@ -485,13 +517,16 @@ def workspace(
     base frame — that the platform must reach from rest at every position and orientation (the
     dynamic feasible workspace). At zero velocity the wrench is affine in the accelerations, so the
     box's vertices, added to every wrench of the set, decide it exactly
-    (``taut.motion.acceleration_wrench_sets``, where what changes with a velocity is said too).
+    (``taut.motion.acceleration_wrench_sets``, where what changes with a velocity is said too). A
+    robot without a mass needs no wrench to accelerate (``Robot.dynamic_wrench``): the box then
+    adds nothing (``taut workspace`` warns of it).
     interference: also check cable–cable and cable–platform interference at every position and
     orientation (``result.interference``, ``result.interference_free``); diameter: the cables'
     diameter [m] for it.
     sag: None, or the keyword arguments of ``taut.sag_min_tensions`` (linear_density, max_sag,
     max_relative_sag, min_frequency, gravity) as a dict: the lower limits then follow each cable's
-    sag at every position and orientation.
+    sag at every position and orientation; where one exceeds the cable's t_max the position's status
+    is INVALID_INPUT (no tensions are allowed at all), as where a cable has zero length.
     """
     total = where.size if isinstance(where, Grid) else None
     if total is not None:
@@ -564,6 +599,15 @@ def _slice_levels(categories: np.ndarray, slices: int) -> list[int]:
     return sorted(set(np.linspace(first, last, min(slices, last - first + 1)).round().astype(int)))
 
 
+def _panels(grid: Grid):
+    """The axes a picture of the grid shows, (panel x, panel y, slice) — x, y at each z, or for a flat
+    grid its two axes with extent (x, z for a vertical slice) — and a function that turns a
+    per-position array into an array of those three axes."""
+    shape = grid.shape + (1,) * (3 - len(grid.shape))  # a robot in a plane: its grid has two axes
+    order = sorted(range(3), key=lambda i: shape[i] == 1) if grid.dimension <= 2 else [0, 1, 2]
+    return order, lambda values: np.asarray(values).reshape(shape).transpose(order)
+
+
 def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -> Path:
     """A PNG of the result: slices of a grid at evenly spaced z (or the plane of a 2-D grid),
     coloured by margin where one was computed and by feasibility otherwise, beside a 3-D scatter of
@@ -593,8 +637,13 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     category_names = ["infeasible", "closure only", "wrench-feasible"] if closure is not None else ["infeasible", "", "wrench-feasible"]
 
     planar = grid is not None and grid.dimension <= 2
+    if grid is not None:
+        (a, b, c), panel = _panels(grid)
+        extra = 3 - len(grid.count)
+        lows, highs = grid.lower + (0.0,) * extra, grid.upper + (0.0,) * extra
+        steps, grid_axes = grid.step + (0.0,) * extra, grid.axes + [np.zeros(1)] * extra
     if planar:
-        aspect = (grid.upper[1] - grid.lower[1]) / max(grid.upper[0] - grid.lower[0], 1e-12)
+        aspect = (highs[b] - lows[b]) / max(highs[a] - lows[a], 1e-12)
         size = (10, float(np.clip(1.3 + 7.5 * aspect, 4, 11)))
     else:
         size = (17, 7.5) if grid is not None else (10, 8)
@@ -602,18 +651,16 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
     fig.suptitle(title, fontsize=13)
     image = None
     if grid is not None:
-        shape = grid.shape + (1,) * (3 - len(grid.shape))
-        cats = categories.reshape(shape)
-        values = None if quantity is None else np.where(feasible, quantity, np.nan).reshape(shape)
+        cats = panel(categories)
+        values = None if quantity is None else panel(np.where(feasible, quantity, np.nan))
         levels = _slice_levels(cats, slices)
         cols = 1 if planar else 3
         rows = math.ceil(len(levels) / cols)
         sub = fig.subfigures(1, 1 if planar else 2, width_ratios=None if planar else [1.35, 1])
         slice_fig = sub if planar else sub[0]
         axes = np.atleast_1d(slice_fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False)).ravel()
-        xs, ys = grid.axes[0], grid.axes[1]
-        extent = [xs[0] - grid.step[0] / 2, xs[-1] + grid.step[0] / 2, ys[0] - grid.step[1] / 2, ys[-1] + grid.step[1] / 2]
-        zs = grid.axes[2] if len(grid.axes) == 3 else np.zeros(1)
+        xs, ys, zs = grid_axes[a], grid_axes[b], grid_axes[c]
+        extent = [xs[0] - steps[a] / 2, xs[-1] + steps[a] / 2, ys[0] - steps[b] / 2, ys[-1] + steps[b] / 2]
         for ax, level in zip(axes, levels):
             if values is None:
                 image = ax.imshow(cats[:, :, level].T, origin="lower", extent=extent, cmap=category_colours,
@@ -625,19 +672,19 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
                                   vmin=np.nanmin(values) if np.isfinite(values).any() else 0,
                                   vmax=np.nanmax(values) if np.isfinite(values).any() else 1, interpolation="nearest")
             if robot is not None:  # the anchors that lie in the slice's rectangle, with room to see them
-                anchors = np.asarray(robot.anchors)[:, :2]
+                anchors = np.asarray(robot.anchors)[:, [a, b]]
                 seen = ((anchors >= np.array(extent[0::2]) - 1e-9) & (anchors <= np.array(extent[1::2]) + 1e-9)).all(axis=1)
                 if seen.any():
                     ax.scatter(anchors[seen, 0], anchors[seen, 1], s=40, c="k", marker="s", zorder=3, clip_on=False)
                     pad = 0.03 * max(extent[1] - extent[0], extent[3] - extent[2])
                     ax.set_xlim(extent[0] - pad, extent[1] + pad)
                     ax.set_ylim(extent[2] - pad, extent[3] + pad)
-            share = feasible.reshape(shape)[:, :, level].mean()
+            share = panel(feasible)[:, :, level].mean()
             free = result.interference_free
             if free is not None:  # interfering positions hatched in red over the slice
-                clash = ~free.reshape(shape)[:, :, level].T
-                ax.contourf(np.linspace(extent[0], extent[1], clash.shape[1] + 1)[:-1] + grid.step[0] / 2,
-                            np.linspace(extent[2], extent[3], clash.shape[0] + 1)[:-1] + grid.step[1] / 2,
+                clash = ~panel(free)[:, :, level].T
+                ax.contourf(np.linspace(extent[0], extent[1], clash.shape[1] + 1)[:-1] + steps[a] / 2,
+                            np.linspace(extent[2], extent[3], clash.shape[0] + 1)[:-1] + steps[b] / 2,
                             clash.astype(float), levels=[0.5, 1.5], colors="none", hatches=["xxx"]) if clash.any() else None
                 ax.imshow(np.ma.masked_where(~clash, clash), origin="lower", extent=extent, cmap=ListedColormap(["#d62728"]),
                           alpha=0.45, interpolation="nearest", vmin=0, vmax=1)
@@ -647,9 +694,9 @@ def plot_workspace(result: WorkspaceResult, path, robot=None, slices: int = 6) -
         for ax in axes[len(levels):]:
             ax.set_visible(False)
         for ax in axes[(rows - 1) * cols:]:
-            ax.set_xlabel("x [m]")
+            ax.set_xlabel(f"{'xyz'[a]} [m]")
         for ax in axes[::cols]:
-            ax.set_ylabel("y [m]")
+            ax.set_ylabel(f"{'xyz'[b]} [m]")
         if values is None:
             bar = slice_fig.colorbar(image, ax=axes.tolist(), ticks=[0, 1, 2], shrink=0.8)
             bar.ax.set_yticklabels(category_names)

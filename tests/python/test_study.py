@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -219,6 +220,41 @@ def test_parquet_metadata_and_resume(tmp_path, serial_table):
     assert meta["study"]["family"]["base"] == "ouyang-shang-2016" and meta["study"]["evaluation"]["grid"]["count"] == 7
 
 
+def test_repeated_designs_keep_their_rows_and_ids(tmp_path):
+    """Two designs with the same values are two rows with their own ids, in the parts and the table
+    (rows keyed by values overwrote each other: a sample of 5 came back as designs 3, 3, 3, 4, 4)."""
+    family = {"base": "ouyang-shang-2016", "parameters": {"frame_scale": {"values": [0.9, 1.1]}},
+              "transforms": [{"scale_frame": "frame_scale"}]}
+    evaluation = {"grid": {"lower": [0.3] * 3, "upper": [0.7] * 3, "count": 3}, "wrenches": [W]}
+    sample = study(family, {"sample": "random", "count": 5, "seed": 0}, evaluation, client=False)
+    assert sample["design"].tolist() == [0, 1, 2, 3, 4] and sample["frame_scale"].nunique() == 2
+    listed = [{"frame_scale": 0.9}, {"frame_scale": 1.1}, {"frame_scale": 0.9}]
+    out = tmp_path / "listed"
+
+    def stop_after(design):
+        def on_batch(rows):
+            if rows[-1]["design"] == design:
+                raise KeyboardInterrupt
+        return on_batch
+
+    with pytest.raises(KeyboardInterrupt):  # designs 0 and 1 done, then resumed
+        study(family, listed, evaluation, client=False, out=out, batch_size=1, on_batch=stop_after(1))
+    table = study(family, listed, evaluation, client=False, out=out, batch_size=1, resume=True)
+    assert table["design"].tolist() == [0, 1, 2] and table["frame_scale"].tolist() == [0.9, 1.1, 0.9]
+    metrics = list(METRICS)
+    pd.testing.assert_frame_equal(table.loc[[0], metrics].reset_index(drop=True), table.loc[[2], metrics].reset_index(drop=True))
+    parts = pd.concat([pd.read_parquet(p) for p in sorted((out / "parts").glob("*.parquet"))])
+    same_rows(parts.sort_values("design"), table)
+    same_rows(pd.read_parquet(out / "results.parquet"), table)
+    ranged = {**family, "parameters": {"frame_scale": {"range": [0.9, 1.1]}}}
+    unseeded = {"sample": "random", "count": 2}
+    with pytest.raises(KeyboardInterrupt):
+        study(ranged, unseeded, evaluation, client=False, out=tmp_path / "unseeded", batch_size=1,
+              on_batch=stop_after(0))
+    with pytest.raises(StudyError, match="--resume: design 0 in the folder's parts .* needs a seed"):
+        study(ranged, unseeded, evaluation, client=False, out=tmp_path / "unseeded", resume=True)
+
+
 def test_optimiser_keeps_the_constraint():
     family = {**PAPER_FAMILY, "parameters": {"frame_scale": {"range": [0.7, 1.3]},
                                              "platform_scale": {"range": [0.5, 2.5]}}}
@@ -293,6 +329,34 @@ def test_bad_evaluation_fails_before_any_work(tmp_path):
         study(PAPER_FAMILY, "grid", {**EVALUATION, "orientation": [0, 0, 0]}, client=False, **no_work(tmp_path))
 
 
+def test_a_method_or_thread_count_that_fits_no_design_fails_before_any_work(tmp_path):
+    """They made every design an "invalid" row (method interval on the r = 2 robot, threads -2)."""
+    with pytest.raises(StudyError, match="evaluation.method = 'interval' cannot solve ouyang-shang-2016 .*: method "
+                                         "'interval' needs m = n [+] 1 cables"):
+        study(PAPER_FAMILY, "grid", {**EVALUATION, "method": "interval"}, client=False, **no_work(tmp_path))
+    for threads in (-2, 0, 1.5, True):
+        with pytest.raises(StudyError, match=f"threads = {threads!r}: a positive integer"):
+            study(PAPER_FAMILY, "grid", EVALUATION, client=False, threads=threads, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()
+
+
+def test_within_frame_is_taut_workspaces_default_box_and_inset_is_checked(capsys):
+    """CAROCA's anchors are all at z = 3.221 m: their box alone made a flat grid at the ceiling."""
+    from taut.cli import main
+
+    caroca = taut.Robot.load(taut.model_path("caroca"))
+    grid = Evaluation.from_dict({"grid": {"within": "frame", "count": 3}}).grid(caroca)
+    assert grid.dimension == 3 and grid.lower == (-1.659, -3.159, 1.0) and grid.upper == (1.659, 3.159, 3.221)
+    assert main(["workspace", "--robot", "caroca", "--count", "3", "--no-margin", "--json"]) == 0
+    shown = json.loads(capsys.readouterr().out)["grid"]
+    assert (tuple(shown["lower"]), tuple(shown["upper"])) == (grid.lower, grid.upper)
+    inset = Evaluation.from_dict({"grid": {"within": "frame", "count": 3, "inset": 0.25}}).grid(caroca)
+    np.testing.assert_allclose(inset.lower, [-1.659 / 2, -3.159 / 2, 1.0 + 2.221 / 4], rtol=1e-12)
+    for bad in ("abc", [0.1], True, 0.5, -0.1, float("nan")):
+        with pytest.raises(StudyError, match=re.escape(f"evaluation.grid.inset = {bad!r}: a share of each side")):
+            Evaluation.from_dict({"grid": {"within": "frame", "count": 3, "inset": bad}})
+
+
 def test_unreachable_scheduler_fails_before_any_work(tmp_path):
     with pytest.raises(StudyError, match="'tcp://127.0.0.1:9': no Dask scheduler answers there"):
         study(PAPER_FAMILY, "grid", EVALUATION, client="tcp://127.0.0.1:9", **no_work(tmp_path))
@@ -334,6 +398,29 @@ def test_cli_study_resume_and_errors(tmp_path, capsys):
     assert sample.returncode == 0 and json.loads(sample.stdout)["designs"] == 4
     bad = taut_study("--out", str(tmp_path / "other"), "--scheduler", "tcp://127.0.0.1:9")
     assert bad.returncode == 2 and "tcp://127.0.0.1:9" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_cli_study_options_are_checked_before_any_work(tmp_path, capsys):
+    """0 and negative counts were taken as "the default" (`or`) or made every design invalid."""
+    import yaml
+
+    from taut.cli import main
+
+    path, out = tmp_path / "paper.yaml", tmp_path / "never"
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid", "evaluation": EVALUATION}))
+    for args, message in ((["--designs", "random", "--count", "0"], "--count 0: give at least 1"),
+                          (["--batch-size", "0"], "--batch-size 0: give at least 1"),
+                          (["--threads", "0"], "--threads 0: give at least 1"),
+                          (["--threads", "-2"], "--threads -2: give at least 1"),
+                          (["--top", "-1"], "--top -1: give at least 0")):
+        assert main(["study", str(path), "--out", str(out), *args]) == 2
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid",
+                                    "evaluation": {**EVALUATION, "method": "interval"}}))
+    assert main(["study", str(path), "--out", str(out)]) == 2
+    assert "error: evaluation.method = 'interval' cannot solve" in capsys.readouterr().err
+    assert not out.exists()
 
 
 def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
