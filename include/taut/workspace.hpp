@@ -92,8 +92,8 @@ struct WorkspaceQuery {
 // The verdict on one position.
 struct PoseVerdict {
     Status status = Status::NOT_RUN;  // the first failing solve over the set, else the last success;
-                                      // INVALID_INPUT when a cable has zero length at this position,
-                                      // or (with sag limits) a cable's sag t_min exceeds its t_max
+                                      // INVALID_INPUT when a cable has zero length at this position;
+                                      // INFEASIBLE where a sag limit exceeds the cable's t_max
     double margin = NAN;              // min over the set of s*; NaN when a solve had no s* (rank A < n,
                                       // a cable of zero length) or the margin was not asked
     double closure_ratio = NAN;       // min over orientations of ρ ∈ [0, 1]; NaN if rank A < n for one
@@ -216,7 +216,14 @@ inline PoseVerdict evaluate_pose(const WorkspaceQuery& query, const Eigen::Vecto
             verdict.status = Status::INVALID_INPUT;
             return verdict;
         }
-        if (query.sag) scratch.limits_valid = check_shared(p).error == InputError::NONE;
+        if (query.sag) {
+            // A sag limit above the cable's t_max leaves no tensions at all: INFEASIBLE, the limits
+            // being their own proof (no solve; check_shared would call them malformed input).
+            bool crossed = false;
+            for (int j = 0; j < p.n_cables(); ++j) crossed |= p.t_min[j] > p.t_max[j];
+            if (crossed && still_feasible) verdict.status = Status::INFEASIBLE;
+            scratch.limits_valid = check_shared(p).error == InputError::NONE;
+        }
         if (query.closure && !closure_lost) {
             const double rho = closure_ratio_at(scratch, query.settings);
             if (std::isnan(rho)) closure_lost = true;

@@ -8,6 +8,7 @@ for the values a robot has); anything else that is not a real number is a TypeEr
 from __future__ import annotations
 
 import numbers
+import os
 
 import numpy as np
 
@@ -107,3 +108,23 @@ def limits(t_min, t_max, m: int, *, checked: bool = True) -> tuple[np.ndarray, n
         i = int(bad[0])
         raise ValueError(f"t_min[{i}] = {lo[i]} is greater than t_max[{i}] = {hi[i]}")
     return lo, hi
+
+
+#: The most threads a call takes (the C++ core counts them in an int).
+MAX_THREADS = 2**31 - 1
+
+
+def thread_count(threads) -> int:
+    """threads: None (one per core) or a whole number in 1 … MAX_THREADS."""
+    if threads is None:
+        return os.cpu_count() or 1
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or not 1 <= threads <= MAX_THREADS:
+        raise ValueError(f"threads must be a positive integer (at most {MAX_THREADS}) or None, got {threads!r}")
+    return int(threads)
+
+
+def flag(name: str, value) -> bool:
+    """A True/False argument: anything else (1, "no", None) is a TypeError naming it."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)

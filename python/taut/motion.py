@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from ._checks import real_array, real_scalar
+from ._checks import flag, real_array, real_scalar
 
 __all__ = ["Spline", "Motion", "ORDERS", "angular_velocity_zyx", "angular_velocity_euler"]
 
@@ -245,6 +245,7 @@ class Spline:
             raise ValueError("give the sample times or step=, not both and not neither")
         if step is not None:
             step = real_scalar("step", step)
+            per_segment = flag("per_segment", per_segment)
             if not (np.isfinite(step) and step > 0):
                 raise ValueError(f"step = {step!r}: the time between samples must be positive")
             if (self.times[-1] - self.times[0]) / step > 1e8:
@@ -336,8 +337,7 @@ class Motion:
         (k, dim); moment per the kind)."""
         if robot.kind != self.kind:
             raise ValueError(f"the motion is of a {self.kind!r} platform, the robot {robot.name} is {robot.kind!r}")
-        if not isinstance(dynamic, (bool, np.bool_)):
-            raise TypeError(f"dynamic must be True or False, got {dynamic!r}")
+        dynamic = flag("dynamic", dynamic)
         if dynamic:
             return robot.dynamic_wrench(self.positions, self.orientations, self.velocities, self.angular_velocities,
                                         self.accelerations, self.angular_accelerations, force, moment, gravity)

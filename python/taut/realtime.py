@@ -41,6 +41,8 @@ def _on_infeasible_options(on_infeasible: str, wrench_weights, n: int) -> tuple[
         raise ValueError(f"on_infeasible must be one of {', '.join(map(repr, _MODES))}, got {on_infeasible!r}")
     if wrench_weights is None:
         return _MODES[on_infeasible], np.ones(n)
+    if on_infeasible != "relax":  # they weigh the wrench's shortfall, which only "relax" allows
+        raise ValueError(f"wrench_weights apply to on_infeasible='relax', got on_infeasible={on_infeasible!r}")
     s = real_array("wrench_weights", wrench_weights, shape=(n,))
     low = np.flatnonzero(s <= 0)
     if low.size:

@@ -136,7 +136,7 @@ import numpy as np
 import yaml
 
 from . import _core
-from ._checks import limits, real_array, real_scalar
+from ._checks import flag, limits, real_array, real_scalar
 from .kinematics import check_rotation, rotation_zyx
 
 __all__ = ["Robot", "RobotFileError", "CableRuns", "KINDS", "model_path", "shipped_models"]
@@ -1164,8 +1164,7 @@ class Robot:
             if moment is not None:
                 raise ValueError(f"moment must be None for a point mass ({kind!r}): it takes no moment, got {_show(moment)}")
             M = np.zeros(0)
-        if not isinstance(gravity, (bool, np.bool_)):
-            raise TypeError(f"gravity must be True or False, got {gravity!r}")
+        gravity = flag("gravity", gravity)
         R = self._rotation(orientation)
         f = self._f
         if gravity and f["mass"] is not None:
@@ -1218,8 +1217,7 @@ class Robot:
             raise ValueError(f"position must have shape ({dim},) or (k, {dim}) for a {kind!r} robot, got shape {p.shape}")
         single = p.ndim == 1
         k = 1 if single else p.shape[0]
-        if not isinstance(gravity, (bool, np.bool_)):
-            raise TypeError(f"gravity must be True or False, got {gravity!r}")
+        gravity = flag("gravity", gravity)
         rotations = (np.ascontiguousarray(self._rotation(orientation)[np.newaxis]) if single
                      else self._rotations(orientation, k))
 

@@ -12,13 +12,12 @@ with A of shape (n, m), n ≤ 6 platform DOF and m ≤ 16 cables; other objectiv
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import _core
-from ._checks import limits, real_array, whole_numbers
+from ._checks import flag, limits, real_array, thread_count, whole_numbers
 
 Status = _core.Status
 
@@ -193,7 +192,9 @@ class Result:
         )
 
     def __bool__(self) -> bool:
-        """``ok``: ``if taut.solve(...):`` is true only for a success (OPTIMAL or FEASIBLE)."""
+        """``ok``: true for a success, status ≥ 0. From ``taut.solve`` that is OPTIMAL or FEASIBLE;
+        from a ``Solver`` with ``on_infeasible`` also RELAXED and HELD, whose tensions do not balance
+        w (``wrench_error``): test ``status`` where that matters."""
         return self.ok
 
 
@@ -447,10 +448,8 @@ def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: in
     lo, hi = limits(t_min, t_max, m)
     c = _cost(cost, m)
     chosen = _method(method, n, m)
-    if threads is None:
-        threads = os.cpu_count() or 1
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    threads = thread_count(threads)
+    warm_start = flag("warm_start", warm_start)
     config = _settings(settings)
     status = np.empty(k, dtype=np.int32)
     tensions = np.empty((k, m))
@@ -458,7 +457,7 @@ def solve_batch(A, w, t_min, t_max, cost=None, method: str = "auto", threads: in
     residual = np.empty(k)
     if k:
         _core.solve_batch(A, w, lo, hi, c, chosen, int(threads), status, tensions, objective, residual,
-                          *config._core_args, bool(warm_start))
+                          *config._core_args, warm_start)
     if not k or (status == int(Status.INVALID_INPUT)).any():
         real_array("A", A)  # raise the ValueError naming the first non-finite entry
         real_array("w", given_w)

@@ -34,7 +34,7 @@ from typing import Callable
 import numpy as np
 
 from . import _core
-from ._checks import real_array
+from ._checks import real_array, thread_count
 from .kinematics import check_rotation
 from .robot import _CORE_KIND, _rz
 from ._text import status_summary
@@ -202,7 +202,7 @@ class WorkspaceResult:
 
     positions: np.ndarray  # (k, dim): dim = robot.dim, 2 for a robot in a plane
     status: np.ndarray  # (k,) int32: the first failing solve's status, else its success status; INVALID_INPUT
-    # where a cable has zero length (the position on an anchor) or a sag limit exceeds the cable's t_max
+    # where a cable has zero length (the position on an anchor), INFEASIBLE where a sag limit exceeds t_max
     margin: np.ndarray | None  # (k,) N: min over the set of the max-margin value s*; None unless asked
     closure_ratio: np.ndarray | None  # (k,) ρ ∈ [0, 1], min over orientations; NaN where rank A < n
     rotations: np.ndarray  # (q, 3, 3)
@@ -393,14 +393,6 @@ def _wrench_sets(robot, orientations: list, wrenches, gravity: bool) -> np.ndarr
     return np.ascontiguousarray(sets)
 
 
-def _threads(threads) -> int:
-    if threads is None:
-        return os.cpu_count() or 1
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
-    return int(threads)
-
-
 #: Positions per C++ call: large enough that starting threads costs nothing, small enough for a
 #: progress bar that moves.
 CHUNK = 1 << 16
@@ -526,7 +518,7 @@ def workspace(
     sag: None, or the keyword arguments of ``taut.sag_min_tensions`` (linear_density, max_sag,
     max_relative_sag, min_frequency, gravity) as a dict: the lower limits then follow each cable's
     sag at every position and orientation; where one exceeds the cable's t_max the position's status
-    is INVALID_INPUT (no tensions are allowed at all), as where a cable has zero length.
+    is INFEASIBLE (no tensions are allowed at all: the limits are their own proof).
     """
     total = where.size if isinstance(where, Grid) else None
     if total is not None:
@@ -544,7 +536,7 @@ def workspace(
         w = w[:, :0, :]
     n, m = robot.n_dof, robot.n_cables
     chosen = _method(method, n, m) if feasibility else _core.Method.AUTO  # no feasibility solve: no method
-    threads = _threads(threads)
+    threads = thread_count(threads)
     pad = (0, 3 - robot.dim)
     anchors = np.ascontiguousarray(np.pad(robot.anchors, ((0, 0), pad)))
     attachments = np.ascontiguousarray(np.pad(robot.attachments, ((0, 0), pad)))

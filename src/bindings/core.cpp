@@ -728,10 +728,13 @@ NB_MODULE(_core, mod) {
                 snapped = polygon::point_tensions(p, red, x, y, T) && snapped;
             };
             for (int k = 0; k < poly.count; ++k) {
-                xy(k, 0) = poly.x[k];
-                xy(k, 1) = poly.y[k];
                 tensions_at(poly.x[k], poly.y[k]);
                 for (std::size_t j = 0; j < m; ++j) vertex_tensions(k, j) = T[j];
+                // The plane point of those tensions (x, y are the free cables' tensions): the clip
+                // interpolates along edges as long as the limits (1e12 N: ~1e-4 N off at a vertex near
+                // 0), and point_tensions re-solves the vertex from its two limits.
+                xy(k, 0) = T[red.free_cables[0]];
+                xy(k, 1) = T[red.free_cables[1]];
             }
             if (poly.kind != PolygonKind::EMPTY) snapped = polygon::centroid_tensions(p, red, poly, T) && snapped;
             for (std::size_t j = 0; j < m; ++j) centroid_tensions(j) = poly.kind != PolygonKind::EMPTY ? T[j] : NAN;

@@ -97,6 +97,22 @@ def test_the_centroid_method_is_the_polygon_centroid(base_seed, count_scale):
         np.testing.assert_allclose(r.tensions, poly.centroid, atol=1e-9 * (1 + np.max(np.abs(p.t_max))))
 
 
+def test_vertices_xy_are_the_vertex_tensions_free_cables_with_a_no_limit_t_max():
+    # t_max = 1e12 ("no practical limit"): the clip's interpolation along edges 1e12 long left a
+    # vertex near the origin ~1e-4 N off, beside its re-solved tensions; xy now are those tensions'.
+    robot = taut.Robot.load(taut.model_path("point-mass-4"))
+    A, w = robot.structure_matrix([0.3, 0.6]), robot.wrench()
+    poly = taut.feasible_polygon(A, w, 1.0, 1e12)
+    assert poly.kind.name == "POLYGON"
+    f0, f1 = poly.free_cables
+    np.testing.assert_array_equal(poly.vertices_xy, poly.vertices[:, [f0, f1]])
+    near = np.abs(poly.vertices_xy).max(axis=1) < 1e3
+    assert near.any()
+    for T in poly.vertices[near]:  # a vertex: two cables on a limit, the wrench balanced
+        assert np.sum(np.isclose(T, 1.0, rtol=0, atol=1e-12)) >= 2
+        np.testing.assert_allclose(A @ T, w, rtol=0, atol=1e-9)
+
+
 def test_degenerate_kinds_by_hand():
     full = taut.feasible_polygon(SQUARE, [0, 0], 1, 100)
     assert full.kind == PolygonKind.POLYGON and full.area == pytest.approx(99 ** 2)

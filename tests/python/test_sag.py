@@ -130,4 +130,5 @@ def test_workspace_with_sag_limits_agrees_with_highs():
         taut.workspace(robot, grid, sag={"linear_density": 0.2, "max_sags": 0.01})
     tight = taut.workspace(robot, [[0.0, 0.0, 1.0]], sag={"linear_density": 5.0, "max_sag": 1e-4}, margin=False)
     assert sag_min_tensions(robot, [0.0, 0.0, 1.0], linear_density=5.0, max_sag=1e-4).max() > robot.t_max.max()
-    assert tight.status_counts() == {"INVALID_INPUT": 1}  # a sag limit above t_max, as the docstring says
+    assert tight.status_counts() == {"INFEASIBLE": 1}  # a sag limit above t_max: no tensions at all
+    assert not tight.feasible.any()

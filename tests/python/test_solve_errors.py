@@ -45,7 +45,9 @@ def call_batch(problem, k=3, **changes):
             "t_max": problem["t_max"], "cost": problem["cost"], **changes}
     threads = args.pop("threads", 1)
     method = args.pop("method", "ouyang-shang")
-    return taut.solve_batch(args["A"], args["w"], args["t_min"], args["t_max"], args["cost"], method=method, threads=threads)
+    warm_start = args.pop("warm_start", False)
+    return taut.solve_batch(args["A"], args["w"], args["t_min"], args["t_max"], args["cost"], method=method, threads=threads,
+                            warm_start=warm_start)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -167,10 +169,16 @@ def test_unknown_method_is_a_value_error(problem, method):
 # solve_batch
 
 
-@pytest.mark.parametrize("threads", [0, -1, 1.5, 2.0, "2", True, False, [2]])
+@pytest.mark.parametrize("threads", [0, -1, 1.5, 2.0, "2", True, False, [2], 2**31, np.int64(2**33)])
 def test_bad_thread_counts(problem, threads):
-    with pytest.raises(ValueError, match="threads"):
+    with pytest.raises(ValueError, match="threads"):  # 2**31 reached the binding, whose TypeError named nothing
         call_batch(problem, threads=threads)
+
+
+@pytest.mark.parametrize("warm_start", ["no", 2, None, 1.0])
+def test_warm_start_is_true_or_false(problem, warm_start):
+    with pytest.raises(TypeError, match="warm_start must be True or False"):  # "no" was read as True
+        call_batch(problem, warm_start=warm_start)
 
 
 @pytest.mark.parametrize("threads", [None, 1, 2, 64, np.int64(2), np.int32(3)])

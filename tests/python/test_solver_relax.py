@@ -336,6 +336,9 @@ def test_bad_arguments_name_themselves():
         taut.Solver((2, 4), 1.0, 100.0, on_infeasible="relaxed")
     with pytest.raises(ValueError, match=r"wrench_weights\[1\]"):
         taut.Solver((2, 4), 1.0, 100.0, on_infeasible="relax", wrench_weights=[1.0, 0.0])
+    for mode in ("fail", "hold"):  # weights of a shortfall that only "relax" allows: they would do nothing
+        with pytest.raises(ValueError, match=f"wrench_weights apply to on_infeasible='relax', got on_infeasible='{mode}'"):
+            taut.Solver((2, 4), 1.0, 100.0, on_infeasible=mode, wrench_weights=[1.0, 2.0])
     with pytest.raises(ValueError, match="t_min and t_max"):
         taut.Solver((2, 4))
     solver = taut.Solver((2, 4), 1.0, 100.0)
