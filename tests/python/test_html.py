@@ -32,11 +32,12 @@ window.tautErrors = [];
 window.addEventListener("error", e => window.tautErrors.push(String(e.message)));
 const consoleError = console.error;
 console.error = (...a) => { window.tautErrors.push(a.map(String).join(" ")); consoleError(...a); };
-const first = v => {  // plotly.py sends arrays as base64 typed arrays: {dtype, bdata}
-  if (!v || !v.bdata) return v[0];
+const values = v => {  // plotly.py sends arrays as base64 typed arrays: {dtype, bdata}
+  if (!v || !v.bdata) return Array.from(v);
   const bytes = Uint8Array.from(atob(v.bdata), c => c.charCodeAt(0));
-  return new Float64Array(bytes.buffer)[0];
+  return Array.from(new Float64Array(bytes.buffer));
 };
+const first = v => values(v)[0];
 window.addEventListener("load", () => setTimeout(() => {
   const gd = document.querySelector(".plotly-graph-div");
   const state = {errors: window.tautErrors, svg: document.querySelectorAll(".main-svg").length,
@@ -46,6 +47,7 @@ window.addEventListener("load", () => setTimeout(() => {
     state.steps = gd.layout.sliders[0].steps.length;
     state.frames = gd._transitionData._frames.length;
     state.cable1 = [first(frame.data[0].x), first(frame.data[0].y), first(frame.data[0].z)];
+    state.course1 = [values(frame.data[0].x), values(frame.data[0].y), values(frame.data[0].z)];
     state.shown = [gd._fullData[0].x[0], gd._fullData[0].y[0], gd._fullData[0].z[0]];
   }
   document.title = "TAUT " + JSON.stringify(state);
@@ -98,6 +100,27 @@ def test_trajectory_view_loads_without_errors_and_plays(tools, tmp_path):
     shot = tmp_path / "view.png"
     browser("--window-size=1300,700", "--virtual-time-budget=8000", f"--screenshot={shot}", page.as_uri())
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 50_000  # a blank page is ~5 kB
+
+
+def test_cables_run_over_their_pulleys_in_the_view(tools, tmp_path):
+    # Platform point → the tangent point where the cable leaves the frame → the wound arc → the anchor
+    # (drawing.cable_paths); the view drew the cable straight to the anchor, ~8.6 cm off the exit.
+    robot = taut.Robot.load(taut.model_path("caroca-pulleys"))
+    positions = np.array([[1.2, -1.5, 1.0], [1.2, -1.45, 1.0], [1.2, -1.4, 1.0]])
+    result = taut.solve_trajectory(robot, positions, np.eye(3), robot.wrench(orientation=np.eye(3)))
+    assert result.ok.all()
+    page = taut.html.trajectory_html(robot, positions, np.eye(3), result, tmp_path / "view.html")
+    probed = tmp_path / "probed.html"
+    probed.write_text(page.read_text().replace("<head>", "<head>" + PROBE.replace("SAMPLE", "1"), 1))
+    found = re.search(r"<title>TAUT (.*?)</title>", browser("--virtual-time-budget=15000", "--dump-dom", probed.as_uri()).stdout)
+    assert found
+    state = json.loads(found.group(1).replace("&quot;", '"').replace("&amp;", "&"))
+    assert state["errors"] == [], state
+    course = np.array(state["course1"]).T
+    want = taut.drawing.cable_paths(robot, positions[1], np.eye(3))[0]
+    np.testing.assert_allclose(course, want, atol=1e-12)
+    np.testing.assert_allclose(course[1], robot.cable_runs(positions[1], np.eye(3)).exit_points[0], atol=1e-12)
+    np.testing.assert_allclose(course[-1], robot.anchors[0], atol=1e-12)
 
 
 def test_the_command_writes_the_view_and_names_the_missing_extra(tmp_path, capsys, monkeypatch):
