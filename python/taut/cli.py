@@ -718,6 +718,10 @@ def _trajectory_input(src: Path, robot, args):
     if src.suffix.lower() in (".xml", ".traj"):
         from .importers.caspr_trajectories import read_caspr_motion
 
+        for flag, given in (("--spline", args.spline), ("--step", args.step is not None)):
+            if given:  # the file says how it is interpolated and sampled
+                raise CommandError(f"{flag} applies to waypoints (a t column); a CASPR trajectory gives its own "
+                                   f"spline and time_step (a .traj file, its samples)")
         motion = read_caspr_motion(src, robot.kind, args.caspr_trajectory)
     elif args.caspr_trajectory is not None:
         raise CommandError("--caspr-trajectory applies to a CASPR *_trajectories.xml file")

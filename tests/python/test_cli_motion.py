@@ -46,6 +46,10 @@ def test_caspr_trajectory_file_runs(tmp_path, capsys):
     assert "16 samples" in out  # 0 … 1 s every 0.1 s, then 1.1 … 1.5 s
     code, out, err = run(capsys, "trajectory", CASPR / "example_trajectories.xml", "--robot", "ipanema-1")
     assert code == 2 and "holds 4 trajectories (line, cubic, quintic, average): name one" in err
+    for flag in (["--step", "0.05"], ["--spline", "quintic"]):  # they were ignored: the file's time_step ruled
+        code, out, err = run(capsys, "trajectory", CASPR / "example_trajectories.xml", "--robot", "ipanema-1",
+                             "--caspr-trajectory", "line", *flag, "-o", out_csv)
+        assert code == 2 and f"{flag[0]} applies to waypoints" in err, err
 
 
 def test_waypoint_errors_are_one_line(tmp_path, capsys):
