@@ -14,8 +14,9 @@ Cases:
   and wrench 1 on a grid over most of the frame (0.15 … 0.85 m, step 0.05 m).
 - every other shipped model: identity orientation (θ = 0 for a planar one), its own weight as the
   only load (w = robot.wrench(); a model without a mass, w = 0: the cables hold only each other),
-  on a grid over the middle 70 % of the box of its frame anchors (11 points a side in space, 41 in
-  the plane).
+  on a grid over the middle 70 % of `taut workspace`'s default box (the box of its frame anchors,
+  stretched to take in its home pose: a suspended robot's anchors alone are flat), 11 points a side in
+  space, 41 in the plane.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import sys
 import numpy as np
 
 import taut
+from taut.workspace import frame_box
 
 HEURISTICS = ("closed-form", "improved-closed-form", "feasible-center")
 PAPER = "ouyang-shang-2016"
@@ -51,7 +53,7 @@ def cases(scale: float):
         if name == PAPER:
             continue
         robot = taut.Robot.load(taut.model_path(name))
-        lo, hi = robot.anchors.min(axis=0), robot.anchors.max(axis=0)
+        lo, hi = frame_box(robot)  # a suspended robot's anchors alone span a flat box
         middle, half = (lo + hi) / 2, 0.35 * (hi - lo)
         points = max(2, round((11 if robot.dim == 3 else 41) * scale))
         A = robot.structure_matrices(grid(middle - half, middle + half, points))

@@ -145,17 +145,24 @@ inline void certified_infeasible(const Problem& p, const double* y, double gap, 
 // INFEASIBLE. A pose infeasible by less is left to them.
 constexpr double kCertificateHintMargin = 1e-6;
 
-// INFEASIBLE from p.certificate_hint, when it proves that by the margin above; false otherwise.
+// INFEASIBLE from p.certificate_hint, or else p.second_certificate_hint, when one proves that by
+// the margin above; false otherwise.
 inline bool infeasible_by_hint(const Problem& p, Result& out, const Settings& settings) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    if (p.certificate_hint.size() != n) return false;
-    const double gap = certify_infeasible(p, p.certificate_hint.data());
-    double size = max_of(1.0, p.w.cwiseAbs().maxCoeff());
-    for (int j = 0; j < m; ++j) size = max_of(size, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-    if (!(gap > kCertificateHintMargin * size)) return false;
-    certified_infeasible(p, p.certificate_hint.data(), gap, out);
-    out.info.tolerance = tension_tolerance(p, settings).base();
-    return true;
+    double size = -1.0;  // made once, when a hint is there
+    for (const Wrench* hint : {&p.certificate_hint, &p.second_certificate_hint}) {
+        if (hint->size() != n) continue;
+        const double gap = certify_infeasible(p, hint->data());
+        if (size < 0.0) {
+            size = max_of(1.0, p.w.cwiseAbs().maxCoeff());
+            for (int j = 0; j < m; ++j) size = max_of(size, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+        }
+        if (!(gap > kCertificateHintMargin * size)) continue;
+        certified_infeasible(p, hint->data(), gap, out);
+        out.info.tolerance = tension_tolerance(p, settings).base();
+        return true;
+    }
+    return false;
 }
 
 // INFEASIBLE when the answer's certificate checks out, as it is or sharpened

@@ -268,6 +268,7 @@ public:
         problem_.preferred_free_cables[0] = problem_.preferred_free_cables[1] = -1;
         problem_.plane_warm_start = PlaneWarmStart();
         problem_.certificate_hint.resize(0);
+        problem_.second_certificate_hint.resize(0);
         factors_.forget();
     }
 

@@ -344,6 +344,9 @@ struct Problem {
     // neighbouring infeasible problem's Result::certificate), a hint like the others: one that does
     // not prove this problem infeasible by the margin of solve.hpp is ignored. Empty: none.
     Wrench certificate_hint;
+    // Optional: a second one, tried when certificate_hint does not prove it (a workspace grid's
+    // neighbour in the previous row: workspace.hpp, WorkspaceQuery::row). Empty: none.
+    Wrench second_certificate_hint;
 
     int n_dof() const noexcept { return static_cast<int>(A.rows()); }
     int n_cables() const noexcept { return static_cast<int>(A.cols()); }

@@ -66,6 +66,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace taut {
 
@@ -87,6 +88,13 @@ struct WorkspaceQuery {
     bool closure = false;               // compute ρ as well
     Settings settings;                  // the numerical model of every solve (types.hpp)
     const SagLimits* sag = nullptr;     // per-pose t_min from cable sag (sag.hpp); null: t_min as given
+    // > 0: the positions are a grid's in rows of this many (its last axis, C order), so position
+    // i − row is i's neighbour in the previous row. An infeasible position's Farkas vector is then
+    // tried at that neighbour where the previous position's fails (Problem::second_certificate_hint):
+    // along a grid's last axis the reason a position is infeasible often changes from one position
+    // to the next, from one row to the next far less, and each position it proves is a plane solve
+    // saved. A hint, as the others: the statuses are the same.
+    std::ptrdiff_t row = 0;
 };
 
 // The verdict on one position.
@@ -272,9 +280,27 @@ inline void workspace(const WorkspaceQuery& query, std::ptrdiff_t k, const doubl
     parallel_for(k, threads, 256, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         WorkspaceScratch scratch;
         prepare_scratch(query, scratch);
+        // The Farkas vectors of the last row's infeasible positions (query.row), by i mod row, with
+        // the position each came from (−1: none).
+        const int n = query.geometry.n_dof();
+        const std::ptrdiff_t row = query.row > 0 && query.row < end - begin ? query.row : 0;
+        std::vector<double> row_certificates(static_cast<std::size_t>(row * n));
+        std::vector<std::ptrdiff_t> row_source(static_cast<std::size_t>(row), -1);
+        Wrench& second = scratch.solver.problem().second_certificate_hint;
         for (std::ptrdiff_t i = begin; i < end; ++i) {
+            const std::ptrdiff_t slot = row ? i % row : 0;
+            if (row && row_source[slot] == i - row)
+                second = Eigen::Map<const Wrench>(row_certificates.data() + slot * n, n);
+            else
+                second.resize(0);
             const Eigen::Vector3d position(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
             const PoseVerdict v = evaluate_pose(query, position, scratch);
+            if (row) {
+                const bool certified = v.status == Status::INFEASIBLE && scratch.result.certificate.size() == n;
+                if (certified)
+                    Eigen::Map<Wrench>(row_certificates.data() + slot * n, n) = scratch.result.certificate;
+                row_source[slot] = certified ? i : -1;
+            }
             out.status[i] = static_cast<int>(v.status);
             if (out.margin) out.margin[i] = v.margin;
             if (out.closure_ratio) out.closure_ratio[i] = v.closure_ratio;

@@ -555,7 +555,7 @@ def workspace(
         chunk3 = np.ascontiguousarray(np.pad(positions[begin:end], ((0, 0), pad)))  # a chunk at a time: no copy of all
         _core.workspace(_CORE_KIND[robot.kind], anchors, attachments, t_min, t_max, chunk3, rotations, w,
                         chosen, margin, closure, threads, status[begin:end], margins[begin:end], ratio[begin:end],
-                        robot._pulleys7, *sag_arguments, *config._core_args)
+                        robot._pulleys7, *sag_arguments, *config._core_args, grid.count[-1] if grid is not None else 0)
         if report is not None:
             report(end, k)
     sweep = None

@@ -796,7 +796,8 @@ NB_MODULE(_core, mod) {
         });
 
     // Workspace sweep (workspace.hpp) over k positions; rotations (q, 3, 3), wrenches (q, s, n).
-    // margin_out and closure_ratio have k entries when asked for, none otherwise.
+    // margin_out and closure_ratio have k entries when asked for, none otherwise. row: the count of
+    // a grid's last axis when the positions are a grid's in C order (WorkspaceQuery::row), else 0.
     mod.def("workspace",
             [](PlatformKind kind, In<nb::ndim<2>> anchors, In<nb::ndim<2>> attachments, In<nb::ndim<1>> t_min,
                In<nb::ndim<1>> t_max, In<nb::ndim<2>> positions, In<nb::ndim<3>> rotations, In<nb::ndim<3>> wrenches,
@@ -804,7 +805,8 @@ NB_MODULE(_core, mod) {
                nb::ndarray<int, nb::numpy, nb::c_contig, nb::device::cpu, nb::ndim<1>> status,
                Out<nb::ndim<1>> margin_out, Out<nb::ndim<1>> closure_ratio, In<nb::ndim<2>> pulleys,
                In<nb::ndim<1>> sag_density, double max_sag, double max_relative_sag, double min_frequency,
-               In<nb::ndim<1>> sag_gravity, double feasibility, double residual, double rank, int iterations) {
+               In<nb::ndim<1>> sag_gravity, double feasibility, double residual, double rank, int iterations,
+               std::ptrdiff_t row) {
                 const std::size_t m = anchors.shape(0), n = static_cast<std::size_t>(dof_of(kind));
                 const std::size_t k = positions.shape(0), q = rotations.shape(0);
                 if (m < 1 || m > static_cast<std::size_t>(kMaxCables) || anchors.shape(1) != 3 ||
@@ -826,6 +828,7 @@ NB_MODULE(_core, mod) {
                 query.margin = margin;
                 query.closure = closure;
                 query.settings = make_settings(feasibility, residual, rank, iterations);
+                query.row = row;  // a grid's last axis: the previous row's Farkas vectors as hints
                 SagLimits sag;  // sag_density (m,) asks for sag limits, (0,) does not
                 if (sag_density.shape(0) != 0) {
                     if (sag_density.shape(0) != m || sag_gravity.shape(0) != 3)

@@ -181,8 +181,11 @@ TEST(Workspace, WarmStartedSweepsGiveTheStatusesOfColdSolves) {
             for (int l = 0; l < 17; ++l)
                 for (int v : {i, j, l}) positions.push_back(0.25 + 0.5 * v / 16.0);
     const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(positions.size() / 3);
-    std::vector<int> status(k);
+    std::vector<int> status(k), by_rows(k);
     workspace(query, k, positions.data(), 2, {status.data(), nullptr, nullptr});
+    query.row = 17;  // the previous row's Farkas vectors as hints too: the same statuses
+    workspace(query, k, positions.data(), 2, {by_rows.data(), nullptr, nullptr});
+    EXPECT_EQ(status, by_rows);
     int feasible = 0;
     for (std::ptrdiff_t s = 0; s < k; ++s) {
         Status expected = Status::NOT_RUN;
