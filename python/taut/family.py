@@ -20,7 +20,12 @@ parameters. In a study file (YAML) or as a dict::
 
 An amount is a number or an expression: numbers, parameter names, + − * / ** and parentheses,
 and the functions ``sqrt``, ``sin``, ``cos``, ``tan``, ``radians``, ``abs``, ``min``, ``max``
-(the constant ``pi`` too). A family may also be a Python callable: ``Family.from_callable(build,
+(the constant ``pi`` too); ``min`` and ``max`` take two or more arguments, the others one (another
+count, or a function's name used as a value, is a FamilyError). ``**`` is a float power
+(``math.pow``): a negative number to a fractional power (as ``sqrt`` of a negative), a power too
+large for a float or a division by zero is an error of the design that meets it (``InvalidDesign``:
+an invalid row of a study; a FamilyError from ``Family.check`` at the nominal design or a range's
+end). A family may also be a Python callable: ``Family.from_callable(build,
 parameters)`` with ``build(**values)`` returning a ``Robot`` or a robot dict (it must be picklable
 to run on a cluster: a module-level function).
 
@@ -88,12 +93,17 @@ def checked_mapping(where: str, value, keys, required=(), error=FamilyError) -> 
 
 # --- expressions -----------------------------------------------------------------------------------
 
+# ** is math.pow: a float or an error (a negative number to a fractional power is a math domain
+# error, as sqrt of a negative, not a complex number; a result too large for a float a range error),
+# never an exact integer power that takes forever (9 ** 9 ** 9)
 _BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
-           ast.Pow: operator.pow}
+           ast.Pow: math.pow}
 _UNARY = {ast.USub: operator.neg, ast.UAdd: operator.pos}
 _FUNCTIONS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan, "radians": math.radians,
               "abs": abs, "min": min, "max": max}
 _CONSTANTS = {"pi": math.pi}
+#: functions of two or more arguments; the others take one
+_MANY = ("min", "max")
 
 
 @dataclass(frozen=True)
@@ -113,16 +123,23 @@ class Expression:
             tree = ast.parse(text, mode="eval").body
         except SyntaxError:
             raise FamilyError(f"{where} = {text!r}: not an expression") from None
-        names = set()
-        for node in ast.walk(tree):
+        names, called = set(), set()
+        for node in ast.walk(tree):  # (breadth first: a call before the name it calls)
             if isinstance(node, ast.Name):
+                if node.id in _FUNCTIONS and id(node) not in called:
+                    raise FamilyError(f"{where} = {text!r}: {node.id} is a function: call it, {node.id}(...)")
                 names.add(node.id)
             elif isinstance(node, ast.Call):
                 if not isinstance(node.func, ast.Name) or node.func.id not in _FUNCTIONS or node.keywords:
                     shown = ast.unparse(node.func)
                     raise FamilyError(f"{where} = {text!r}: {shown}() is not a function of expressions "
                                       f"({', '.join(_FUNCTIONS)})")
-                names.discard(node.func.id)
+                name = node.func.id
+                if (len(node.args) < 2) if name in _MANY else (len(node.args) != 1):
+                    raise FamilyError(f"{where} = {text!r}: {name}() takes "
+                                      f"{'two or more arguments' if name in _MANY else 'one argument'}, "
+                                      f"got {len(node.args)}")
+                called.add(id(node.func))
             elif not isinstance(node, (ast.Constant, ast.BinOp, ast.UnaryOp, ast.Load, ast.Call, ast.Name,
                                        *_BINARY, *_UNARY)):
                 raise FamilyError(f"{where} = {text!r}: {type(node).__name__} is not allowed in an expression "

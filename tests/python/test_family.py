@@ -1,0 +1,52 @@
+"""Robot families (taut.family) alone: expressions, parameters and transforms, without a study."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import taut
+from taut.family import Family, FamilyError, InvalidDesign
+
+BASE = "ouyang-shang-2016"
+
+
+def frame_family(expression, parameter=None):
+    return Family.from_dict({"base": BASE, "parameters": {"s": parameter or {"range": [0.8, 1.2]}},
+                             "transforms": [{"scale_frame": expression}]})
+
+
+def test_a_negative_number_to_a_fractional_power_is_an_invalid_design_as_sqrt():
+    """(s−0.9)(s−1.1) < 0 at s = 1: ** gave a complex number and a raw TypeError that killed the study."""
+    for expression in ("1 + ((s-0.9)*(s-1.1)) ** 0.5", "1 + sqrt((s-0.9)*(s-1.1))"):
+        family = frame_family(expression, {"range": [0.8, 1.2], "nominal": 0.8})
+        family.check()  # the nominal design and both ends are robots
+        with pytest.raises(InvalidDesign, match=r"transforms\[0\].scale_frame: math domain error"):
+            family.robot({"s": 1.0})
+        with pytest.raises(FamilyError, match=r"nominal design \(s = 1\) .*math domain error"):
+            frame_family(expression).check()
+
+
+def test_a_huge_power_fails_at_once():
+    """9 ** 9 ** 9 was an exact integer power that ran for hours (run apart, so that it cannot hang the tests)."""
+    code = ("from taut.family import Family\n"
+            f"family = Family.from_dict({{'base': {BASE!r}, 'parameters': {{'s': {{'range': [0.8, 1.2]}}}}, "
+            "'transforms': [{'scale_frame': 's + 0 * 9 ** 9 ** 9'}]})\n"
+            "try:\n    family.check()\nexcept Exception as exc:\n    print(type(exc).__name__, exc)\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.stdout.startswith("FamilyError") and "math range error" in done.stdout, done.stderr
+
+
+@pytest.mark.parametrize("expression, message", [
+    ("max(s)", r"max\(\) takes two or more arguments, got 1"),
+    ("min() + s", r"min\(\) takes two or more arguments, got 0"),
+    ("sqrt(s, 2)", r"sqrt\(\) takes one argument, got 2"),
+    ("s + 0*sqrt", r"sqrt is a function: call it"),
+])
+def test_a_function_called_wrongly_is_refused_when_parsed(expression, message):
+    with pytest.raises(FamilyError, match=r"transforms\[0\].scale_frame = .*" + message):
+        frame_family(expression)
+    assert frame_family("max(s, 0.9) + 0 * sqrt(abs(s))").robot({"s": 1.0})  # called rightly: fine
