@@ -32,7 +32,8 @@ to run on a cluster: a module-level function).
 ``scale_frame: s`` maps every frame anchor b to c + s·(b − c), c the centre of the box of the
 base anchors (``{factor: s, about: [x, y, z]}`` for another centre). ``scale_platform: s`` maps
 every platform attachment r to s·r (about the platform reference point), and the centre of mass
-with it.
+and the vertices of the platform's body (``platform_shape``) with it; mass and inertia are left as
+they are (``mass`` sets the mass).
 
 Errors (``FamilyError``, a ``ValueError``, naming the field and the value) come before any work:
 an unknown parameter (in an expression or a design), a parameter without a range or values, an
@@ -354,6 +355,9 @@ class _ScalePlatform(_Transform):
             d["platform_attachments"] = (s * np.asarray(d["platform_attachments"], dtype=float)).tolist()
         if d.get("center_of_mass") is not None:
             d["center_of_mass"] = (s * np.asarray(d["center_of_mass"], dtype=float)).tolist()
+        if d.get("platform_shape") is not None:
+            shape = d["platform_shape"]
+            d["platform_shape"] = {**shape, "vertices": (s * np.asarray(shape["vertices"], dtype=float)).tolist()}
 
 
 class _Move(_Transform):

@@ -50,3 +50,18 @@ def test_a_function_called_wrongly_is_refused_when_parsed(expression, message):
     with pytest.raises(FamilyError, match=r"transforms\[0\].scale_frame = .*" + message):
         frame_family(expression)
     assert frame_family("max(s, 0.9) + 0 * sqrt(abs(s))").robot({"s": 1.0})  # called rightly: fine
+
+
+def test_scale_platform_scales_the_platforms_body_with_its_attachments():
+    """platform_shape stayed as it was: a larger platform's attachments left its body, a smaller one's
+    went inside it (an invalid robot)."""
+    base = taut.Robot.load(taut.model_path(BASE)).to_dict()
+    body = 0.999 * np.asarray(base["platform_attachments"])  # the attachments just outside its corners
+    base["platform_shape"] = {"vertices": body.tolist()}
+    family = Family.from_dict({"base": base, "parameters": {"p": {"range": [0.5, 2.0]}},
+                               "transforms": [{"scale_platform": ["p", "p", 1]}]})
+    family.check()
+    robot = family.robot({"p": 0.5})
+    np.testing.assert_allclose(robot.platform_shape, body * [0.5, 0.5, 1])
+    np.testing.assert_allclose(robot.attachments, np.asarray(base["platform_attachments"]) * [0.5, 0.5, 1])
+    assert robot.mass == taut.Robot.from_dict(base).mass  # geometry alone
