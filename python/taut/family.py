@@ -229,8 +229,9 @@ class Parameter:
                 raise FamilyError(f"{where}: give count or step, not both")
             if "count" in spec:
                 count = spec["count"]
-                if isinstance(count, bool) or not isinstance(count, int) or count < 1 or (count == 1 and upper != lower):
-                    raise FamilyError(f"{where}.count = {count!r}: must be an integer ≥ 2 (1 for a range of one value)")
+                if isinstance(count, bool) or not isinstance(count, int) or count < 1 or (count == 1) != (upper == lower):
+                    want = f"1 (the range {lower:g} … {upper:g} is one value)" if upper == lower else "an integer ≥ 2"
+                    raise FamilyError(f"{where}.count = {count!r}: must be {want}")
                 values = tuple(float(v) for v in np.linspace(lower, upper, count))
             elif "step" in spec:
                 step = number("step", spec["step"])
@@ -244,6 +245,8 @@ class Parameter:
             nominal = number("nominal", spec["nominal"])
             if not lower <= nominal <= upper:
                 raise FamilyError(f"{where}.nominal = {nominal:g}: outside the range {lower:g} … {upper:g}")
+            if discrete and nominal not in values:
+                raise FamilyError(f"{where}.nominal = {nominal:g}: not one of its values {list(values)}")
         return cls(name, lower, upper, values, discrete, nominal)
 
     @property
@@ -567,6 +570,7 @@ class Family:
     def robot(self, values: Mapping) -> Robot:
         """The robot of one design (values checked by ``design`` first). Raises InvalidDesign with the
         reason when the design's robot is not valid."""
+        values = self.design(values)
         if self.build is not None:
             try:
                 made = self.build(**values)

@@ -65,3 +65,23 @@ def test_scale_platform_scales_the_platforms_body_with_its_attachments():
     np.testing.assert_allclose(robot.platform_shape, body * [0.5, 0.5, 1])
     np.testing.assert_allclose(robot.attachments, np.asarray(base["platform_attachments"]) * [0.5, 0.5, 1])
     assert robot.mass == taut.Robot.from_dict(base).mass  # geometry alone
+
+
+def test_parameters_and_designs_are_checked_where_the_docstrings_say():
+    """A discrete nominal off its values (design() refused it), count 3 on a range of one value (three
+    equal values), and Family.robot on a value outside its range (built) or no value (KeyError)."""
+    def family(parameter):
+        return Family.from_dict({"base": BASE, "parameters": {"p": parameter}, "transforms": [{"scale_platform": "p"}]})
+
+    with pytest.raises(FamilyError, match=r"parameters.p.nominal = 0.7: not one of its values \[0.5, 1.0, 1.5\]"):
+        family({"values": [0.5, 1, 1.5], "nominal": 0.7})
+    assert family({"values": [0.5, 1, 1.5], "nominal": 1.5}).nominal() == {"p": 1.5}
+    with pytest.raises(FamilyError, match=r"parameters.p.count = 3: must be 1 \(the range 1 … 1 is one value\)"):
+        family({"range": [1, 1], "count": 3})
+    assert family({"range": [1, 1], "count": 1}).parameters["p"].values == (1.0,)
+    moved = Family.from_dict({"base": BASE, "parameters": {"d": {"range": [0, 0.1]}},
+                              "transforms": [{"move_anchors": {"cables": [0], "by": ["d", 0, 0]}}]})
+    with pytest.raises(FamilyError, match="d = 50: outside its range 0 … 0.1"):
+        moved.robot({"d": 50})
+    with pytest.raises(FamilyError, match="no value for parameter 'd'"):
+        moved.robot({})
