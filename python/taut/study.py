@@ -44,11 +44,11 @@ Results: with ``out=DIR``, every finished batch is written at once as ``DIR/part
 the end ``DIR/results.parquet`` holds the table, with the study (family, evaluation, designs), taut's
 version and the machine in its metadata (key ``taut.study``, JSON; also ``DIR/study.json``).
 ``resume=True`` keeps the designs already in ``DIR/parts`` and evaluates only the others (a
-different study in DIR is an error, and so is a sample drawn without a seed, whose designs differ
-from run to run). Every design of a list or sample is its own row with its own id, designs with
+different study in DIR is an error, and so is a sample or an optimisation without a seed, whose
+designs differ from run to run). Every design of a list or sample is its own row with its own id, designs with
 the same values included. ``seconds`` (the design's evaluation time), ``sweep_seconds``
 (the C++ workspace sweep's part of it) and ``worker`` differ from run to run; every other column is
-the same on any engine.
+the same on any engine and after ``resume``.
 """
 
 from __future__ import annotations
@@ -571,13 +571,13 @@ def _key(values: Mapping, names) -> tuple:
     return tuple(float(values[n]) for n in names)
 
 
-def _check_resumed(done: dict, listed: list, names) -> None:
-    """The rows kept from DIR/parts must be this study's designs, id for id (a sample without a seed
-    draws other designs each run)."""
+def _check_resumed(done: dict, listed: Mapping, names) -> None:
+    """The rows kept from DIR/parts must be this study's designs (listed: id → values), id for id (a
+    sample without a seed draws other designs each run)."""
     for i, row in done.items():
-        if i >= len(listed) or _key(row, names) != _key(listed[i], names):
+        if i not in listed or _key(row, names) != _key(listed[i], names):
             raise StudyError(f"--resume: design {i} in the folder's parts ({dict(zip(names, _key(row, names)))}) is "
-                             f"not this study's design {i}{'' if i >= len(listed) else f' ({listed[i]})'}; a sample "
+                             f"not this study's design {i}{f' ({listed[i]})' if i in listed else ''}; a sample "
                              f"needs a seed to be resumed")
 
 
@@ -667,6 +667,9 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     fingerprint = {"family": family.describe(), "evaluation": evaluation.spec,
                    "designs": designs if optimise or isinstance(designs, (str, Mapping)) else listed}
     store = _Store(out, fingerprint, resume) if out is not None else None
+    if optimise and store is not None and store.done and plan["seed"] is None:
+        raise StudyError("--resume: an optimisation without a seed proposes other designs each run; give "
+                         "designs.optimise.seed to resume it")
     info = {"study": fingerprint, "taut": __version__, "machine": machine(),
             "started": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
     if progress is None:
@@ -680,12 +683,12 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         # second overwrote the first and the table repeated its id)
         cache = {int(r["design"]): r for r in (store.done if store else [])}
         if listed is not None:
-            _check_resumed(cache, listed, family.names)
+            _check_resumed(cache, dict(enumerate(listed)), family.names)
         bar = _Progress(progress, len(listed) if listed is not None else plan["budget"])
         if cache:
             bar.add(len(cache))
 
-        def evaluate(pending: list[tuple[int, dict]], total=None) -> None:
+        def evaluate(pending: list[tuple[int, dict]], total=None, generation=None) -> None:
             todo = [(i, v) for i, v in pending if i not in cache]
             if not todo:
                 return
@@ -693,6 +696,8 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
             info["batch_size"] = size
             for rows in engine.run(family, evaluation, _batches(todo, size), retries):
                 for row in rows:
+                    if generation is not None:  # in the row before it is stored: a resumed run reads it back
+                        row["generation"] = generation
                     cache[int(row["design"])] = row
                 if store is not None:
                     store.add(rows)
@@ -791,8 +796,11 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
     params = list(family.parameters.values())
     bounds = [(0.0, len(p.values) - 1.0) if p.discrete else (p.lower, p.upper) for p in params]
     integrality = [p.discrete for p in params]
-    state = {"generation": 0, "next_id": 1 + max(cache, default=-1)}
-    by_key = {_key(r, family.names): r for r in cache.values()}  # a proposal made before is not run again
+    generation = itertools.count()
+    # a design's values → its id, in the order proposed: with the seed, a resumed run proposes the
+    # same designs in the same order, so they get the same ids and those in DIR/parts are not run again;
+    # a proposal made before in this run is not run again either
+    ids: dict[tuple, int] = {}
 
     def values_of(x) -> dict:
         return {p.name: (sorted(p.values)[int(round(v))] if p.discrete else float(np.clip(v, p.lower, p.upper)))
@@ -800,27 +808,22 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
 
     def population_map(_function, population):
         designs = [values_of(x) for x in population]
-        pending, seen = [], {}
-        for values in designs:
-            key = _key(values, family.names)
-            if key not in by_key and key not in seen:
-                seen[key] = state["next_id"]
-                pending.append((state["next_id"], {**values}))
-                state["next_id"] += 1
-        generation = state["generation"]
-        evaluate(pending, plan["budget"])
-        for row in cache.values():
-            by_key.setdefault(_key(row, family.names), row)
-            row.setdefault("generation", generation)
-        state["generation"] += 1
-        return [_score(by_key[_key(v, family.names)], plan) for v in designs]
+        keys = [_key(values, family.names) for values in designs]
+        pending = []
+        for key, values in zip(keys, designs):
+            if key not in ids:
+                ids[key] = len(ids)
+                pending.append((ids[key], values))
+        _check_resumed({i: cache[i] for i, _ in pending if i in cache}, dict(pending), family.names)
+        evaluate(pending, plan["budget"], next(generation))
+        return [_score(cache[ids[key]], plan) for key in keys]
 
     result = differential_evolution(
         lambda x: math.nan, bounds, maxiter=plan["generations"], popsize=plan["population"], seed=plan["seed"],
         tol=plan["tol"], polish=False, updating="deferred", workers=population_map, integrality=integrality,
         init="latinhypercube")
     best = values_of(result.x)
-    row = by_key[_key(best, family.names)]
+    row = cache[ids[_key(best, family.names)]]
     return {"design": int(row["design"]), "values": best, plan["metric"]: row[plan["metric"]],
             "feasible": bool(_score(row, plan) < PENALTY), "generations": int(result.nit)}
 

@@ -269,6 +269,40 @@ def test_optimiser_keeps_the_constraint():
     assert optimum["wrench_box"] == kept["wrench_box"].max()
 
 
+SMALL_EVALUATION = {"grid": {"lower": [0.4] * 3, "upper": [0.6] * 3, "count": 2}, "wrenches": [W], "gravity": False}
+TWO_RANGES = {**PAPER_FAMILY, "parameters": {"frame_scale": {"range": [0.8, 1.2]}, "platform_scale": {"range": [0.5, 1.5]}}}
+SMALL_OPTIMISE = {"optimise": {"maximise": "margin_min", "population": 2, "generations": 2, "seed": 1}}
+
+
+def test_a_resumed_optimisation_is_the_uninterrupted_one(tmp_path):
+    """Rows were stored before their generation was set: resumed, every reloaded row was generation 0."""
+    full = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False)
+    out = tmp_path / "run"
+
+    def stop_after_four(rows, seen=[]):
+        seen.append(rows)
+        if len(seen) == 4:  # generation 0 (2 + 2 + 1 designs) and part of generation 1
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, out=out, batch_size=2,
+              on_batch=stop_after_four)
+    again = []
+    resumed = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, out=out, batch_size=2, resume=True,
+                    on_batch=again.append)
+    assert sum(map(len, again)) == 15 - 7
+    same_rows(resumed, full)
+    same_rows(pd.read_parquet(out / "results.parquet"), full)
+    assert resumed.attrs["taut.study"]["optimum"] == full.attrs["taut.study"]["optimum"]
+    unseeded = {"optimise": {**SMALL_OPTIMISE["optimise"], "seed": None}}
+    with pytest.raises(KeyboardInterrupt):
+        study(TWO_RANGES, unseeded, SMALL_EVALUATION, client=False, out=tmp_path / "unseeded", batch_size=2,
+              on_batch=lambda rows: (_ for _ in ()).throw(KeyboardInterrupt))
+    with pytest.raises(StudyError, match="--resume: an optimisation without a seed .*give designs.optimise.seed"):
+        study(TWO_RANGES, unseeded, SMALL_EVALUATION, client=False, out=tmp_path / "unseeded", resume=True,
+              on_batch=lambda rows: pytest.fail("work started"))
+
+
 # --- bad input, before any work ----------------------------------------------------------------------
 
 def no_work(tmp_path):
