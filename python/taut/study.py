@@ -27,9 +27,13 @@ Designs: ``"grid"`` (every combination of the parameters' values), ``{"sample": 
 "count": N, "seed": S}`` (uniform or Latin-hypercube over the ranges, ``scipy.stats.qmc``), a list
 of mappings (one per design), or ``{"optimise": {"maximise": METRIC, "subject_to": {METRIC:
 {"min": a, "max": b}}, "generations": G, "population": P, "seed": S, "tol": t}}``: scipy's
-``differential_evolution`` (P × parameters proposals per generation, evaluated together; all G
-generations unless ``tol`` > 0 stops it earlier, scipy's relative convergence test); a design that
-breaks a constraint, is invalid or has a NaN objective scores worse than every design that keeps them.
+``differential_evolution`` (P × parameters proposals per generation, evaluated together; the
+initial population and all G generations unless ``tol`` > 0 stops it earlier, scipy's relative
+convergence test; the ``generation`` column says which); a design that breaks a constraint, is
+invalid or has a NaN objective scores worse than every design that keeps them. A seed is a whole number ≥ 0 (an optimisation's at most 2³² − 1). The metric and
+the constraints must be ones the evaluation computes (``closure_fraction`` needs ``closure: true``,
+``wrench_box`` a ``reference``, the trajectory's metrics a ``trajectory``, the margins ``margin``):
+else a StudyError before any work.
 
 Engine: Dask. Each task evaluates a batch of designs (``batch_size``; by default sized from the
 work per design so that a task holds about 0.5 s of work, far above Dask's overhead per task, and
@@ -271,6 +275,19 @@ class Evaluation:
             _, R = self._pose(robot, spec, "evaluation.trajectory")
             self._wrench(robot, spec, "evaluation.trajectory", R)
 
+    def needs(self, metric: str) -> str | None:
+        """The setting this evaluation lacks to compute ``metric`` (None: it computes it)."""
+        s = self.spec
+        if metric.startswith("margin_") and not s.get("margin", True):
+            return "margin: true"
+        if metric == "closure_fraction" and not s.get("closure", False):
+            return "closure: true"
+        if metric == "wrench_box" and "reference" not in s:
+            return "reference: {box: [...]}"
+        if metric in ("tension_sum_mean", "trajectory_solved") and "trajectory" not in s:
+            return "trajectory: {from: [...], to: [...]}"
+        return None
+
     def solves(self, robot: Robot) -> int:
         """The LPs one design takes, roughly: for sizing tasks."""
         grid = self.grid(robot)
@@ -394,7 +411,7 @@ def designs_of(family: Family, designs) -> list[dict]:
                 raise StudyError(f"designs.sample = {how!r}: random or lhs (Latin hypercube)")
             if isinstance(count, bool) or not isinstance(count, int) or count < 1:
                 raise StudyError(f"designs.count = {count!r}: a positive integer")
-            found = _sampled_designs(family, how, count, spec.get("seed"))
+            found = _sampled_designs(family, how, count, _seed("designs.seed", spec.get("seed")))
         else:
             raise StudyError(f"designs = {dict(designs)!r}: grid, sample (random, lhs), optimise, or a list of designs")
     elif isinstance(designs, (list, tuple)):
@@ -659,7 +676,7 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     family.check()
     evaluation.check(family.robot(family.nominal()))
     optimise = isinstance(designs, Mapping) and "optimise" in designs
-    plan = _optimiser_plan(family, designs["optimise"]) if optimise else None
+    plan = _optimiser_plan(family, _mapping("designs", designs, ("optimise",))["optimise"], evaluation) if optimise else None
     listed = None if optimise else designs_of(family, designs)
     for name, value in (("batch_size", batch_size), ("threads", threads)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
@@ -730,7 +747,16 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
 
 # --- the optimiser ---------------------------------------------------------------------------------
 
-def _optimiser_plan(family: Family, spec) -> dict:
+def _seed(where: str, value, top: int | None = None):
+    """A seed: None or a whole number ≥ 0 (at most ``top``), else StudyError naming where."""
+    if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 0
+                              or (top is not None and value > top)):
+        raise StudyError(f"{where} = {value!r}: a whole number ≥ 0{f' (at most {top})' if top else ''}, or left out")
+    return value
+
+
+def _optimiser_plan(family: Family, spec, evaluation: Evaluation | None = None) -> dict:
+    """The optimiser's settings, checked (with ``evaluation``: also that it computes every metric named)."""
     keys = ("maximise", "minimise", "subject_to", "generations", "population", "seed", "tol")
     spec = _mapping("designs.optimise", spec, keys)
     goals = [k for k in ("maximise", "minimise") if k in spec]
@@ -741,9 +767,7 @@ def _optimiser_plan(family: Family, spec) -> dict:
         raise StudyError(f"designs.optimise.{goals[0]} = {metric!r}: not a metric{_suggest(str(metric), METRICS)}; "
                          f"the metrics are {', '.join(METRICS)}")
     constraints = []
-    for name, bound in (spec.get("subject_to") or {}).items():
-        if name not in METRICS:
-            raise StudyError(f"designs.optimise.subject_to: {name!r} is not a metric{_suggest(str(name), METRICS)}")
+    for name, bound in _mapping("designs.optimise.subject_to", spec.get("subject_to") or {}, METRICS).items():
         bound = _mapping(f"designs.optimise.subject_to.{name}", bound, ("min", "max"))
         for side in ("min", "max"):
             if side in bound:
@@ -754,11 +778,21 @@ def _optimiser_plan(family: Family, spec) -> dict:
     for label, value in (("generations", generations), ("population", population)):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             raise StudyError(f"designs.optimise.{label} = {value!r}: a positive integer")
-    d = len(family.parameters)
-    size = population * d
+    tol = spec.get("tol", 0.0)
+    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 <= tol < math.inf:
+        raise StudyError(f"designs.optimise.tol = {tol!r}: a finite number ≥ 0 (0: run every generation)")
+    if evaluation is not None:
+        for where, name in ((f"designs.optimise.{goals[0]}", metric),
+                            *((f"designs.optimise.subject_to.{n}", n) for n in dict.fromkeys(c[0] for c in constraints))):
+            need = evaluation.needs(name)
+            if need:
+                raise StudyError(f"{where}: this evaluation does not compute {name} (it would be NaN for every "
+                                 f"design); give evaluation.{need}")
+    size = population * len(family.parameters)
     return {"metric": metric, "sign": -1.0 if goals[0] == "maximise" else 1.0, "constraints": constraints,
-            "generations": generations, "population": population, "seed": spec.get("seed"),
-            "tol": float(spec.get("tol", 0.0)), "budget": size * (generations + 1)}
+            "generations": generations, "population": population,
+            "seed": _seed("designs.optimise.seed", spec.get("seed"), 2**32 - 1),  # numpy's RandomState's limit
+            "tol": float(tol), "budget": size * (generations + 1)}
 
 
 #: the score of a design that breaks a constraint (plus how far), is invalid or has no objective

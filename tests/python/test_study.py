@@ -350,10 +350,38 @@ def test_callable_family_with_too_few_cables(tmp_path):
     ([{"frame_scale": 2.0, "platform_scale": 1.0}], "frame_scale = 2: outside its range 0.7 … 1.3"),
     ({"sample": "sobol", "count": 4}, "random or lhs"),
     ({"optimise": {"maximise": "volume"}}, "maximise = 'volume': not a metric"),
+    ({"sample": "lhs", "count": 3, "seed": "x"}, "designs.seed = 'x': a whole number ≥ 0"),
+    ({"sample": "random", "count": 3, "seed": -1}, "designs.seed = -1: a whole number ≥ 0"),
+    *(({"optimise": {"maximise": "margin_min", "seed": seed}}, f"designs.optimise.seed = {seed!r}: a whole number")
+      for seed in ("x", 1.5, -1, True, 2**32)),
+    *(({"optimise": {"maximise": "margin_min", "tol": tol}}, f"designs.optimise.tol = {tol!r}: a finite number ≥ 0")
+      for tol in ("abc", -1, float("inf"))),
+    ({"optimise": {"maximise": "margin_min", "subject_to": ["margin_min"]}},
+     r"designs.optimise.subject_to = \['margin_min'\]: must be a mapping"),
+    ({"optimise": {"maximise": "margin_min", "subject_to": {"margin_minn": {"min": 1}}}},
+     "unknown key 'designs.optimise.subject_to.margin_minn'.*did you mean 'margin_min'"),
+    ({"optimise": {"maximise": "margin_min"}, "count": 3}, "unknown key 'designs.count'; designs has optimise"),
 ])
 def test_bad_designs_fail_before_any_work(tmp_path, designs, message):
     with pytest.raises((FamilyError, StudyError), match=message):
         study(PAPER_FAMILY, designs, EVALUATION, client=False, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()  # study.json neither
+
+
+@pytest.mark.parametrize("optimise, evaluation, message", [
+    ({"maximise": "wrench_box"}, {}, r"designs.optimise.maximise: this evaluation does not compute wrench_box .*"
+                                     r"give evaluation.reference"),
+    ({"maximise": "margin_min", "subject_to": {"closure_fraction": {"min": 0.5}}}, {},
+     "designs.optimise.subject_to.closure_fraction: this evaluation does not compute closure_fraction .*closure: true"),
+    ({"minimise": "tension_sum_mean"}, {}, "does not compute tension_sum_mean .*give evaluation.trajectory"),
+    ({"maximise": "margin_mean"}, {"margin": False}, "does not compute margin_mean .*give evaluation.margin: true"),
+])
+def test_an_optimised_metric_the_evaluation_does_not_compute_fails_before_any_work(tmp_path, optimise, evaluation,
+                                                                                    message):
+    """Every design scored the same penalty, and scipy stopped after one generation."""
+    with pytest.raises(StudyError, match=message):
+        study(TWO_RANGES, {"optimise": optimise}, {**SMALL_EVALUATION, **evaluation}, client=False, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()
 
 
 def test_bad_evaluation_fails_before_any_work(tmp_path):
