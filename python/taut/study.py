@@ -27,10 +27,11 @@ Designs: ``"grid"`` (every combination of the parameters' values), ``{"sample": 
 "count": N, "seed": S}`` (uniform or Latin-hypercube over the ranges, ``scipy.stats.qmc``), a list
 of mappings (one per design), or ``{"optimise": {"maximise": METRIC, "subject_to": {METRIC:
 {"min": a, "max": b}}, "generations": G, "population": P, "seed": S, "tol": t}}``: scipy's
-``differential_evolution`` (P × parameters proposals per generation, evaluated together; the
-initial population and all G generations unless ``tol`` > 0 stops it earlier, scipy's relative
-convergence test; the ``generation`` column says which); a design that breaks a constraint, is
-invalid or has a NaN objective scores worse than every design that keeps them. A seed is a whole number ≥ 0 (an optimisation's at most 2³² − 1). The metric and
+``differential_evolution`` (max(5, P × parameters) proposals per generation, scipy's smallest
+population being 5, evaluated together; the initial population and all G generations unless ``tol``
+> 0 stops it earlier, scipy's relative convergence test; the ``generation`` column says which); a
+design that breaks a constraint, is invalid or has a NaN objective scores worse than every design
+that keeps them. A seed is a whole number ≥ 0 (an optimisation's at most 2³² − 1). The metric and
 the constraints must be ones the evaluation computes (``closure_fraction`` needs ``closure: true``,
 ``wrench_box`` a ``reference``, the trajectory's metrics a ``trajectory``, the margins ``margin``):
 else a StudyError before any work.
@@ -788,7 +789,7 @@ def _optimiser_plan(family: Family, spec, evaluation: Evaluation | None = None) 
             if need:
                 raise StudyError(f"{where}: this evaluation does not compute {name} (it would be NaN for every "
                                  f"design); give evaluation.{need}")
-    size = population * len(family.parameters)
+    size = max(5, population * len(family.parameters))  # scipy's population: at least 5
     return {"metric": metric, "sign": -1.0 if goals[0] == "maximise" else 1.0, "constraints": constraints,
             "generations": generations, "population": population,
             "seed": _seed("designs.optimise.seed", spec.get("seed"), 2**32 - 1),  # numpy's RandomState's limit

@@ -274,6 +274,14 @@ TWO_RANGES = {**PAPER_FAMILY, "parameters": {"frame_scale": {"range": [0.8, 1.2]
 SMALL_OPTIMISE = {"optimise": {"maximise": "margin_min", "population": 2, "generations": 2, "seed": 1}}
 
 
+def test_optimiser_proposals_per_generation_are_scipys_and_the_budget_counts_them(capsys):
+    """Population 2 × 2 parameters: scipy proposes 5 a generation (its smallest population), not 4;
+    the progress line's total was 12 for the 15 designs."""
+    table = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, progress=True)
+    assert len(table) == 15 and table["generation"].value_counts().to_dict() == {0: 5, 1: 5, 2: 5}
+    assert "15/15 designs" in capsys.readouterr().err
+
+
 def test_a_resumed_optimisation_is_the_uninterrupted_one(tmp_path):
     """Rows were stored before their generation was set: resumed, every reloaded row was generation 0."""
     full = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False)
