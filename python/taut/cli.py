@@ -952,7 +952,8 @@ def _cmd_study(args) -> int:
     if info.get("optimum"):
         best = info["optimum"]
         shown = ", ".join(f"{k} = {v:.4g}" for k, v in best["values"].items())
-        print(f"optimum          design {best['design']}: {shown}; {column} {best[column]:.4g}"
+        value = table.loc[table["design"] == best["design"], column].iloc[0]  # (the summary's metric, not always the optimised one)
+        print(f"optimum          design {best['design']}: {shown}; {column} {value:.4g}"
               f"{'' if best['feasible'] else ' (breaks a constraint: no design kept them all)'}")
     print(f"best by {metric}" + (" (keeping the constraints):" if optimum else ":"))
     shown_metrics = [m for m in METRICS if table[m].notna().any()]

@@ -493,6 +493,22 @@ def test_cli_study_options_are_checked_before_any_work(tmp_path, capsys):
     assert not out.exists()
 
 
+def test_cli_optimum_line_shows_the_summary_metric_from_its_row(tmp_path, capsys):
+    """summary.metric other than the optimised metric: a KeyError traceback after the whole optimisation."""
+    import yaml
+
+    from taut.cli import main
+
+    path = tmp_path / "optimise.yaml"
+    path.write_text(yaml.safe_dump({"family": TWO_RANGES, "designs": SMALL_OPTIMISE, "evaluation": SMALL_EVALUATION,
+                                    "summary": {"metric": "feasible_volume"}}))
+    assert main(["study", str(path), "--out", str(tmp_path / "out"), "--no-plot"]) == 0
+    line = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("optimum"))
+    table = pd.read_parquet(tmp_path / "out" / "results.parquet")
+    design = int(re.search(r"design (\d+):", line).group(1))
+    assert line.endswith(f"feasible_volume {table.set_index('design').loc[design, 'feasible_volume']:.4g}"), line
+
+
 def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
     """`dask scheduler` and `dask worker` on loopback, as on a real cluster, and `taut study --scheduler`."""
     import socket
