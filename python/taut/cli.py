@@ -912,9 +912,7 @@ def _cmd_study(args) -> int:
     column = metric.lstrip("-")
     if column not in METRICS:
         raise CommandError(f"summary.metric = {metric!r}: not a metric; the metrics are {', '.join(METRICS)}")
-    pareto = summary.get("pareto")
-    if pareto is not None and (not isinstance(pareto, list) or len(pareto) != 2):
-        raise CommandError(f"summary.pareto = {pareto!r}: two metrics, e.g. [feasible_volume, -tension_sum_mean]")
+    pareto = summary.get("pareto")  # (checked by load_study)
     out = Path(args.out)
     if args.plot:
         _picture(args, "figures", out / "study-parameters.png")

@@ -882,10 +882,25 @@ def load_study(path) -> dict:
         spec = dict(_mapping("", spec, _STUDY_KEYS, ("family", "designs", "evaluation")))
         spec["family"] = Family.from_dict(spec["family"], relative_to=path.parent)
         spec["evaluation"] = Evaluation.from_dict(spec["evaluation"])
+        if spec.get("summary") is not None:
+            _check_summary(_mapping("summary", spec["summary"], ("metric", "pareto")))
     except (FamilyError, StudyError) as exc:
         raise StudyError(f"{path.name}: {exc}") from None
     spec.setdefault("name", path.stem)
     return spec
+
+
+def _check_summary(summary: Mapping) -> None:
+    pareto = summary.get("pareto")
+    if pareto is not None and (not isinstance(pareto, list) or len(pareto) != 2):
+        raise StudyError(f"summary.pareto = {pareto!r}: two metrics, e.g. [feasible_volume, -tension_sum_mean]")
+    named = ([("summary.metric", summary["metric"])] if "metric" in summary else []) + [
+        (f"summary.pareto[{i}]", name) for i, name in enumerate(pareto or [])]
+    for where, name in named:
+        try:
+            _direction(str(name))
+        except StudyError as exc:
+            raise StudyError(f"{where}: {exc}") from None
 
 
 # --- reading the table -------------------------------------------------------------------------------

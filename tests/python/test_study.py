@@ -509,6 +509,27 @@ def test_cli_optimum_line_shows_the_summary_metric_from_its_row(tmp_path, capsys
     assert line.endswith(f"feasible_volume {table.set_index('design').loc[design, 'feasible_volume']:.4g}"), line
 
 
+@pytest.mark.parametrize("summary, message", [
+    ({"pareto": ["feasible_volume", "margin_minn"]}, "summary.pareto[1]: 'margin_minn' is not a metric (did you mean "
+                                                    "'margin_min'?)"),
+    ({"metric": "feasible_volume", "paretto": ["feasible_volume", "margin_min"]}, "unknown key 'summary.paretto'"),
+    ({"pareto": ["feasible_volume"]}, "summary.pareto = ['feasible_volume']: two metrics"),
+])
+def test_cli_summary_is_checked_before_any_work(tmp_path, capsys, summary, message):
+    """A bad pareto metric was reported after the study ran; an unknown key in summary was ignored."""
+    import yaml
+
+    from taut.cli import main
+
+    path = tmp_path / "grid.yaml"
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid", "evaluation": SMALL_EVALUATION,
+                                    "summary": summary}))
+    assert main(["study", str(path), "--out", str(tmp_path / "never")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1, err
+    assert not (tmp_path / "never").exists()
+
+
 def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
     """`dask scheduler` and `dask worker` on loopback, as on a real cluster, and `taut study --scheduler`."""
     import socket
