@@ -979,18 +979,22 @@ def _report(rows, ms, batch, targets, info, sections=None) -> tuple[list[str], l
             txt += ["  the peers on the same problems, total for the grid (solve alone):"] + [
                 "  " + line for line in table_text(header, body, align)] + [""]
             md += ["The peers on the same problems, total for the grid (solve alone):", ""] + table_md(header, body, align) + [""]
-    txt.append("  Totals: the paper's are MATLAB seconds for the whole grid; taut's are the C++ per-pose times "
-               "(position → structure matrix → tensions) summed over the grid.")
-    md.append("Totals: the paper's are MATLAB seconds for the whole grid; taut's are the C++ per-pose times "
-              "(position → structure matrix → tensions) summed over the grid. `max |Δ|`: the largest difference of any "
+    # where taut's totals came from: taut_bench, else (--no-cpp, no taut_bench) Python's taut.solve
+    source = ("the C++ per-pose times (position → structure matrix → tensions)" if cpp_pose else
+              "Python taut.solve's times (the solve alone, one call per problem, input checks included; the "
+              "structure matrices made beforehand; the C++ benchmark did not run)")
+    txt.append(f"  Totals: the paper's are MATLAB seconds for the whole grid; taut's are {source} summed over the grid.")
+    md.append(f"Totals: the paper's are MATLAB seconds for the whole grid; taut's are {source} summed over the grid. "
+              "`max |Δ|`: the largest difference of any "
               "method's optimum from its reference on any problem of the row: for the LP solvers the sum of tensions "
               "from the Ouyang–Shang optimum, for min-norm and DAQP's QP the tensions from taut's min-norm.")
     md.append("")
 
     # Per-solve times over both tables.
-    ref = _find(ms, "cpp:ouyang-shang:solve") or py_os
-    header = ["method", "runs in", "what is timed", "problems", "median", "p99", "worst", "vs taut C++ solve",
-              "max |Δ| [N]"]
+    cpp_ref = _find(ms, "cpp:ouyang-shang:solve")
+    ref = cpp_ref or py_os
+    header = ["method", "runs in", "what is timed", "problems", "median", "p99", "worst",
+              "vs taut C++ solve" if cpp_ref else "vs taut.solve (Python)", "max |Δ| [N]"]
     body = []
     for m in ms:
         timed = sum(pr["timed"] for pr in m.per_row.values())

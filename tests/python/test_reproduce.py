@@ -257,3 +257,28 @@ def test_count_only_records_every_status_and_tension(tmp_path):
     refused = subprocess.run([bench, "--count-only", "empty", "--record", str(tmp_path / "x.bin")],
                              capture_output=True, text=True)
     assert refused.returncode != 0 and "--record needs" in refused.stderr
+
+
+def test_the_report_says_where_taut_s_times_came_from():
+    """Under --no-cpp (or without taut_bench) the totals and ratios are Python's taut.solve, timing the
+    solve alone; the report called them the C++ per-pose times all the same."""
+    rows = reproduce.paper_rows(reproduce.paper_robot(), reproduce.rotation())
+
+    def method(key, stage):
+        stats = {"median_ns": 1000.0, "p99_ns": 2000.0, "worst_ns": 3000.0}
+        per_row = {(r.table, r.row): {"stats": stats, "total_s": 1e-6 * r.size, "max_diff": 0.0, "timed": r.size}
+                   for r in rows}
+        return reproduce.Method(key, key, "C++" if key.startswith("cpp") else "Python", stage, per_row,
+                                dict(stats, max_diff=0.0))
+
+    python = [method("python:taut:ouyang-shang", "solve"), method("python:taut:simplex", "solve")]
+    cpp = [method("cpp:ouyang-shang:pose", "pose → tensions"), method("cpp:simplex:pose", "pose → tensions"),
+           method("cpp:ouyang-shang:solve", "solve")]
+    batch = {"problems": 1, "runs": [], "pose_to_tensions": {"threads": 1, "solves_per_s": 1.0}}
+    for ms, says, header in ((python, "taut's are Python taut.solve's times (the solve alone", "vs taut.solve (Python)"),
+                             (cpp + python, "taut's are the C++ per-pose times", "vs taut C++ solve")):
+        txt, md = reproduce._report(rows, ms, batch, [], {"skipped": []})
+        for text in ("\n".join(txt), "\n".join(md)):
+            assert says in text and header in text
+            assert ("C++ per-pose" in text) == (ms is not python)
+            assert ("vs taut C++ solve" in text) == (ms is not python)
