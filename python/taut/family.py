@@ -568,8 +568,9 @@ class Family:
         return {name: self.parameters[name].check(values[name], where) for name in self.parameters}
 
     def robot(self, values: Mapping) -> Robot:
-        """The robot of one design (values checked by ``design`` first). Raises InvalidDesign with the
-        reason when the design's robot is not valid."""
+        """The robot of one design (values checked by ``design`` first: FamilyError for a missing,
+        unknown or out-of-range value). Raises InvalidDesign with the reason when the design's robot is
+        not valid."""
         values = self.design(values)
         if self.build is not None:
             try:
