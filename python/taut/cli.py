@@ -916,9 +916,7 @@ def _cmd_study(args) -> int:
     column = metric.lstrip("-")
     if column not in METRICS:
         raise CommandError(f"summary.metric = {metric!r}: not a metric; the metrics are {', '.join(METRICS)}")
-    pareto = summary.get("pareto")
-    if pareto is not None and (not isinstance(pareto, list) or len(pareto) != 2):
-        raise CommandError(f"summary.pareto = {pareto!r}: two metrics, e.g. [feasible_volume, -tension_sum_mean]")
+    pareto = summary.get("pareto")  # (checked by load_study)
     out = Path(args.out)
     if args.plot:
         _picture(args, "figures", out / "study-parameters.png")
@@ -956,7 +954,8 @@ def _cmd_study(args) -> int:
     if info.get("optimum"):
         best = info["optimum"]
         shown = ", ".join(f"{k} = {v:.4g}" for k, v in best["values"].items())
-        print(f"optimum          design {best['design']}: {shown}; {column} {best[column]:.4g}"
+        value = table.loc[table["design"] == best["design"], column].iloc[0]  # (the summary's metric, not always the optimised one)
+        print(f"optimum          design {best['design']}: {shown}; {column} {value:.4g}"
               f"{'' if best['feasible'] else ' (breaks a constraint: no design kept them all)'}")
     print(f"best by {metric}" + (" (keeping the constraints):" if optimum else ":"))
     shown_metrics = [m for m in METRICS if table[m].notna().any()]

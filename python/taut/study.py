@@ -27,9 +27,14 @@ Designs: ``"grid"`` (every combination of the parameters' values), ``{"sample": 
 "count": N, "seed": S}`` (uniform or Latin-hypercube over the ranges, ``scipy.stats.qmc``), a list
 of mappings (one per design), or ``{"optimise": {"maximise": METRIC, "subject_to": {METRIC:
 {"min": a, "max": b}}, "generations": G, "population": P, "seed": S, "tol": t}}``: scipy's
-``differential_evolution`` (P × parameters proposals per generation, evaluated together; all G
-generations unless ``tol`` > 0 stops it earlier, scipy's relative convergence test); a design that
-breaks a constraint, is invalid or has a NaN objective scores worse than every design that keeps them.
+``differential_evolution`` (max(5, P × parameters) proposals per generation, scipy's smallest
+population being 5, evaluated together; the initial population and all G generations unless ``tol``
+> 0 stops it earlier, scipy's relative convergence test; the ``generation`` column says which); a
+design that breaks a constraint, is invalid or has a NaN objective scores worse than every design
+that keeps them. A seed is a whole number ≥ 0 (an optimisation's at most 2³² − 1). The metric and
+the constraints must be ones the evaluation computes (``closure_fraction`` needs ``closure: true``,
+``wrench_box`` a ``reference``, the trajectory's metrics a ``trajectory``, the margins ``margin``):
+else a StudyError before any work.
 
 Engine: Dask. Each task evaluates a batch of designs (``batch_size``; by default sized from the
 work per design so that a task holds about 0.5 s of work, far above Dask's overhead per task, and
@@ -44,11 +49,11 @@ Results: with ``out=DIR``, every finished batch is written at once as ``DIR/part
 the end ``DIR/results.parquet`` holds the table, with the study (family, evaluation, designs), taut's
 version and the machine in its metadata (key ``taut.study``, JSON; also ``DIR/study.json``).
 ``resume=True`` keeps the designs already in ``DIR/parts`` and evaluates only the others (a
-different study in DIR is an error, and so is a sample drawn without a seed, whose designs differ
-from run to run). Every design of a list or sample is its own row with its own id, designs with
+different study in DIR is an error, and so is a sample or an optimisation without a seed, whose
+designs differ from run to run). Every design of a list or sample is its own row with its own id, designs with
 the same values included. ``seconds`` (the design's evaluation time), ``sweep_seconds``
 (the C++ workspace sweep's part of it) and ``worker`` differ from run to run; every other column is
-the same on any engine.
+the same on any engine and after ``resume``.
 """
 
 from __future__ import annotations
@@ -271,6 +276,19 @@ class Evaluation:
             _, R = self._pose(robot, spec, "evaluation.trajectory")
             self._wrench(robot, spec, "evaluation.trajectory", R)
 
+    def needs(self, metric: str) -> str | None:
+        """The setting this evaluation lacks to compute ``metric`` (None: it computes it)."""
+        s = self.spec
+        if metric.startswith("margin_") and not s.get("margin", True):
+            return "margin: true"
+        if metric == "closure_fraction" and not s.get("closure", False):
+            return "closure: true"
+        if metric == "wrench_box" and "reference" not in s:
+            return "reference: {box: [...]}"
+        if metric in ("tension_sum_mean", "trajectory_solved") and "trajectory" not in s:
+            return "trajectory: {from: [...], to: [...]}"
+        return None
+
     def solves(self, robot: Robot) -> int:
         """The LPs one design takes, roughly: for sizing tasks."""
         grid = self.grid(robot)
@@ -394,7 +412,7 @@ def designs_of(family: Family, designs) -> list[dict]:
                 raise StudyError(f"designs.sample = {how!r}: random or lhs (Latin hypercube)")
             if isinstance(count, bool) or not isinstance(count, int) or count < 1:
                 raise StudyError(f"designs.count = {count!r}: a positive integer")
-            found = _sampled_designs(family, how, count, spec.get("seed"))
+            found = _sampled_designs(family, how, count, _seed("designs.seed", spec.get("seed")))
         else:
             raise StudyError(f"designs = {dict(designs)!r}: grid, sample (random, lhs), optimise, or a list of designs")
     elif isinstance(designs, (list, tuple)):
@@ -571,13 +589,13 @@ def _key(values: Mapping, names) -> tuple:
     return tuple(float(values[n]) for n in names)
 
 
-def _check_resumed(done: dict, listed: list, names) -> None:
-    """The rows kept from DIR/parts must be this study's designs, id for id (a sample without a seed
-    draws other designs each run)."""
+def _check_resumed(done: dict, listed: Mapping, names) -> None:
+    """The rows kept from DIR/parts must be this study's designs (listed: id → values), id for id (a
+    sample without a seed draws other designs each run)."""
     for i, row in done.items():
-        if i >= len(listed) or _key(row, names) != _key(listed[i], names):
+        if i not in listed or _key(row, names) != _key(listed[i], names):
             raise StudyError(f"--resume: design {i} in the folder's parts ({dict(zip(names, _key(row, names)))}) is "
-                             f"not this study's design {i}{'' if i >= len(listed) else f' ({listed[i]})'}; a sample "
+                             f"not this study's design {i}{f' ({listed[i]})' if i in listed else ''}; a sample "
                              f"needs a seed to be resumed")
 
 
@@ -659,7 +677,7 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     family.check()
     evaluation.check(family.robot(family.nominal()))
     optimise = isinstance(designs, Mapping) and "optimise" in designs
-    plan = _optimiser_plan(family, designs["optimise"]) if optimise else None
+    plan = _optimiser_plan(family, _mapping("designs", designs, ("optimise",))["optimise"], evaluation) if optimise else None
     listed = None if optimise else designs_of(family, designs)
     for name, value in (("batch_size", batch_size), ("threads", threads)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
@@ -667,6 +685,9 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
     fingerprint = {"family": family.describe(), "evaluation": evaluation.spec,
                    "designs": designs if optimise or isinstance(designs, (str, Mapping)) else listed}
     store = _Store(out, fingerprint, resume) if out is not None else None
+    if optimise and store is not None and store.done and plan["seed"] is None:
+        raise StudyError("--resume: an optimisation without a seed proposes other designs each run; give "
+                         "designs.optimise.seed to resume it")
     info = {"study": fingerprint, "taut": __version__, "machine": machine(),
             "started": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
     if progress is None:
@@ -680,12 +701,12 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
         # second overwrote the first and the table repeated its id)
         cache = {int(r["design"]): r for r in (store.done if store else [])}
         if listed is not None:
-            _check_resumed(cache, listed, family.names)
+            _check_resumed(cache, dict(enumerate(listed)), family.names)
         bar = _Progress(progress, len(listed) if listed is not None else plan["budget"])
         if cache:
             bar.add(len(cache))
 
-        def evaluate(pending: list[tuple[int, dict]], total=None) -> None:
+        def evaluate(pending: list[tuple[int, dict]], total=None, generation=None) -> None:
             todo = [(i, v) for i, v in pending if i not in cache]
             if not todo:
                 return
@@ -693,6 +714,8 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
             info["batch_size"] = size
             for rows in engine.run(family, evaluation, _batches(todo, size), retries):
                 for row in rows:
+                    if generation is not None:  # in the row before it is stored: a resumed run reads it back
+                        row["generation"] = generation
                     cache[int(row["design"])] = row
                 if store is not None:
                     store.add(rows)
@@ -725,7 +748,16 @@ def study(family, designs, evaluation, client=None, *, out=None, resume: bool = 
 
 # --- the optimiser ---------------------------------------------------------------------------------
 
-def _optimiser_plan(family: Family, spec) -> dict:
+def _seed(where: str, value, top: int | None = None):
+    """A seed: None or a whole number ≥ 0 (at most ``top``), else StudyError naming where."""
+    if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 0
+                              or (top is not None and value > top)):
+        raise StudyError(f"{where} = {value!r}: a whole number ≥ 0{f' (at most {top})' if top else ''}, or left out")
+    return value
+
+
+def _optimiser_plan(family: Family, spec, evaluation: Evaluation | None = None) -> dict:
+    """The optimiser's settings, checked (with ``evaluation``: also that it computes every metric named)."""
     keys = ("maximise", "minimise", "subject_to", "generations", "population", "seed", "tol")
     spec = _mapping("designs.optimise", spec, keys)
     goals = [k for k in ("maximise", "minimise") if k in spec]
@@ -736,9 +768,7 @@ def _optimiser_plan(family: Family, spec) -> dict:
         raise StudyError(f"designs.optimise.{goals[0]} = {metric!r}: not a metric{_suggest(str(metric), METRICS)}; "
                          f"the metrics are {', '.join(METRICS)}")
     constraints = []
-    for name, bound in (spec.get("subject_to") or {}).items():
-        if name not in METRICS:
-            raise StudyError(f"designs.optimise.subject_to: {name!r} is not a metric{_suggest(str(name), METRICS)}")
+    for name, bound in _mapping("designs.optimise.subject_to", spec.get("subject_to") or {}, METRICS).items():
         bound = _mapping(f"designs.optimise.subject_to.{name}", bound, ("min", "max"))
         for side in ("min", "max"):
             if side in bound:
@@ -749,11 +779,21 @@ def _optimiser_plan(family: Family, spec) -> dict:
     for label, value in (("generations", generations), ("population", population)):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             raise StudyError(f"designs.optimise.{label} = {value!r}: a positive integer")
-    d = len(family.parameters)
-    size = population * d
+    tol = spec.get("tol", 0.0)
+    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 <= tol < math.inf:
+        raise StudyError(f"designs.optimise.tol = {tol!r}: a finite number ≥ 0 (0: run every generation)")
+    if evaluation is not None:
+        for where, name in ((f"designs.optimise.{goals[0]}", metric),
+                            *((f"designs.optimise.subject_to.{n}", n) for n in dict.fromkeys(c[0] for c in constraints))):
+            need = evaluation.needs(name)
+            if need:
+                raise StudyError(f"{where}: this evaluation does not compute {name} (it would be NaN for every "
+                                 f"design); give evaluation.{need}")
+    size = max(5, population * len(family.parameters))  # scipy's population: at least 5
     return {"metric": metric, "sign": -1.0 if goals[0] == "maximise" else 1.0, "constraints": constraints,
-            "generations": generations, "population": population, "seed": spec.get("seed"),
-            "tol": float(spec.get("tol", 0.0)), "budget": size * (generations + 1)}
+            "generations": generations, "population": population,
+            "seed": _seed("designs.optimise.seed", spec.get("seed"), 2**32 - 1),  # numpy's RandomState's limit
+            "tol": float(tol), "budget": size * (generations + 1)}
 
 
 #: the score of a design that breaks a constraint (plus how far), is invalid or has no objective
@@ -791,8 +831,11 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
     params = list(family.parameters.values())
     bounds = [(0.0, len(p.values) - 1.0) if p.discrete else (p.lower, p.upper) for p in params]
     integrality = [p.discrete for p in params]
-    state = {"generation": 0, "next_id": 1 + max(cache, default=-1)}
-    by_key = {_key(r, family.names): r for r in cache.values()}  # a proposal made before is not run again
+    generation = itertools.count()
+    # a design's values → its id, in the order proposed: with the seed, a resumed run proposes the
+    # same designs in the same order, so they get the same ids and those in DIR/parts are not run again;
+    # a proposal made before in this run is not run again either
+    ids: dict[tuple, int] = {}
 
     def values_of(x) -> dict:
         return {p.name: (sorted(p.values)[int(round(v))] if p.discrete else float(np.clip(v, p.lower, p.upper)))
@@ -800,27 +843,22 @@ def _optimise(family: Family, plan: dict, evaluate, cache: dict) -> dict:
 
     def population_map(_function, population):
         designs = [values_of(x) for x in population]
-        pending, seen = [], {}
-        for values in designs:
-            key = _key(values, family.names)
-            if key not in by_key and key not in seen:
-                seen[key] = state["next_id"]
-                pending.append((state["next_id"], {**values}))
-                state["next_id"] += 1
-        generation = state["generation"]
-        evaluate(pending, plan["budget"])
-        for row in cache.values():
-            by_key.setdefault(_key(row, family.names), row)
-            row.setdefault("generation", generation)
-        state["generation"] += 1
-        return [_score(by_key[_key(v, family.names)], plan) for v in designs]
+        keys = [_key(values, family.names) for values in designs]
+        pending = []
+        for key, values in zip(keys, designs):
+            if key not in ids:
+                ids[key] = len(ids)
+                pending.append((ids[key], values))
+        _check_resumed({i: cache[i] for i, _ in pending if i in cache}, dict(pending), family.names)
+        evaluate(pending, plan["budget"], next(generation))
+        return [_score(cache[ids[key]], plan) for key in keys]
 
     result = differential_evolution(
         lambda x: math.nan, bounds, maxiter=plan["generations"], popsize=plan["population"], seed=plan["seed"],
         tol=plan["tol"], polish=False, updating="deferred", workers=population_map, integrality=integrality,
         init="latinhypercube")
     best = values_of(result.x)
-    row = by_key[_key(best, family.names)]
+    row = cache[ids[_key(best, family.names)]]
     return {"design": int(row["design"]), "values": best, plan["metric"]: row[plan["metric"]],
             "feasible": bool(_score(row, plan) < PENALTY), "generations": int(result.nit)}
 
@@ -844,10 +882,25 @@ def load_study(path) -> dict:
         spec = dict(_mapping("", spec, _STUDY_KEYS, ("family", "designs", "evaluation")))
         spec["family"] = Family.from_dict(spec["family"], relative_to=path.parent)
         spec["evaluation"] = Evaluation.from_dict(spec["evaluation"])
+        if spec.get("summary") is not None:
+            _check_summary(_mapping("summary", spec["summary"], ("metric", "pareto")))
     except (FamilyError, StudyError) as exc:
         raise StudyError(f"{path.name}: {exc}") from None
     spec.setdefault("name", path.stem)
     return spec
+
+
+def _check_summary(summary: Mapping) -> None:
+    pareto = summary.get("pareto")
+    if pareto is not None and (not isinstance(pareto, list) or len(pareto) != 2):
+        raise StudyError(f"summary.pareto = {pareto!r}: two metrics, e.g. [feasible_volume, -tension_sum_mean]")
+    named = ([("summary.metric", summary["metric"])] if "metric" in summary else []) + [
+        (f"summary.pareto[{i}]", name) for i, name in enumerate(pareto or [])]
+    for where, name in named:
+        try:
+            _direction(str(name))
+        except StudyError as exc:
+            raise StudyError(f"{where}: {exc}") from None
 
 
 # --- reading the table -------------------------------------------------------------------------------

@@ -269,6 +269,48 @@ def test_optimiser_keeps_the_constraint():
     assert optimum["wrench_box"] == kept["wrench_box"].max()
 
 
+SMALL_EVALUATION = {"grid": {"lower": [0.4] * 3, "upper": [0.6] * 3, "count": 2}, "wrenches": [W], "gravity": False}
+TWO_RANGES = {**PAPER_FAMILY, "parameters": {"frame_scale": {"range": [0.8, 1.2]}, "platform_scale": {"range": [0.5, 1.5]}}}
+SMALL_OPTIMISE = {"optimise": {"maximise": "margin_min", "population": 2, "generations": 2, "seed": 1}}
+
+
+def test_optimiser_proposals_per_generation_are_scipys_and_the_budget_counts_them(capsys):
+    """Population 2 × 2 parameters: scipy proposes 5 a generation (its smallest population), not 4;
+    the progress line's total was 12 for the 15 designs."""
+    table = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, progress=True)
+    assert len(table) == 15 and table["generation"].value_counts().to_dict() == {0: 5, 1: 5, 2: 5}
+    assert "15/15 designs" in capsys.readouterr().err
+
+
+def test_a_resumed_optimisation_is_the_uninterrupted_one(tmp_path):
+    """Rows were stored before their generation was set: resumed, every reloaded row was generation 0."""
+    full = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False)
+    out = tmp_path / "run"
+
+    def stop_after_four(rows, seen=[]):
+        seen.append(rows)
+        if len(seen) == 4:  # generation 0 (2 + 2 + 1 designs) and part of generation 1
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, out=out, batch_size=2,
+              on_batch=stop_after_four)
+    again = []
+    resumed = study(TWO_RANGES, SMALL_OPTIMISE, SMALL_EVALUATION, client=False, out=out, batch_size=2, resume=True,
+                    on_batch=again.append)
+    assert sum(map(len, again)) == 15 - 7
+    same_rows(resumed, full)
+    same_rows(pd.read_parquet(out / "results.parquet"), full)
+    assert resumed.attrs["taut.study"]["optimum"] == full.attrs["taut.study"]["optimum"]
+    unseeded = {"optimise": {**SMALL_OPTIMISE["optimise"], "seed": None}}
+    with pytest.raises(KeyboardInterrupt):
+        study(TWO_RANGES, unseeded, SMALL_EVALUATION, client=False, out=tmp_path / "unseeded", batch_size=2,
+              on_batch=lambda rows: (_ for _ in ()).throw(KeyboardInterrupt))
+    with pytest.raises(StudyError, match="--resume: an optimisation without a seed .*give designs.optimise.seed"):
+        study(TWO_RANGES, unseeded, SMALL_EVALUATION, client=False, out=tmp_path / "unseeded", resume=True,
+              on_batch=lambda rows: pytest.fail("work started"))
+
+
 # --- bad input, before any work ----------------------------------------------------------------------
 
 def no_work(tmp_path):
@@ -316,10 +358,38 @@ def test_callable_family_with_too_few_cables(tmp_path):
     ([{"frame_scale": 2.0, "platform_scale": 1.0}], "frame_scale = 2: outside its range 0.7 … 1.3"),
     ({"sample": "sobol", "count": 4}, "random or lhs"),
     ({"optimise": {"maximise": "volume"}}, "maximise = 'volume': not a metric"),
+    ({"sample": "lhs", "count": 3, "seed": "x"}, "designs.seed = 'x': a whole number ≥ 0"),
+    ({"sample": "random", "count": 3, "seed": -1}, "designs.seed = -1: a whole number ≥ 0"),
+    *(({"optimise": {"maximise": "margin_min", "seed": seed}}, f"designs.optimise.seed = {seed!r}: a whole number")
+      for seed in ("x", 1.5, -1, True, 2**32)),
+    *(({"optimise": {"maximise": "margin_min", "tol": tol}}, f"designs.optimise.tol = {tol!r}: a finite number ≥ 0")
+      for tol in ("abc", -1, float("inf"))),
+    ({"optimise": {"maximise": "margin_min", "subject_to": ["margin_min"]}},
+     r"designs.optimise.subject_to = \['margin_min'\]: must be a mapping"),
+    ({"optimise": {"maximise": "margin_min", "subject_to": {"margin_minn": {"min": 1}}}},
+     "unknown key 'designs.optimise.subject_to.margin_minn'.*did you mean 'margin_min'"),
+    ({"optimise": {"maximise": "margin_min"}, "count": 3}, "unknown key 'designs.count'; designs has optimise"),
 ])
 def test_bad_designs_fail_before_any_work(tmp_path, designs, message):
     with pytest.raises((FamilyError, StudyError), match=message):
         study(PAPER_FAMILY, designs, EVALUATION, client=False, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()  # study.json neither
+
+
+@pytest.mark.parametrize("optimise, evaluation, message", [
+    ({"maximise": "wrench_box"}, {}, r"designs.optimise.maximise: this evaluation does not compute wrench_box .*"
+                                     r"give evaluation.reference"),
+    ({"maximise": "margin_min", "subject_to": {"closure_fraction": {"min": 0.5}}}, {},
+     "designs.optimise.subject_to.closure_fraction: this evaluation does not compute closure_fraction .*closure: true"),
+    ({"minimise": "tension_sum_mean"}, {}, "does not compute tension_sum_mean .*give evaluation.trajectory"),
+    ({"maximise": "margin_mean"}, {"margin": False}, "does not compute margin_mean .*give evaluation.margin: true"),
+])
+def test_an_optimised_metric_the_evaluation_does_not_compute_fails_before_any_work(tmp_path, optimise, evaluation,
+                                                                                    message):
+    """Every design scored the same penalty, and scipy stopped after one generation."""
+    with pytest.raises(StudyError, match=message):
+        study(TWO_RANGES, {"optimise": optimise}, {**SMALL_EVALUATION, **evaluation}, client=False, **no_work(tmp_path))
+    assert not (tmp_path / "never").exists()
 
 
 def test_bad_evaluation_fails_before_any_work(tmp_path):
@@ -421,6 +491,43 @@ def test_cli_study_options_are_checked_before_any_work(tmp_path, capsys):
     assert main(["study", str(path), "--out", str(out)]) == 2
     assert "error: evaluation.method = 'interval' cannot solve" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_cli_optimum_line_shows_the_summary_metric_from_its_row(tmp_path, capsys):
+    """summary.metric other than the optimised metric: a KeyError traceback after the whole optimisation."""
+    import yaml
+
+    from taut.cli import main
+
+    path = tmp_path / "optimise.yaml"
+    path.write_text(yaml.safe_dump({"family": TWO_RANGES, "designs": SMALL_OPTIMISE, "evaluation": SMALL_EVALUATION,
+                                    "summary": {"metric": "feasible_volume"}}))
+    assert main(["study", str(path), "--out", str(tmp_path / "out"), "--no-plot"]) == 0
+    line = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("optimum"))
+    table = pd.read_parquet(tmp_path / "out" / "results.parquet")
+    design = int(re.search(r"design (\d+):", line).group(1))
+    assert line.endswith(f"feasible_volume {table.set_index('design').loc[design, 'feasible_volume']:.4g}"), line
+
+
+@pytest.mark.parametrize("summary, message", [
+    ({"pareto": ["feasible_volume", "margin_minn"]}, "summary.pareto[1]: 'margin_minn' is not a metric (did you mean "
+                                                    "'margin_min'?)"),
+    ({"metric": "feasible_volume", "paretto": ["feasible_volume", "margin_min"]}, "unknown key 'summary.paretto'"),
+    ({"pareto": ["feasible_volume"]}, "summary.pareto = ['feasible_volume']: two metrics"),
+])
+def test_cli_summary_is_checked_before_any_work(tmp_path, capsys, summary, message):
+    """A bad pareto metric was reported after the study ran; an unknown key in summary was ignored."""
+    import yaml
+
+    from taut.cli import main
+
+    path = tmp_path / "grid.yaml"
+    path.write_text(yaml.safe_dump({"family": PAPER_FAMILY, "designs": "grid", "evaluation": SMALL_EVALUATION,
+                                    "summary": summary}))
+    assert main(["study", str(path), "--out", str(tmp_path / "never")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1, err
+    assert not (tmp_path / "never").exists()
 
 
 def test_cli_on_a_scheduler_started_by_hand(tmp_path, capsys):
