@@ -3,7 +3,7 @@
 A family is a base robot and a list of transforms whose amounts are expressions of the
 parameters. In a study file (YAML) or as a dict::
 
-    base: ouyang-shang-2016          # a shipped model, a robot file (relative to the study file) or
+    base: caroca-pulleys             # a shipped model, a robot file (relative to the study file) or
                                      # a robot dict
     parameters:                      # each: a range (continuous) and/or a grid of values
       frame_scale: {range: [0.8, 1.4], count: 4}     # count points, ends included

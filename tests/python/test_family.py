@@ -85,3 +85,17 @@ def test_parameters_and_designs_are_checked_where_the_docstrings_say():
         moved.robot({"d": 50})
     with pytest.raises(FamilyError, match="no value for parameter 'd'"):
         moved.robot({})
+
+
+def test_the_module_docstrings_example_is_a_family_that_checks():
+    # The example of taut.family's docstring (shown in docs/studies.md): its pulley_radius transform
+    # needs a base with pulleys (on ouyang-shang-2016 it was a FamilyError).
+    import yaml
+
+    import taut.family
+
+    block = taut.family.__doc__.split("In a study file (YAML) or as a dict::\n\n", 1)[1].split("\n\n", 1)[0]
+    family = Family.from_dict(yaml.safe_load("\n".join(line[4:] for line in block.splitlines())))
+    family.check()
+    robot = family.robot(family.nominal())
+    assert robot.has_pulleys and robot.n_cables == 8
