@@ -37,6 +37,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifndef TAUT_BENCH_BUILD_INFO
@@ -852,9 +853,9 @@ double count_loop(CountJob& job) {
             prob.w = *ws[i];
             if (job.solver || method) {
                 if (job.solver) {
-                    taut::Wrench& hint = job.solver->problem().certificate_hint;
-                    if (job.without_certificate_hint) hint.resize(0);
-                    const taut::Wrench given = hint;  // the solve's commit replaces it
+                    if (job.without_certificate_hint) job.solver->problem().certificate_hint.resize(0);
+                    // (read through a const Solver: a written problem() makes the next solve factor A afresh)
+                    const taut::Wrench given = std::as_const(*job.solver).problem().certificate_hint;
                     job.solver->solve(prob.A, prob.w, result);
                     job.by_hint += given.size() > 0 && result.certificate.size() == given.size() &&
                                    result.certificate == given;  // the given vector came back

@@ -91,6 +91,14 @@ inline void solve_batch_range(std::ptrdiff_t begin, std::ptrdiff_t end, int n, i
                               const double* w, std::ptrdiff_t w_stride, const double* t_min,
                               const double* t_max, const double* cost, Method method, BatchOutput out,
                               const Settings& settings = Settings(), bool warm_start = false) noexcept {
+    if (n < 1 || n > kMaxDof || m < 1 || m > kMaxCables) {  // before any storage of those sizes is touched
+        for (std::ptrdiff_t k = begin; k < end; ++k) {
+            out.status[k] = static_cast<int>(Status::INVALID_INPUT);
+            for (int j = 0; j < m; ++j) out.tensions[k * m + j] = NAN;
+            out.objective[k] = out.residual[k] = NAN;
+        }
+        return;
+    }
     Result r;
     if (!warm_start || method == Method::FEASIBLE_CENTER) {  // (see the header comment)
         Problem p;

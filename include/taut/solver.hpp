@@ -250,7 +250,13 @@ public:
     // The problem as the next solve sees it: the limits, cost, min-norm weights and t_ref, and the
     // first preferred free cables may be changed between solves (sizes fixed; nothing allocates
     // within the capacities of types.hpp). A and w are overwritten by solve().
-    Problem& problem() noexcept { return problem_; }
+    // Writing through it (A too) is allowed: the next solve(A, w) then takes A as new, never
+    // reusing factors kept for the A that was there (touched_). Read through a const Solver.
+    Problem& problem() noexcept {
+        touched_ = true;
+        return problem_;
+    }
+    const Problem& problem() const noexcept { return problem_; }
     const SolverOptions& options() const noexcept { return options_; }
     bool has_last_tensions() const noexcept { return have_last_; }
     const Tensions& last_tensions() const noexcept { return last_tensions_; }
@@ -342,7 +348,8 @@ private:
     // common sizes, when problem() still has A's (its sizes are fixed), the copies run in fixed-size
     // packets.
     bool load(const StructureMatrix& A, const Wrench& w) noexcept {
-        const bool unchanged = same_bits(problem_.A, A);
+        const bool unchanged = !touched_ && same_bits(problem_.A, A);
+        touched_ = false;
         const int n = static_cast<int>(A.rows()), m = static_cast<int>(A.cols());
         const bool same_sizes = problem_.n_dof() == n && problem_.n_cables() == m;  // then w has n too
         problem_.w.resize(n);
@@ -479,6 +486,7 @@ private:
     };
     SharedData checked_;  // as input_valid() last checked it
     bool has_checked_ = false, shared_valid_ = false;
+    bool touched_ = false;  // problem() was handed out since the last load(): A may not be the factored one
 };
 
 }  // namespace taut

@@ -113,8 +113,10 @@ inline void solve_trajectory(const TrajectoryInput& in, TrajectoryOutput out) no
     if (in.wrench_weights && n >= 1 && n <= kMaxDof) options.wrench_weights = Eigen::Map<const Eigen::VectorXd>(in.wrench_weights, n);
     Solver solver(n, m, in.t_min, in.t_max, in.cost, options);
     Problem& p = solver.problem();
-    if (in.weights) p.weights = Eigen::Map<const Eigen::VectorXd>(in.weights, m);
-    if (in.t_ref) p.t_ref.resize(m);
+    if (solver.configured()) {  // else its problem holds one cable and every sample is INVALID_INPUT
+        if (in.weights) p.weights = Eigen::Map<const Eigen::VectorXd>(in.weights, m);
+        if (in.t_ref) p.t_ref.resize(m);
+    }
     p.preferred_free_cables[0] = in.first_free_cables[0];
     p.preferred_free_cables[1] = in.first_free_cables[1];
     const bool rate_limited = in.max_rate < INFINITY;

@@ -7,6 +7,7 @@
 #include "taut/taut.hpp"
 
 #include <string>
+#include <utility>
 
 namespace nb = nanobind;
 using namespace taut;
@@ -86,7 +87,7 @@ struct BoundSolver : Solver {
 };
 
 static void solver_outcome_arrays(BoundSolver& s, const Result& r) {
-    const Eigen::Index n = s.problem().n_dof();
+    const Eigen::Index n = std::as_const(s).problem().n_dof();  // (const: the kept factors stay usable)
     for (Eigen::Index j = 0; j < r.tensions.size(); ++j) s.tensions[j] = r.tensions[j];
     const bool has_error = r.wrench_error.size() == n;
     for (Eigen::Index i = 0; i < n; ++i) s.wrench_error[i] = has_error ? r.wrench_error[i] : NAN;
@@ -140,7 +141,7 @@ static bool solve_solver_pose(BoundSolver& self, nb::handle position_handle, nb:
     if (!nb::try_cast(position_handle, position, false) || !nb::try_cast(rotation_handle, rotation, false) ||
         !nb::try_cast(w_handle, w, false))
         return false;
-    const Problem& p = self.problem();
+    const Problem& p = std::as_const(self).problem();
     const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
     if (w.shape(0) != n) return false;
     if (is_rotation(rotation.data(), self.rotation_tolerance)) {
@@ -695,8 +696,8 @@ NB_MODULE(_core, mod) {
         .def("outputs",
              [](nb::handle self) {
                  BoundSolver& s = nb::cast<BoundSolver&>(self);
-                 const std::size_t n = static_cast<std::size_t>(s.problem().n_dof()),
-                                   m = static_cast<std::size_t>(s.problem().n_cables());
+                 const Problem& p = std::as_const(s).problem();
+                 const std::size_t n = static_cast<std::size_t>(p.n_dof()), m = static_cast<std::size_t>(p.n_cables());
                  return nb::make_tuple(Out<nb::ndim<1>>(s.tensions, {m}, self), Out<nb::ndim<1>>(s.wrench_error, {n}, self));
              })
         .def("reset", [](BoundSolver& self) { self.reset(); });

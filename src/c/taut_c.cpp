@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <new>
+#include <utility>
 
 using namespace taut;
 
@@ -73,7 +74,7 @@ const double* cost_or_ones(const double* cost, double* ones, int m) noexcept {
 
 int answer(taut_solver* s, double* tensions, double* wrench_error) noexcept {
     const Result& r = s->result;
-    const int n = s->solver.problem().n_dof(), m = s->solver.problem().n_cables();
+    const int n = std::as_const(s->solver).problem().n_dof(), m = std::as_const(s->solver).problem().n_cables();
     for (int j = 0; j < m; ++j) tensions[j] = j < r.tensions.size() ? r.tensions[j] : NAN;
     if (wrench_error)
         for (int i = 0; i < n; ++i) wrench_error[i] = r.wrench_error.size() == n ? r.wrench_error[i] : NAN;
@@ -123,7 +124,7 @@ void taut_solver_reset(taut_solver* solver) {
 
 int taut_solve(taut_solver* s, const double* A, const double* w, double* tensions, double* wrench_error) {
     if (!s || !A || !w || !tensions) return TAUT_INVALID_INPUT;
-    const int n = s->solver.problem().n_dof(), m = s->solver.problem().n_cables();
+    const int n = std::as_const(s->solver).problem().n_dof(), m = std::as_const(s->solver).problem().n_cables();
     s->A.resize(n, m);
     s->w.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -137,7 +138,7 @@ int taut_solve(taut_solver* s, const double* A, const double* w, double* tension
 int taut_solve_pose(taut_solver* s, const double* position, const double* rotation, const double* w, double* tensions,
                     double* wrench_error) {
     if (!s || !position || !rotation || !w || !tensions) return TAUT_INVALID_INPUT;
-    const int n = s->solver.problem().n_dof();
+    const int n = std::as_const(s->solver).problem().n_dof();
     s->w.resize(n);
     for (int i = 0; i < n; ++i) s->w[i] = w[i];
     const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation);

@@ -7,10 +7,12 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 using namespace taut;
@@ -390,6 +392,87 @@ long stack_used(Solver& solver, const Problem& p, Result& r, Status& status) {
 }
 
 }  // namespace
+
+TEST(Solver, AWrittenThroughProblemIsFactoredAfresh) {
+    // A Solver keeps its factors while A repeats; a caller who wrote a nearby A2 into problem().A
+    // and then solved (problem().A, or A2 itself) was given the factors of A1: 7 of these 300 came
+    // back NUMERICAL_ERROR or OPTIMAL at a vertex that is not the optimum. Each is now the cold one.
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const int sizes[4][2] = {{6, 8}, {3, 5}, {2, 4}, {4, 6}};
+    for (int t = 0; t < 300; ++t) {
+        const int n = sizes[t % 4][0], m = sizes[t % 4][1];
+        Problem p;
+        p.t_min.resize(m);
+        p.t_max.resize(m);
+        p.cost.setOnes(m);
+        for (int j = 0; j < m; ++j) {
+            p.t_min[j] = 1.0 + 5.0 * uniform(rng);
+            p.t_max[j] = p.t_min[j] + 50.0 + 100.0 * uniform(rng);
+        }
+        StructureMatrix A1(n, m), A2(n, m);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j) {
+                A1(i, j) = normal(rng);
+                A2(i, j) = A1(i, j) + 0.02 * normal(rng);
+            }
+        Tensions T0(m);
+        for (int j = 0; j < m; ++j) T0[j] = p.t_min[j] + uniform(rng) * (p.t_max[j] - p.t_min[j]);
+        const Wrench w1 = A1 * T0, w2 = A2 * T0;
+        p.A = A2;
+        p.w = w2;
+        const Result cold = solve(p);
+        for (bool pass_the_problems_own : {true, false}) {
+            Solver s(n, m, p.t_min.data(), p.t_max.data(), p.cost.data());
+            Result r;
+            s.solve(A1, w1, r);
+            s.solve(A1, Wrench(1.01 * w1), r);  // the same A: its factors are kept
+            s.problem().A = A2;
+            if (pass_the_problems_own)
+                s.solve(std::as_const(s).problem().A, w2, r);
+            else
+                s.solve(A2, w2, r);
+            ASSERT_EQ(r.status, cold.status) << t;
+            if (succeeded(cold.status)) ASSERT_NEAR(r.objective, cold.objective, 1e-9 * std::fabs(cold.objective)) << t;
+        }
+    }
+}
+
+TEST(Solver, BatchesAndTrajectoriesBeyondTheCapacitiesAreInvalidInput) {
+    // n or m beyond kMaxDof / kMaxCables (or below 1): every item INVALID_INPUT, and nothing of
+    // those sizes written into the Problem or the Solver (it was: Eigen's asserts, or a SEGV).
+    for (const auto& [n, m] : std::vector<std::pair<int, int>>{{6, 17}, {7, 8}, {6, -2}, {0, 8}}) {
+        const std::size_t cells = static_cast<std::size_t>(std::max(1, n) * std::max(1, m));
+        std::vector<double> A(2 * cells, 0.5), w(2 * std::max(1, n), 1.0), lo(std::max(1, m), 1.0),
+            hi(std::max(1, m), 10.0), cost(std::max(1, m), 1.0), T(2 * std::max(1, m)), objective(2), residual(2);
+        std::vector<int> status(2, 0);
+        for (bool warm : {false, true}) {
+            BatchOutput out{status.data(), T.data(), objective.data(), residual.data()};
+            solve_batch(2, n, m, A.data(), w.data(), n, lo.data(), hi.data(), cost.data(), Method::AUTO, 1, out,
+                        Settings(), warm);
+            EXPECT_EQ(status[0], static_cast<int>(Status::INVALID_INPUT)) << n << " x " << m;
+            EXPECT_EQ(status[1], static_cast<int>(Status::INVALID_INPUT)) << n << " x " << m;
+        }
+        TrajectoryInput in;
+        in.k = 2;
+        in.n = n;
+        in.m = m;
+        in.A = A.data();
+        in.w = w.data();
+        in.t_min = lo.data();
+        in.t_max = hi.data();
+        in.cost = cost.data();
+        in.weights = cost.data();
+        in.t_ref = lo.data();
+        std::vector<int> free_cables(4);
+        std::vector<double> margin(2);
+        std::vector<unsigned char> exceeded(2);
+        solve_trajectory(in, {status.data(), T.data(), free_cables.data(), margin.data(), exceeded.data()});
+        EXPECT_EQ(status[0], static_cast<int>(Status::INVALID_INPUT)) << n << " x " << m;
+        EXPECT_EQ(status[1], static_cast<int>(Status::INVALID_INPUT)) << n << " x " << m;
+    }
+}
 
 TEST(Solver, StackOfOneSolveIsWithinTheStatedBound) {
     std::mt19937 rng(2);
