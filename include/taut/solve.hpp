@@ -149,16 +149,15 @@ constexpr double kCertificateHintMargin = 1e-6;
 // the margin above; false otherwise.
 inline bool infeasible_by_hint(const Problem& p, Result& out, const Settings& settings) noexcept {
     const int n = p.n_dof(), m = p.n_cables();
-    double size = -1.0;  // made once, when a hint is there
-    for (const Wrench* hint : {&p.certificate_hint, &p.second_certificate_hint}) {
-        if (hint->size() != n) continue;
-        const double gap = certify_infeasible(p, hint->data());
-        if (size < 0.0) {
-            size = max_of(1.0, p.w.cwiseAbs().maxCoeff());
-            for (int j = 0; j < m; ++j) size = max_of(size, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
-        }
+    const bool first = p.certificate_hint.size() == n, second = p.second_certificate_hint.size() == n;
+    if (!first && !second) return false;  // every feasible step of a trajectory: nothing more to do
+    double size = max_of(1.0, p.w.cwiseAbs().maxCoeff());
+    for (int j = 0; j < m; ++j) size = max_of(size, max_of(std::fabs(p.t_min[j]), std::fabs(p.t_max[j])));
+    for (const double* y : {first ? p.certificate_hint.data() : nullptr, second ? p.second_certificate_hint.data() : nullptr}) {
+        if (!y) continue;
+        const double gap = certify_infeasible(p, y);
         if (!(gap > kCertificateHintMargin * size)) continue;
-        certified_infeasible(p, hint->data(), gap, out);
+        certified_infeasible(p, y, gap, out);
         out.info.tolerance = tension_tolerance(p, settings).base();
         return true;
     }
