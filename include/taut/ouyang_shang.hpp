@@ -734,6 +734,11 @@ inline PlanePoint enumerate_vertices(const Reduced& red, bool theorem1, double w
             if (t < t_lo) { t_lo = t; lo_k = k; }
             if (t > t_hi) { t_hi = t; hi_k = k; }
         }
+        if (lo_k < 0 || hi_k < 0) {  // no vertex compared (NaN objectives or t): nothing is claimed
+            out.status = Status::NUMERICAL_ERROR;
+            out.x = out.y = NAN;
+            return out;
+        }
         out.x = 0.5 * (vx[lo_k] + vx[hi_k]);
         out.y = 0.5 * (vy[lo_k] + vy[hi_k]);
     }
